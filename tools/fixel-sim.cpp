@@ -1,7 +1,10 @@
 // fixel-sim: renders a pass file with fixel and writes one PNG per pass.
-//   fixel-sim FILE.pass -o DIR [--suffix S] [-v]   ->  DIR/<pass>S.png
+//   fixel-sim FILE.pass -o DIR [--suffix S] [--bands H] [-v]   ->  DIR/<pass>S.png
+//   --bands H: band mode, every pass one frame drawn in bands of H rows (docs/bands.md)
 //   fixel-sim --batch [--suffix S]                  (stdin: FILE<TAB>DIR lines, see batch.h)
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -11,17 +14,18 @@
 #include "render_fixel.h"
 
 static int usage() {
-    std::fprintf(stderr, "usage: fixel-sim FILE.pass -o DIR [--suffix S] [-v]\n"
+    std::fprintf(stderr, "usage: fixel-sim FILE.pass -o DIR [--suffix S] [--bands H] [-v]\n"
                          "       fixel-sim --batch [--suffix S]   (stdin: FILE<TAB>DIR lines)\n"
                          "  renders every pass with fixel into DIR/<pass><S>.png (8-bit RGBA)\n");
     return 2;
 }
 
 static bool render(const std::string &file, const std::string &dir, const std::string &suffix,
-                   bool verbose, std::string &err) {
+                   int bands, bool verbose, std::string &err) {
     pf::File f;
     if (!pf::parse_file(file, f, err) || !img::make_dirs(dir, err)) return false;
     FixelRenderer r(f);
+    if (bands > 0) r.set_bands(std::min(bands, f.height), true);
     SnapFn snap = [&](const pf::Pass &p, const std::vector<uint8_t> &rgba, std::string &e) {
         std::string out = img::join(dir, p.name + suffix + ".png");
         if (verbose) std::printf("%s\n", out.c_str());
@@ -33,10 +37,14 @@ static bool render(const std::string &file, const std::string &dir, const std::s
 int main(int argc, char **argv) {
     std::string file, dir = ".", suffix;
     bool verbose = false, batch_mode = false;
+    int bands = 0;
     for (int k = 1; k < argc; k++) {
         std::string a = argv[k];
         if ((a == "-o" || a == "--suffix") && k + 1 < argc) {
             (a == "-o" ? dir : suffix) = argv[++k];
+        } else if (a == "--bands" && k + 1 < argc) {
+            bands = std::atoi(argv[++k]);
+            if (bands < 1 || bands > 2048) return usage();
         } else if (a == "-v") {
             verbose = true;
         } else if (a == "--batch") {
@@ -55,12 +63,12 @@ int main(int argc, char **argv) {
                 err = "batch line needs FILE<TAB>DIR";
                 return false;
             }
-            return render(fl[0], fl[1], suffix, false, err);
+            return render(fl[0], fl[1], suffix, bands, false, err);
         });
     }
     if (file.empty()) return usage();
     std::string err;
-    if (!render(file, dir, suffix, verbose, err)) {
+    if (!render(file, dir, suffix, bands, verbose, err)) {
         std::fprintf(stderr, "%s\n", err.c_str());
         return 1;
     }

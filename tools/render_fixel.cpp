@@ -1,8 +1,14 @@
 #include "render_fixel.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include "pixels.h"
 
 namespace {
+
+// Band mode's command arena: 64 MiB, enough for every file of the corpus as one frame.
+const size_t kArenaBytes = size_t(64) << 20;
 
 #ifdef FX_ACCUM_BUFFER_BIT
 const uint32_t kAccumBit = FX_ACCUM_BUFFER_BIT;
@@ -303,6 +309,24 @@ bool FixelRenderer::setup(std::string &err) {
         fx_attach(ctx, FX_ACCUM, &accum_);
         if (!check(nullptr, "fx_attach (accum)", err)) return false;
     }
+    if (band_rows_ > 0) {
+        // The band buffers replace the frame-size ones as attachments (all of a
+        // context's attachments have one size: detach first).
+        const fx_buffer *full[5] = {&back_, &front_, &depth_, &stencil_, &accum_};
+        const fx_enum slot[5] = {FX_COLOR_BACK, FX_COLOR_FRONT, FX_DEPTH, FX_STENCIL, FX_ACCUM};
+        for (int k = 0; k < 5; k++)
+            if (full[k]->data) fx_attach(ctx, slot[k], nullptr);
+        for (int k = 0; k < 5; k++) {
+            if (!full[k]->data) continue;
+            if (!alloc(full[k]->format, w, band_rows_, band_mem_[k], band_[k], "band", e)) {
+                err = f_.path + ": " + e;
+                return false;
+            }
+            fx_attach(ctx, slot[k], &band_[k]);
+        }
+        if (!check(nullptr, "fx_attach (band buffers)", err)) return false;
+        if (!arena_) arena_.reset(new uint64_t[kArenaBytes / sizeof(uint64_t)]);
+    }
     fx_draw_buffer(ctx, FX_BACK);
     fx_viewport(ctx, 0, 0, w, h);
     fx_scissor(ctx, 0, 0, w, h);
@@ -425,9 +449,68 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
     return check(&c, "", err);
 }
 
+void FixelRenderer::set_bands(int rows, bool frame_per_pass) {
+    band_rows_ = rows;
+    frame_per_pass_ = frame_per_pass;
+}
+
+void FixelRenderer::frame_bytes(
+    std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const {
+    out = {{"back colour", &mem_back_}, {"front colour", &mem_front_}, {"depth", &mem_depth_},
+           {"stencil", &mem_stencil_}, {"accum", &mem_accum_}};
+}
+
+// Rows first_row.. of the frame-size buffers to the band buffers (store: back).  Stencil
+// planes are stored one after another, each as high as its buffer (fixel.h).
+void FixelRenderer::copy_band(uint16_t first_row, uint16_t rows, bool store) {
+    const fx_buffer *full[5] = {&back_, &front_, &depth_, &stencil_, &accum_};
+    for (int k = 0; k < 5; k++) {
+        const fx_buffer &fb = *full[k], &bb = band_[k];
+        if (!fb.data) continue;
+        int planes = k == 3 ? f_.stencil_bits : 1;
+        for (int p = 0; p < planes; p++) {
+            uint8_t *f = static_cast<uint8_t *>(fb.data) +
+                         (static_cast<size_t>(p) * fb.height + first_row) * fb.stride;
+            uint8_t *b = static_cast<uint8_t *>(bb.data) + static_cast<size_t>(p) * bb.height * bb.stride;
+            for (uint16_t r = 0; r < rows; r++, f += fb.stride, b += bb.stride)
+                std::memcpy(store ? f : b, store ? b : f, fb.stride);
+        }
+    }
+}
+
+int FixelRenderer::band_done(void *user, const fx_context *, uint16_t first_row, uint16_t rows) {
+    FixelRenderer *self = static_cast<FixelRenderer *>(user);
+    if (first_row != self->next_row_) return 1;   // bands out of order: fx_frame_end fails
+    self->copy_band(first_row, rows, true);
+    self->next_row_ = first_row + rows;
+    int left = self->f_.height - self->next_row_;
+    if (left > 0)
+        self->copy_band(static_cast<uint16_t>(self->next_row_),
+                        static_cast<uint16_t>(std::min(left, self->band_rows_)), false);
+    return 0;
+}
+
+bool FixelRenderer::begin_frame(std::string &err) {
+    fx_frame_begin(ctx_.get(), arena_.get(), static_cast<uint32_t>(kArenaBytes),
+                   static_cast<uint16_t>(f_.height), static_cast<uint16_t>(band_rows_));
+    return check(nullptr, "fx_frame_begin", err);
+}
+
+bool FixelRenderer::end_frame(std::string &err) {
+    next_row_ = 0;
+    copy_band(0, static_cast<uint16_t>(std::min(band_rows_, f_.height)), false);
+    fx_error e = fx_frame_end(ctx_.get(), &FixelRenderer::band_done, this);
+    if (e == FX_NO_ERROR && next_row_ != f_.height) e = FX_BAND_ABORTED;
+    if (e == FX_NO_ERROR) return true;
+    err = f_.path + ": fx_frame_end returned " + fx_error_name(e) +
+          (e == FX_OUT_OF_MEMORY ? " (the frame does not fit the tool's command arena)" : "");
+    return false;
+}
+
 bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
     fx_context *ctx = ctx_.get();
     using pf::Op;
+    if (band_rows_ > 0 && !begin_frame(err)) return false;
     for (const pf::Command &c : f_.cmds) {
         const std::vector<pf::Arg> &a = c.a;
         switch (c.op) {
@@ -586,6 +669,8 @@ bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
             if (!draw(c, err)) return false;
             break;
         case Op::Snapshot:
+            if (band_rows_ > 0 && !frame_per_pass_) break;   // one frame: no images
+            if (band_rows_ > 0 && (!end_frame(err) || !begin_frame(err))) return false;
             if (snap) {
                 std::vector<uint8_t> rgba;
                 px::to_rgba8(f_.color_format, static_cast<const uint8_t *>(back_.data),
@@ -596,5 +681,5 @@ bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
         }
         if (!check(&c, "", err)) return false;
     }
-    return true;
+    return band_rows_ == 0 || end_frame(err);
 }

@@ -19,15 +19,36 @@ public:
     // Executes every command; snap may be null (benchmarks: no snapshots).  A fixel
     // error after any command fails with "file:line: ...".
     bool run(const SnapFn *snap, std::string &err);
+    // Band mode (docs/bands.md), set before setup: rows > 0 draws every frame through
+    // fx_frame_begin / fx_frame_end into band buffers of `rows` rows, which are loaded
+    // from and stored back to the frame-size buffers band by band (as a tile renderer
+    // keeps a frame between frames).  frame_per_pass: each pass is one frame and its
+    // snapshot is taken after fx_frame_end; otherwise the whole command list is one
+    // frame and no snapshot is taken (compare frame_bytes afterwards).
+    void set_bands(int rows, bool frame_per_pass);
+    // Every frame-size buffer's bytes (back, front, depth, stencil, accum), in that order,
+    // with the name of each: what band mode must reproduce exactly.
+    void frame_bytes(std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const;
 
 private:
     bool check(const pf::Command *c, const char *what, std::string &err);
     bool draw(const pf::Command &c, std::string &err);
+    bool begin_frame(std::string &err);
+    bool end_frame(std::string &err);
+    void copy_band(uint16_t first_row, uint16_t rows, bool store);
+    static int band_done(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows);
 
     const pf::File &f_;
     std::unique_ptr<fx_context> ctx_;
     std::vector<uint8_t> mem_back_, mem_front_, mem_depth_, mem_stencil_, mem_accum_;
     fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};
+    // Band mode: band buffers (the attached ones), the arena, the next band expected.
+    int band_rows_ = 0;
+    bool frame_per_pass_ = true;
+    std::vector<uint8_t> band_mem_[5];
+    fx_buffer band_[5]{};
+    std::unique_ptr<uint64_t[]> arena_;   // uninitialised: its pages are touched as used
+    int next_row_ = 0;
     std::vector<std::vector<fx_window_vertex>> window_;   // per array (window arrays only)
     std::vector<fx_window_vertex> scratch_;
     fx_fixed current_[4] = {FX_ONE, FX_ONE, FX_ONE, FX_ONE};

@@ -28,6 +28,9 @@ $(OUT)/fixel-compare: $(call tool_obj,fixel-compare) $(TOOLS_COMMON) $(TOOLS_IMA
 $(OUT)/fixel-bench: $(call tool_obj,fixel-bench render_fixel render_gl) $(TOOLS_COMMON) $(LIB)
 	$(CXX) $(HOST_CXXFLAGS) $^ $(OSMESA_LIBS) -o $@
 
+$(OUT)/fixel-bandcheck: $(call tool_obj,fixel-bandcheck render_fixel) $(TOOLS_COMMON) $(LIB)
+	$(CXX) $(HOST_CXXFLAGS) $^ -o $@
+
 # fixel-sim last: the OSMesa side still builds while the core does not.
 TOOLS_BIN := $(OUT)/fixel-ref $(OUT)/fixel-compare $(OUT)/fixel-sim
 
@@ -37,6 +40,13 @@ tools: $(TOOLS_BIN)
 # in $(OUT)/conformance/.  Fails when any (pass, driver) fails.
 conformance: $(TOOLS_BIN)
 	$(PYTHON) tools/run-conformance --bin $(OUT) --out $(OUT)/conformance tests/passes tests/regress
+
+# Band mode against full-frame mode (docs/bands.md): every pass file of the corpus in
+# bands of 1, 7, 16 and 240 rows, a frame per pass and the whole file as one frame; every
+# buffer's bytes must be identical.
+BAND_HEIGHTS ?= 1,7,16,240
+band-check: $(OUT)/fixel-bandcheck
+	$(OUT)/fixel-bandcheck --bands $(BAND_HEIGHTS) $(sort $(wildcard tests/passes/*.pass tests/regress/*.pass embedded/passes/*.pass))
 
 # The corpus plus any example pass files, rendered and shown side by side in
 # $(OUT)/index.html.  Failing passes are shown, not fatal.
