@@ -232,6 +232,41 @@ $(EMB)/compare.txt: $(foreach r,$(EMB_RUNS),$(subst :, ,$(r))) $(EMB_SCR)/compar
 	sh $(EMB_SCR)/compare.sh $(EMB_RUNS) > $@ || { cat $@; mv $@ $@.failed; exit 1; }
 	@cat $@
 
+# ---- band mode on bare metal (docs/bands.md) -----------------------------------------------
+# The stencil mirror and the shadow volumes at 320x240 in 16-row bands from a static arena
+# (embedded/band): the host build checks band mode against the full frame, each machine's
+# "band" lines (the frame hashes) must equal the host's.
+EMB_BAND_SRC      := embedded/band/band_main.c embedded/band/band_scenes.c
+EMB_BAND_DEP      := $(EMB_BAND_SRC) embedded/band/band_scenes.h
+EMB_BAND_MACHINES := an386 an385 virt32
+$(EMB)/band-host/band: $(EMB_BAND_DEP) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O2 -g -Wall -Wextra -Werror -DBAND_HOST -Iinclude -Iembedded/band $(EMB_BAND_SRC) $(LIB) -o $@
+$(EMB)/band-host/run.txt: $(EMB)/band-host/band
+	$< > $@ || { cat $@; mv $@ $@.failed; echo "embedded: band mode differs from the full frame"; exit 1; }
+
+define EMB_BAND_TEMPLATE
+$(EMB)/band-$(1)/band.elf: $(EMB_BAND_DEP) embedded/fw/semihost.c embedded/fw/semihost.h $$($(1)_START) $$($(1)_LD) \
+                          $(EMB)/$$($(1)_CORE)/libfixel.a $(EMB)/$$($(1)_CORE)/mem.o
+	@mkdir -p $$(dir $$@)
+	$$($$($(1)_CORE)_PREFIX)gcc $$(EMB_FW_CFLAGS) -Werror -Os -g $$($$($(1)_CORE)_ARCH) $$($(1)_FWFLAGS) -Iembedded/band -Iembedded/fw \
+	    -nostdlib -nostartfiles -Lembedded/fw -T $$($(1)_LD) -Wl,--gc-sections \
+	    $(EMB_BAND_SRC) embedded/fw/semihost.c $$($(1)_START) \
+	    $(EMB)/$$($(1)_CORE)/libfixel.a $(EMB)/$$($(1)_CORE)/mem.o -lgcc -o $$@
+$(EMB)/band-$(1)/run.txt: $(EMB)/band-$(1)/band.elf
+	timeout $(EMB_QEMU_TIMEOUT) $$($(1)_QEMU) -kernel $$< > $$@ 2>&1 || { tail -5 $$@; mv $$@ $$@.failed; echo "embedded: $(1) band firmware failed"; exit 1; }
+endef
+$(foreach m,$(EMB_BAND_MACHINES),$(eval $(call EMB_BAND_TEMPLATE,$(m))))
+
+$(EMB)/band-compare.txt: $(EMB)/band-host/run.txt $(foreach m,$(EMB_BAND_MACHINES),$(EMB)/band-$(m)/run.txt)
+	@set -e; want=$$(grep '^band ' $<); n=$$(echo "$$want" | wc -l); : > $@; \
+	for m in $(EMB_BAND_MACHINES); do \
+	    if [ "$$(grep '^band ' $(EMB)/band-$$m/run.txt)" = "$$want" ]; then \
+	        echo "band: $$m: $$n scenes in 16-row bands, hashes equal to the host's full frame" >> $@; \
+	    else echo "band: $$m DIFFERS from the host:"; grep '^band ' $(EMB)/band-$$m/run.txt; exit 1; fi; \
+	done; grep '^# ' $(EMB)/band-an386/run.txt | sed 's/^# /band: Cortex-M4 /' >> $@
+	@cat $@
+
 # ---- instruction counts (qemu TCG plugin) ---------------------------------------------------
 EMB_PLUGIN := $(EMB)/plugin/libfxcount.so
 $(EMB_PLUGIN): embedded/plugin/fxcount.c embedded/plugin/qemu_plugin_api.h
@@ -281,7 +316,7 @@ EMB_UNITS  := $(foreach t,$(EMB_LINUX),$(EMB)/$(t)/unit.txt)
 .PHONY: embedded embedded-report embedded-bench embedded-checks embedded-runs
 embedded-checks: $(EMB_CHECKS)
 	@cat $(EMB_CHECKS) | grep -E '^(check|stack|size)' || true
-embedded-runs: $(EMB)/compare.txt $(EMB_UNITS)
+embedded-runs: $(EMB)/compare.txt $(EMB)/band-compare.txt $(EMB_UNITS)
 
 embedded: embedded-checks $(EMB)/sizes.md $(EMB)/avr/report.txt embedded-runs embedded-install-test
 	@cat $(EMB)/sizes.md

@@ -1,0 +1,224 @@
+/* Band-mode firmware (docs/bands.md): the stencil mirror and the shadow-volume scene at
+ * 320 x 240 RGB565 with 16-bit depth, drawn in 16-row bands from static memory only: a
+ * band's colour, depth and stencil, the context and a fixed command arena.  Each band is
+ * hashed as it is finished (where firmware would send it to the panel): FNV-1a over the
+ * rows in order, which is the hash of the whole frame's bytes.
+ *
+ * Prints "band SCENE color HASH depth HASH" per scene and the RAM it used ('#' lines).
+ * The hosted build (-DBAND_HOST) also draws each scene into full-frame buffers and fails
+ * unless the band-mode hashes equal the full frame's; the firmware's "band" lines must
+ * equal the host's (embedded.mk). */
+#include <stdint.h>
+#include "band_scenes.h"
+#include "fixel.h"
+
+#define W BAND_SCENE_W
+#define H BAND_SCENE_H
+#define BAND_ROWS 16
+#define STENCIL_PLANES 2
+#ifndef BAND_ARENA
+#define BAND_ARENA 7168
+#endif
+
+#ifdef BAND_HOST
+#include <stdio.h>
+static void out(const char *s) { fputs(s, stdout); }
+#else
+#include "semihost.h"
+static void out(const char *s) { sh_puts(s); }
+#endif
+
+static fx_context ctx;
+static uint16_t band_color[W * BAND_ROWS];
+static uint16_t band_depth[W * BAND_ROWS];
+static uint8_t band_stencil[STENCIL_PLANES * (W / 8) * BAND_ROWS];
+static uint64_t arena[BAND_ARENA / 8];
+#define ARENA_PAINT 0xA5u
+
+typedef struct frame_hash {
+    uint32_t color, depth;
+    uint32_t next_row;
+} frame_hash;
+
+static uint32_t fnv1a(uint32_t h, const void *p, uint32_t n)
+{
+    const uint8_t *b = (const uint8_t *)p;
+    while (n--) {
+        h ^= *b++;
+        h *= 16777619u;
+    }
+    return h;
+}
+
+static void hash_start(frame_hash *h)
+{
+    h->color = h->depth = 2166136261u;
+    h->next_row = 0;
+}
+
+/* fx_band_fn: bands arrive top first; a gap would make the hash meaningless. */
+static int hash_band(void *user, const fx_context *c, uint16_t first_row, uint16_t rows)
+{
+    frame_hash *h = (frame_hash *)user;
+    (void)c;
+    if (first_row != h->next_row)
+        return 1;
+    h->color = fnv1a(h->color, band_color, (uint32_t)rows * W * 2u);
+    h->depth = fnv1a(h->depth, band_depth, (uint32_t)rows * W * 2u);
+    h->next_row += rows;
+    return 0;
+}
+
+typedef struct scene {
+    const char *name;
+    void (*draw)(fx_context *ctx);
+    uint8_t planes;     /* stencil planes the scene needs */
+} scene;
+
+static const scene scenes[] = {
+    {"mirror", band_scene_mirror, 1},
+    {"shadow", band_scene_shadow, 2},
+};
+
+static char *put_str(char *p, const char *s)
+{
+    while (*s)
+        *p++ = *s++;
+    return p;
+}
+
+static char *put_dec(char *p, uint32_t v)
+{
+    char t[10];
+    int n = 0;
+    do {
+        t[n++] = (char)('0' + v % 10u);
+        v /= 10u;
+    } while (v);
+    while (n)
+        *p++ = t[--n];
+    return p;
+}
+
+static char *put_hex(char *p, uint32_t v)
+{
+    int k;
+    for (k = 28; k >= 0; k -= 4)
+        *p++ = "0123456789abcdef"[(v >> k) & 15u];
+    return p;
+}
+
+/* The attachments of a scene: colour, depth and stencil of `rows` rows at the memory
+ * given (the band's, or on the host the full frame's). */
+static void attach(const scene *s, uint16_t rows, void *color, void *depth, void *stencil)
+{
+    fx_buffer cb, db, sb;
+    fx_format sf = (fx_format)(FX_STENCIL1 + s->planes - 1);
+    fx_init(&ctx);
+    fx_buffer_init(&cb, FX_RGB565_BE, W, rows, color, fx_buffer_bytes(FX_RGB565_BE, W, rows));
+    fx_buffer_init(&db, FX_DEPTH16, W, rows, depth, fx_buffer_bytes(FX_DEPTH16, W, rows));
+    fx_buffer_init(&sb, sf, W, rows, stencil, fx_buffer_bytes(sf, W, rows));
+    fx_attach(&ctx, FX_COLOR_BACK, &cb);
+    fx_attach(&ctx, FX_DEPTH, &db);
+    fx_attach(&ctx, FX_STENCIL, &sb);
+    fx_draw_buffer(&ctx, FX_BACK);
+}
+
+/* Draws scene s in bands; returns the error, the hashes and the arena bytes used. */
+static fx_error draw_in_bands(const scene *s, frame_hash *h, uint32_t *arena_used)
+{
+    uint8_t *a = (uint8_t *)arena;
+    uint32_t k, used = 0;
+    fx_error e;
+    attach(s, BAND_ROWS, band_color, band_depth, band_stencil);
+    for (k = 0; k < sizeof arena; k++)
+        a[k] = ARENA_PAINT;
+    hash_start(h);
+    e = fx_frame_begin(&ctx, arena, sizeof arena, H, BAND_ROWS);
+    if (e == FX_NO_ERROR) {
+        s->draw(&ctx);
+        e = fx_frame_end(&ctx, hash_band, h);
+    }
+    if (e == FX_NO_ERROR)
+        e = fx_get_error(&ctx);
+    for (k = 0; k < sizeof arena; k++)
+        if (a[k] != ARENA_PAINT)
+            used = k + 1;
+    *arena_used = used;
+    if (e == FX_NO_ERROR && h->next_row != H)
+        e = FX_BAND_ABORTED;
+    return e;
+}
+
+#ifdef BAND_HOST
+static uint16_t full_color[W * H], full_depth[W * H];
+static uint8_t full_stencil[STENCIL_PLANES * (W / 8) * H];
+
+/* The same scene into full-frame buffers: the reference band mode must reproduce. */
+static int full_frame_matches(const scene *s, const frame_hash *band)
+{
+    frame_hash f;
+    attach(s, H, full_color, full_depth, full_stencil);
+    s->draw(&ctx);
+    hash_start(&f);
+    f.color = fnv1a(f.color, full_color, sizeof full_color);
+    f.depth = fnv1a(f.depth, full_depth, sizeof full_depth);
+    return fx_get_error(&ctx) == FX_NO_ERROR && f.color == band->color && f.depth == band->depth;
+}
+#endif
+
+int main(void)
+{
+    char line[200], *p;
+    uint32_t i, used, stencil_bytes, total;
+    int failed = 0;
+    for (i = 0; i < sizeof scenes / sizeof scenes[0]; i++) {
+        const scene *s = &scenes[i];
+        frame_hash h;
+        fx_error e = draw_in_bands(s, &h, &used);
+        p = put_str(line, "band ");
+        p = put_str(p, s->name);
+        if (e != FX_NO_ERROR) {
+            p = put_str(p, " FAILED error ");
+            p = put_dec(p, (uint32_t)e);
+            failed = 1;
+        } else {
+            p = put_str(p, " color ");
+            p = put_hex(p, h.color);
+            p = put_str(p, " depth ");
+            p = put_hex(p, h.depth);
+        }
+        p = put_str(p, "\n");
+        *p = 0;
+        out(line);
+        stencil_bytes = fx_buffer_bytes((fx_format)(FX_STENCIL1 + s->planes - 1), W, BAND_ROWS);
+        total = (uint32_t)sizeof band_color + (uint32_t)sizeof band_depth + stencil_bytes +
+                (uint32_t)sizeof ctx + used;
+        p = put_str(line, "# ");
+        p = put_str(p, s->name);
+        p = put_str(p, ": 320x240 in 16-row bands, RAM bytes: colour ");
+        p = put_dec(p, (uint32_t)sizeof band_color);
+        p = put_str(p, " + depth ");
+        p = put_dec(p, (uint32_t)sizeof band_depth);
+        p = put_str(p, " + stencil ");
+        p = put_dec(p, stencil_bytes);
+        p = put_str(p, " + context ");
+        p = put_dec(p, (uint32_t)sizeof ctx);
+        p = put_str(p, " + arena used ");
+        p = put_dec(p, used);
+        p = put_str(p, " (of ");
+        p = put_dec(p, (uint32_t)sizeof arena);
+        p = put_str(p, ") = ");
+        p = put_dec(p, total);
+        p = put_str(p, "\n");
+        *p = 0;
+        out(line);
+#ifdef BAND_HOST
+        if (e == FX_NO_ERROR && !full_frame_matches(s, &h)) {
+            out("band FULL-FRAME MISMATCH: band mode differs from the whole frame\n");
+            failed = 1;
+        }
+#endif
+    }
+    return failed;
+}
