@@ -1,6 +1,7 @@
 // fixel-bench: fill rate of fixel and of OSMesa on the same pass files.
 //
-//   fixel-bench [-n FRAMES] [--sizes 320x240,640x480] [--budget SECONDS] FILE.pass...
+//   fixel-bench [-n FRAMES] [--sizes 320x240,640x480] [--budget SECONDS] [--bands H]
+//               [--fixel-only] [--csv FILE] FILE.pass...
 //
 // A frame is one execution of the whole command list of a file (every pass, no PNGs);
 // OSMesa frames end with glFinish.  Each renderer gets two warm-up frames, then runs
@@ -14,6 +15,10 @@
 //
 // --sizes overrides the size written in the files (bench files draw in normalized device
 // coordinates so that they fit any size).
+//
+// --bands H adds fixel in band mode (docs/bands.md: every frame recorded and replayed in
+// bands of H rows) and its time relative to full-frame mode.  --fixel-only leaves OSMesa
+// out (the gallery scenes: band against full frame).  --csv also writes the table as CSV.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -168,7 +173,8 @@ bool parse_size(const std::string &s, int &w, int &h) {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: fixel-bench [-n FRAMES] [--sizes WxH,WxH...] [--budget SECONDS] FILE.pass...\n");
+    std::fprintf(stderr, "usage: fixel-bench [-n FRAMES] [--sizes WxH,WxH...] [--budget SECONDS] [--bands H]\n"
+                         "                   [--fixel-only] [--csv FILE] FILE.pass...\n");
     return 2;
 }
 
@@ -179,7 +185,9 @@ int main(int argc, char **argv) {
     double budget_s = 2.0;
     std::vector<std::pair<int, int>> sizes;
     std::vector<std::string> files;
-    bool is_child = false;
+    bool is_child = false, fixel_only = false;
+    int bands = 0;
+    std::string csv_path;
     for (int k = 1; k < argc; k++) {
         std::string a = argv[k];
         bool has = k + 1 < argc;
@@ -198,6 +206,13 @@ int main(int argc, char **argv) {
                 sizes.push_back({w, h});
                 p = q + 1;
             }
+        } else if (a == "--bands" && has) {
+            bands = std::atoi(argv[++k]);
+            if (bands < 1 || bands > 2048) return usage();
+        } else if (a == "--fixel-only") {
+            fixel_only = true;
+        } else if (a == "--csv" && has) {
+            csv_path = argv[++k];
         } else if (a == "--child") {
             is_child = true;
         } else if (!a.empty() && a[0] != '-') {
@@ -215,8 +230,23 @@ int main(int argc, char **argv) {
 
     std::printf("fixel-bench: Mpixel/s = width*height*layers / median frame time (%d frames max, "
                 "%.1f s budget per renderer)\n", frames, budget_s);
-    std::printf("%-22s %9s %6s %10s %11s %11s %10s %8s\n", "file", "size", "layers", "fixel",
-                "llvmpipe-1", "llvmpipe-N", "softpipe", "fx/lp-1");
+    FILE *csv = nullptr;
+    if (!csv_path.empty()) {
+        csv = std::fopen(csv_path.c_str(), "w");
+        if (!csv) {
+            std::fprintf(stderr, "fixel-bench: cannot write %s\n", csv_path.c_str());
+            return 1;
+        }
+        std::fprintf(csv, "file,size,layers,fixel,llvmpipe_1,llvmpipe_n,softpipe,fixel_over_llvmpipe_1,"
+                          "fixel_bands,bands_over_full\n");
+    }
+    char band_head[32];
+    std::snprintf(band_head, sizeof band_head, "bands-%d", bands);
+    std::printf("%-26s %9s %6s %10s", "file", "size", "layers", "fixel");
+    if (!fixel_only)
+        std::printf(" %11s %11s %10s %8s", "llvmpipe-1", "llvmpipe-N", "softpipe", "fx/lp-1");
+    if (bands) std::printf(" %10s %10s", band_head, "band/full");
+    std::printf("\n");
     for (const std::string &path : files) {
         for (const auto &sz : sizes) {
             pf::File f;
@@ -227,40 +257,63 @@ int main(int argc, char **argv) {
             }
             int layers = f.layers ? f.layers : static_cast<int>(f.passes.size());
             double mpix = static_cast<double>(f.width) * f.height * layers / 1e6;
-            FixelRenderer fr(f);
-            Timing tf;
-            if (fr.setup(err))
-                tf = time_frames(frames, budget_s * 1000.0,
-                                 [&](std::string &e) { return fr.run(nullptr, e); });
-            else
-                tf.err = err;
-            Timing tg[3];
-            for (int c = 0; c < 3; c++)
-                tg[c] = spawn(argv[0], kConfigs[c], path, f.width, f.height, frames, budget_s);
-            auto rate = [&](const Timing &t) {
+            auto time_fixel = [&](int band_rows) {
+                FixelRenderer fr(f);
+                fr.set_bands(std::min(band_rows, f.height), true);
+                Timing t;
+                std::string e;
+                if (fr.setup(e))
+                    t = time_frames(frames, budget_s * 1000.0,
+                                    [&](std::string &m) { return fr.run(nullptr, m); });
+                else
+                    t.err = e;
+                return t;
+            };
+            // [0] fixel, [1..3] the OSMesa configurations, [4] fixel in band mode
+            Timing t[5];
+            t[0] = time_fixel(0);
+            for (int c = 0; c < 3 && !fixel_only; c++)
+                t[c + 1] = spawn(argv[0], kConfigs[c], path, f.width, f.height, frames, budget_s);
+            if (bands) t[4] = time_fixel(bands);
+            auto rate = [&](const Timing &x) {
                 char b[32];
-                if (t.ok && t.median_ms > 0)
-                    std::snprintf(b, sizeof b, "%.1f", mpix / (t.median_ms / 1000.0));
+                if (x.ok && x.median_ms > 0)
+                    std::snprintf(b, sizeof b, "%.1f", mpix / (x.median_ms / 1000.0));
                 else
                     std::snprintf(b, sizeof b, "error");
                 return std::string(b);
             };
+            auto ratio = [](const Timing &num, const Timing &den) {
+                char b[32];
+                if (num.ok && den.ok && den.median_ms > 0 && num.median_ms > 0)
+                    std::snprintf(b, sizeof b, "%.2f", num.median_ms / den.median_ms);
+                else
+                    std::snprintf(b, sizeof b, "-");
+                return std::string(b);
+            };
             std::string name = path.substr(path.find_last_of('/') + 1);
-            char size[32], ratio[32];
+            char size[32];
             std::snprintf(size, sizeof size, "%dx%d", f.width, f.height);
-            if (tf.ok && tg[0].ok && tf.median_ms > 0)
-                std::snprintf(ratio, sizeof ratio, "%.2f", tg[0].median_ms / tf.median_ms);
-            else
-                std::snprintf(ratio, sizeof ratio, "-");
-            std::printf("%-22s %9s %6d %10s %11s %11s %10s %8s\n", name.c_str(), size, layers,
-                        rate(tf).c_str(), rate(tg[0]).c_str(), rate(tg[1]).c_str(),
-                        rate(tg[2]).c_str(), ratio);
-            const char *labels[4] = {"fixel", "llvmpipe-1", "llvmpipe-N", "softpipe"};
-            const Timing *all[4] = {&tf, &tg[0], &tg[1], &tg[2]};
-            for (int k = 0; k < 4; k++)
-                if (!all[k]->ok) std::printf("    %s: %s\n", labels[k], all[k]->err.c_str());
+            std::printf("%-26s %9s %6d %10s", name.c_str(), size, layers, rate(t[0]).c_str());
+            if (!fixel_only)
+                std::printf(" %11s %11s %10s %8s", rate(t[1]).c_str(), rate(t[2]).c_str(),
+                            rate(t[3]).c_str(), ratio(t[1], t[0]).c_str());
+            if (bands) std::printf(" %10s %10s", rate(t[4]).c_str(), ratio(t[4], t[0]).c_str());
+            std::printf("\n");
+            if (csv)
+                std::fprintf(csv, "%s,%s,%d,%s,%s,%s,%s,%s,%s,%s\n", name.c_str(), size, layers,
+                             rate(t[0]).c_str(), fixel_only ? "" : rate(t[1]).c_str(),
+                             fixel_only ? "" : rate(t[2]).c_str(), fixel_only ? "" : rate(t[3]).c_str(),
+                             fixel_only ? "" : ratio(t[1], t[0]).c_str(), bands ? rate(t[4]).c_str() : "",
+                             bands ? ratio(t[4], t[0]).c_str() : "");
+            const char *labels[5] = {"fixel", "llvmpipe-1", "llvmpipe-N", "softpipe", "fixel bands"};
+            for (int k = 0; k < 5; k++) {
+                bool used = k == 0 || (k < 4 && !fixel_only) || (k == 4 && bands);
+                if (used && !t[k].ok) std::printf("    %s: %s\n", labels[k], t[k].err.c_str());
+            }
             std::fflush(stdout);
         }
     }
+    if (csv) std::fclose(csv);
     return 0;
 }

@@ -60,6 +60,11 @@ demo: deps $(TOOLS_BIN) lightmap-demo
 # Fill-rate table, fixel vs OSMesa (never fails on speed).
 BENCH_FRAMES ?= 20
 BENCH_SIZES  ?= 320x240,640x480
+# Then the gallery scenes at their own sizes, fixel alone: full frame against band mode
+# in 16-row bands (docs/bands.md).  Tables also land as CSV in $(OUT)/bench*.csv.
 bench: $(OUT)/fixel-bench
-	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --sizes $(BENCH_SIZES) $(wildcard tests/bench/*.pass)
+	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --sizes $(BENCH_SIZES) --bands 16 --csv $(OUT)/bench.csv \
+	    $(sort $(wildcard tests/bench/*.pass))
+	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --budget 0.5 --fixel-only --bands 16 --csv $(OUT)/bench-bands.csv \
+	    $(sort $(wildcard tests/passes/*.pass))
 

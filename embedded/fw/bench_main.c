@@ -34,7 +34,8 @@ static uint16_t color[BENCH_W * BENCH_H];
 static uint16_t depth[BENCH_W * BENCH_H];
 static uint8_t stencil[((BENCH_W + 7) / 8) * BENCH_H];
 static uint8_t texels[16 * 16 * 4];
-static fx_texture tex;
+static uint8_t light_texels[8 * 8];
+static fx_texture tex, tex_bilinear, light;
 static fx_window_vertex quad[6];
 
 volatile uint32_t bench_sink;
@@ -65,7 +66,10 @@ static void set_quad(fx_fixed z, int varying)
         v->tex[0][0] = xy[i][0] ? FX_FIXED(4) : 0;
         v->tex[0][1] = xy[i][1] ? FX_FIXED(4) : 0;
         v->tex[0][3] = FX_ONE;
+        v->tex[1][0] = xy[i][0] ? FX_ONE : 0;
+        v->tex[1][1] = xy[i][1] ? FX_ONE : 0;
         v->tex[1][3] = FX_ONE;
+        v->fog = xy[i][1] ? FX_ONE : FX_ONE / 8;   /* fog coordinate 0.125 .. 1 */
     }
 }
 
@@ -81,7 +85,11 @@ static void reset_state(void)
     fx_disable(&ctx, FX_DEPTH_TEST);
     fx_disable(&ctx, FX_STENCIL_TEST);
     fx_disable(&ctx, FX_BLEND);
+    fx_active_texture(&ctx, 1);
     fx_disable(&ctx, FX_TEXTURE_2D);
+    fx_active_texture(&ctx, 0);
+    fx_disable(&ctx, FX_TEXTURE_2D);
+    fx_disable(&ctx, FX_FOG);
     fx_clear(&ctx, FX_COLOR_BUFFER_BIT | FX_DEPTH_BUFFER_BIT | FX_STENCIL_BUFFER_BIT);
 }
 
@@ -122,8 +130,23 @@ NOINLINE void bench_class_texture(void)
     layers();
 }
 
+NOINLINE void bench_class_bilinear(void)
+{
+    layers();
+}
+
+NOINLINE void bench_class_two_units(void)
+{
+    layers();
+}
+
+NOINLINE void bench_class_fog(void)
+{
+    layers();
+}
+
 static const char *const names[] = {"flat", "smooth", "depth", "depth_stencil", "blend",
-                                    "additive", "texture"};
+                                    "additive", "texture", "bilinear", "two_units", "fog"};
 
 static char *put_dec(char *p, uint32_t v)
 {
@@ -146,6 +169,8 @@ int main(void)
     uint32_t i, err;
     for (i = 0; i < sizeof texels; i++)
         texels[i] = (uint8_t)(i * 37u + (i >> 6));
+    for (i = 0; i < sizeof light_texels; i++)
+        light_texels[i] = (uint8_t)(96u + i * 2u);
     fx_init(&ctx);
     /* the SPI panel order: the format -Os builds specialise (FX_CFG_FAST_SPANS 1) */
     fx_buffer_init(&cb, FX_RGB565_BE, BENCH_W, BENCH_H, color, sizeof color);
@@ -158,6 +183,10 @@ int main(void)
     fx_viewport(&ctx, 0, 0, BENCH_W, BENCH_H);
     fx_texture_init(&tex, FX_RGBA8888, 16, 16, texels, sizeof texels);
     fx_texture_filter(&tex, FX_NEAREST, FX_NEAREST);
+    tex_bilinear = tex;
+    fx_texture_filter(&tex_bilinear, FX_LINEAR, FX_LINEAR);
+    fx_texture_init(&light, FX_L8, 8, 8, light_texels, sizeof light_texels);
+    fx_texture_filter(&light, FX_LINEAR, FX_LINEAR);
     fx_bind_texture(&ctx, &tex);
 
     /* Each class: state set up outside the marks, the drawing between them. */
@@ -203,6 +232,36 @@ int main(void)
     bench_mark(12);
     bench_class_texture();
     bench_mark(13);
+    reset_state();
+    fx_bind_texture(&ctx, &tex_bilinear);
+    fx_enable(&ctx, FX_TEXTURE_2D);
+    bench_mark(14);
+    bench_class_bilinear();
+    bench_mark(15);
+    /* unit 0 nearest MODULATE, unit 1 a bilinear light map through COMBINE MODULATE */
+    reset_state();
+    fx_bind_texture(&ctx, &tex);
+    fx_enable(&ctx, FX_TEXTURE_2D);
+    fx_active_texture(&ctx, 1);
+    fx_bind_texture(&ctx, &light);
+    fx_enable(&ctx, FX_TEXTURE_2D);
+    fx_tex_env(&ctx, FX_TEXTURE_ENV_MODE, FX_COMBINE);
+    fx_tex_env(&ctx, FX_COMBINE_RGB, FX_MODULATE);
+    fx_tex_env(&ctx, FX_SRC0_RGB, FX_PREVIOUS);
+    fx_tex_env(&ctx, FX_SRC1_RGB, FX_TEXTURE);
+    fx_active_texture(&ctx, 0);
+    bench_mark(16);
+    bench_class_two_units();
+    bench_mark(17);
+    /* smooth colour, linear fog from the window fog coordinate */
+    reset_state();
+    fx_enable(&ctx, FX_FOG);
+    fx_fog_mode(&ctx, FX_LINEAR);
+    fx_fog_params(&ctx, FX_ONE, 0, FX_ONE + FX_ONE / 2);
+    fx_fog_color(&ctx, FX_ONE / 2, FX_ONE * 3 / 5, FX_ONE * 7 / 10, FX_ONE);
+    bench_mark(18);
+    bench_class_fog();
+    bench_mark(19);
 
     err = (uint32_t)fx_get_error(&ctx);
     for (i = 0; i < sizeof names / sizeof names[0]; i++) {
