@@ -1371,31 +1371,11 @@ bool Parser::finish_texture(Block &b) {
             return fail(b.line, "texture '" + t.name + "' needs " + std::to_string(need) +
                                     " palette entries, has " + std::to_string(t.palette.size()));
     }
-    std::vector<Channel> ch = texel_channels(t.format);
     while (b.mipmaps) {
         int l = static_cast<int>(t.levels.size()) - 1;
         int w = level_size(t.width, l), h = level_size(t.height, l);
         if (w == 1 && h == 1) break;
-        int w2 = level_size(t.width, l + 1), h2 = level_size(t.height, l + 1);
-        const std::vector<uint32_t> &src = t.levels.back();
-        std::vector<uint32_t> dst;
-        for (int j = 0; j < h2; j++)
-            for (int i = 0; i < w2; i++) {
-                int xs[2] = {2 * i, w > 1 ? 2 * i + 1 : 2 * i};
-                int ys[2] = {2 * j, h > 1 ? 2 * j + 1 : 2 * j};
-                int nx = w > 1 ? 2 : 1, ny = h > 1 ? 2 : 1;
-                uint32_t v = 0;
-                for (const Channel &q : ch) {
-                    uint32_t sum = 0;
-                    for (int y = 0; y < ny; y++)
-                        for (int x = 0; x < nx; x++)
-                            sum += channel_of(src[static_cast<size_t>(ys[y] * w + xs[x])], q);
-                    uint32_t cnt = static_cast<uint32_t>(nx * ny);
-                    v |= ((sum + cnt / 2) / cnt) << q.shift;
-                }
-                dst.push_back(v);
-            }
-        t.levels.push_back(dst);
+        t.levels.push_back(next_mip_level(t.format, t.levels.back(), w, h));
     }
     f_.textures.push_back(t);
     return true;
@@ -1454,6 +1434,59 @@ int texel_bits(Sym format) {
     case Sym::P4: return 4;
     default: return 0;
     }
+}
+
+std::vector<uint32_t> next_mip_level(Sym format, const std::vector<uint32_t> &src, int w, int h) {
+    std::vector<Channel> ch = texel_channels(format);
+    int w2 = level_size(w, 1), h2 = level_size(h, 1);
+    int nx = w > 1 ? 2 : 1, ny = h > 1 ? 2 : 1;
+    uint32_t cnt = static_cast<uint32_t>(nx * ny);
+    std::vector<uint32_t> dst;
+    for (int j = 0; j < h2; j++)
+        for (int i = 0; i < w2; i++) {
+            uint32_t v = 0;
+            for (const Channel &q : ch) {
+                uint32_t sum = 0;
+                for (int y = 0; y < ny; y++)
+                    for (int x = 0; x < nx; x++)
+                        sum += channel_of(src[static_cast<size_t>((ny * j + y) * w + nx * i + x)], q);
+                v |= ((sum + cnt / 2) / cnt) << q.shift;
+            }
+            dst.push_back(v);
+        }
+    return dst;
+}
+
+std::vector<uint8_t> pack_level(Sym fmt, const std::vector<uint32_t> &v, int w, int h) {
+    std::vector<uint8_t> out;
+    for (int j = 0; j < h; j++) {
+        const uint32_t *row = &v[static_cast<size_t>(j) * static_cast<size_t>(w)];
+        for (int i = 0; i < w; i++) {
+            uint32_t x = row[i];
+            switch (texel_bits(fmt)) {
+            case 32:
+                for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<uint8_t>(x >> s));
+                break;
+            case 16:
+                if (fmt == Sym::La88) {
+                    out.push_back(static_cast<uint8_t>(x >> 8));
+                    out.push_back(static_cast<uint8_t>(x));
+                } else {
+                    out.push_back(static_cast<uint8_t>(x));
+                    out.push_back(static_cast<uint8_t>(x >> 8));
+                }
+                break;
+            case 8: out.push_back(static_cast<uint8_t>(x)); break;
+            default:   // 4
+                if (i % 2 == 0)
+                    out.push_back(static_cast<uint8_t>(x << 4));
+                else
+                    out.back() = static_cast<uint8_t>(out.back() | x);
+                break;
+            }
+        }
+    }
+    return out;
 }
 
 int level_size(int size, int l) {

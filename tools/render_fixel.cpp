@@ -171,41 +171,6 @@ fx_format texture_format(pf::Sym s) {
     }
 }
 
-// One level's packed values (pf::Texture) as fixel's bytes: rgba8888 bytes R G B A, 16-bit
-// values little-endian, la88 bytes L A, p4 two indices a byte (first in the high nibble,
-// rows padded to whole bytes).
-std::vector<uint8_t> pack_level(pf::Sym fmt, const std::vector<uint32_t> &v, int w, int h) {
-    std::vector<uint8_t> out;
-    for (int j = 0; j < h; j++) {
-        const uint32_t *row = &v[static_cast<size_t>(j) * static_cast<size_t>(w)];
-        for (int i = 0; i < w; i++) {
-            uint32_t x = row[i];
-            switch (pf::texel_bits(fmt)) {
-            case 32:
-                for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<uint8_t>(x >> s));
-                break;
-            case 16:
-                if (fmt == pf::Sym::La88) {
-                    out.push_back(static_cast<uint8_t>(x >> 8));
-                    out.push_back(static_cast<uint8_t>(x));
-                } else {
-                    out.push_back(static_cast<uint8_t>(x));
-                    out.push_back(static_cast<uint8_t>(x >> 8));
-                }
-                break;
-            case 8: out.push_back(static_cast<uint8_t>(x)); break;
-            default:   // 4
-                if (i % 2 == 0)
-                    out.push_back(static_cast<uint8_t>(x << 4));
-                else
-                    out.back() = static_cast<uint8_t>(out.back() | x);
-                break;
-            }
-        }
-    }
-    return out;
-}
-
 fx_format color_format(pf::Sym s) {
     switch (s) {
     case pf::Sym::Rgb565: return FX_RGB565;
@@ -339,7 +304,7 @@ bool FixelRenderer::setup(std::string &err) {
         fx_format fmt = texture_format(t.format);
         std::string where = f_.path + ":" + std::to_string(t.line) + ": texture '" + t.name + "': ";
         for (size_t l = 0; l < t.levels.size(); l++)
-            x.levels.push_back(pack_level(t.format, t.levels[l], pf::level_size(t.width, static_cast<int>(l)),
+            x.levels.push_back(pf::pack_level(t.format, t.levels[l], pf::level_size(t.width, static_cast<int>(l)),
                                           pf::level_size(t.height, static_cast<int>(l))));
         uint16_t tw = static_cast<uint16_t>(t.width), th = static_cast<uint16_t>(t.height);
         fx_error fe = fx_texture_init(&x.tex, fmt, tw, th, x.levels[0].data(),

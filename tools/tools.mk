@@ -31,6 +31,25 @@ $(OUT)/fixel-bench: $(call tool_obj,fixel-bench render_fixel render_gl) $(TOOLS_
 $(OUT)/fixel-bandcheck: $(call tool_obj,fixel-bandcheck render_fixel) $(TOOLS_COMMON) $(LIB)
 	$(CXX) $(HOST_CXXFLAGS) $^ -o $@
 
+$(OUT)/fixel-mipmap: $(call tool_obj,fixel-mipmap) $(TOOLS_COMMON) $(TOOLS_IMAGE)
+	$(CXX) $(HOST_CXXFLAGS) $^ $(OIIO_LIBS) -o $@
+
+# fixel-mipmap's chains checked from the outside (tests/mipmap/test_mipmap.c), and its
+# refusals: an unknown format, a bad name, an image over 2048 pixels.
+MIPMAP_T := $(OUT)/mipmap-test
+mipmap-test: $(OUT)/fixel-mipmap $(LIB) tests/mipmap/test_mipmap.c
+	@mkdir -p $(MIPMAP_T)
+	oiiotool --pattern fill:top=1,0,0:bottom=0,0,1 64x32 3 -o $(MIPMAP_T)/grad.png
+	oiiotool --pattern noise:type=uniform:min=0:max=1 33x20 4 -o $(MIPMAP_T)/noise.png
+	oiiotool --pattern constant:color=1,1,1 2049x4 3 -o $(MIPMAP_T)/wide.png
+	$(OUT)/fixel-mipmap $(MIPMAP_T)/grad.png -f rgb565 -n tex_a -o $(MIPMAP_T)/tex_a.h
+	$(OUT)/fixel-mipmap $(MIPMAP_T)/noise.png -f rgba8888 -n tex_b -o $(MIPMAP_T)/tex_b.h
+	! $(OUT)/fixel-mipmap $(MIPMAP_T)/grad.png -f rgb555 2>/dev/null
+	! $(OUT)/fixel-mipmap $(MIPMAP_T)/grad.png -f l8 -n 9lives 2>/dev/null
+	! $(OUT)/fixel-mipmap $(MIPMAP_T)/wide.png -f l8 2>/dev/null
+	$(CC) $(HOST_CFLAGS) -I$(MIPMAP_T) tests/mipmap/test_mipmap.c $(LIB) -o $(MIPMAP_T)/test_mipmap
+	$(MIPMAP_T)/test_mipmap
+
 # fixel-sim last: the OSMesa side still builds while the core does not.
 TOOLS_BIN := $(OUT)/fixel-ref $(OUT)/fixel-compare $(OUT)/fixel-sim
 

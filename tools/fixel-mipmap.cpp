@@ -1,0 +1,159 @@
+// fixel-mipmap: an image file to a fixel texture with its whole mipmap chain, as C source
+// for firmware (the texels stay in flash: fixel samples caller memory, no copy).
+//
+//   fixel-mipmap IMAGE -f FORMAT [-n NAME] [--levels N] [-o OUT.h]
+//
+// FORMAT: rgba8888 rgb565 rgba4444 rgba5551 l8 a8 la88 (docs/textures.md).  The image
+// (any file OpenImageIO reads) is quantised to the format, each channel rounded
+// (c * max + 127) / 255, l8 / la88 take the luminance as the red channel (the grey of a
+// grey image), a8 takes alpha.  Rows are flipped: the file's bottom row becomes row 0,
+// t = 0, as glTexImage2D reads an image stored bottom-up.  Level l + 1 is a 2x2 box
+// filter of level l on each channel, rounded (pf::next_mip_level, the same builder as
+// the pass format's `mipmaps` flag), down to 1x1 or N levels.
+//
+// The output defines, for NAME, one const array per level (NAME_level0 ...) and
+//   static fx_error NAME_init(fx_texture *tex)
+// which describes level 0 and supplies the others (fx_texture_init, fx_texture_level).
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fixel.h"
+#include "image_io.h"
+#include "passfile.h"
+
+namespace {
+
+struct Format {
+    const char *word;
+    pf::Sym sym;
+    const char *fx;
+};
+
+const Format kFormats[] = {
+    {"rgba8888", pf::Sym::Rgba8888, "FX_RGBA8888"}, {"rgb565", pf::Sym::Rgb565, "FX_RGB565"},
+    {"rgba4444", pf::Sym::Rgba4444, "FX_RGBA4444"}, {"rgba5551", pf::Sym::Rgba5551, "FX_RGBA5551"},
+    {"l8", pf::Sym::L8, "FX_L8"},                   {"a8", pf::Sym::A8, "FX_A8"},
+    {"la88", pf::Sym::La88, "FX_LA88"},
+};
+
+// One texel of the image (8-bit R G B A) as the format's packed value.
+uint32_t pack(pf::Sym f, const uint8_t *rgba) {
+    std::vector<pf::Channel> ch = pf::texel_channels(f);
+    // which RGBA byte feeds each channel, most significant first
+    std::vector<int> src;
+    switch (f) {
+    case pf::Sym::Rgb565: src = {0, 1, 2}; break;
+    case pf::Sym::L8: src = {0}; break;
+    case pf::Sym::A8: src = {3}; break;
+    case pf::Sym::La88: src = {0, 3}; break;
+    default: src = {0, 1, 2, 3}; break;
+    }
+    uint32_t v = 0;
+    for (size_t k = 0; k < ch.size(); k++) {
+        uint32_t max = (1u << ch[k].bits) - 1u;
+        v |= ((rgba[src[k]] * max + 127u) / 255u) << ch[k].shift;
+    }
+    return v;
+}
+
+bool valid_name(const std::string &n) {
+    if (n.empty() || (n[0] >= '0' && n[0] <= '9')) return false;
+    for (char c : n)
+        if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'))
+            return false;
+    return true;
+}
+
+int usage() {
+    std::fprintf(stderr, "usage: fixel-mipmap IMAGE -f rgba8888|rgb565|rgba4444|rgba5551|l8|a8|la88\n"
+                         "                    [-n NAME] [--levels N] [-o OUT.h]\n");
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    std::string image, out, name = "texture", fmt_word;
+    int max_levels = FX_MAX_LEVELS;
+    for (int k = 1; k < argc; k++) {
+        std::string a = argv[k];
+        bool has = k + 1 < argc;
+        if (a == "-f" && has) fmt_word = argv[++k];
+        else if (a == "-n" && has) name = argv[++k];
+        else if (a == "-o" && has) out = argv[++k];
+        else if (a == "--levels" && has) max_levels = std::atoi(argv[++k]);
+        else if (!a.empty() && a[0] != '-' && image.empty()) image = a;
+        else return usage();
+    }
+    const Format *fmt = nullptr;
+    for (const Format &f : kFormats)
+        if (fmt_word == f.word) fmt = &f;
+    if (image.empty() || !fmt) return usage();
+    if (!valid_name(name)) {
+        std::fprintf(stderr, "fixel-mipmap: '%s' is not a C identifier\n", name.c_str());
+        return 2;
+    }
+    if (max_levels < 1 || max_levels > FX_MAX_LEVELS) {
+        std::fprintf(stderr, "fixel-mipmap: --levels must be 1..%d\n", FX_MAX_LEVELS);
+        return 2;
+    }
+    int w, h;
+    std::vector<uint8_t> rgba;
+    std::string err;
+    if (!img::read_rgba8(image, w, h, rgba, err)) {
+        std::fprintf(stderr, "fixel-mipmap: %s\n", err.c_str());
+        return 1;
+    }
+    if (w > FX_MAX_SIZE || h > FX_MAX_SIZE) {
+        std::fprintf(stderr, "fixel-mipmap: %s is %dx%d; fixel textures are at most %dx%d\n",
+                     image.c_str(), w, h, FX_MAX_SIZE, FX_MAX_SIZE);
+        return 1;
+    }
+    std::vector<std::vector<uint32_t>> levels(1);
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++)
+            levels[0].push_back(pack(fmt->sym, &rgba[(static_cast<size_t>(h - 1 - j) * w + i) * 4]));
+    for (int l = 0; static_cast<int>(levels.size()) < max_levels; l++) {
+        int lw = pf::level_size(w, l), lh = pf::level_size(h, l);
+        if (lw == 1 && lh == 1) break;
+        levels.push_back(pf::next_mip_level(fmt->sym, levels.back(), lw, lh));
+    }
+
+    std::string s = "/* Generated by fixel-mipmap from " + image + ": " + std::to_string(w) + "x" +
+                    std::to_string(h) + " " + fmt->word + ", " + std::to_string(levels.size()) +
+                    " levels. */\n#include \"fixel.h\"\n\n";
+    for (size_t l = 0; l < levels.size(); l++) {
+        int lw = pf::level_size(w, static_cast<int>(l)), lh = pf::level_size(h, static_cast<int>(l));
+        std::vector<uint8_t> bytes = pf::pack_level(fmt->sym, levels[l], lw, lh);
+        s += "static const uint8_t " + name + "_level" + std::to_string(l) + "[" +
+             std::to_string(bytes.size()) + "] = {";
+        for (size_t b = 0; b < bytes.size(); b++) {
+            s += b % 16 == 0 ? "\n    " : " ";
+            s += std::to_string(bytes[b]) + ",";
+        }
+        s += "\n};\n";
+    }
+    s += "\n/* Describes the texture and supplies its levels; the first error, or FX_NO_ERROR. */\n";
+    s += "static fx_error " + name + "_init(fx_texture *tex)\n{\n";
+    s += "    fx_error e = fx_texture_init(tex, " + std::string(fmt->fx) + ", " + std::to_string(w) +
+         ", " + std::to_string(h) + ", " + name + "_level0, sizeof " + name + "_level0);\n";
+    for (size_t l = 1; l < levels.size(); l++)
+        s += "    if (e == FX_NO_ERROR)\n        e = fx_texture_level(tex, " + std::to_string(l) + ", " +
+             name + "_level" + std::to_string(l) + ", sizeof " + name + "_level" + std::to_string(l) +
+             ");\n";
+    s += "    return e;\n}\n";
+    if (out.empty()) {
+        std::fputs(s.c_str(), stdout);
+        return 0;
+    }
+    std::ofstream o(out, std::ios::binary);
+    o << s;
+    if (!o) {
+        std::fprintf(stderr, "fixel-mipmap: cannot write %s\n", out.c_str());
+        return 1;
+    }
+    return 0;
+}
