@@ -23,10 +23,13 @@
 #define FX_REC_VIEWPORT 2u      /* TRI: clip to the viewport (transformed geometry) */
 #define FX_REC_FLAT 4u          /* TRI: flat, untextured, unfogged: positions and one colour */
 
+/* A triangle's window rows: a band [y0, y1) can hold one of its pixel centres only if
+ * y0 <= row_hi and row_lo <= y1 (the band test reads the header alone). */
 typedef struct fx_rec_header {
     uint8_t type, flags;
-    uint16_t pad;
-    uint32_t bytes;             /* payload, after the header */
+    uint16_t bytes;             /* payload, after the header */
+    int16_t row_hi;             /* TRI: floor((max y - 128) / 256) */
+    int16_t row_lo;             /* TRI: ceil((min y + 128) / 256) */
 } fx_rec_header;
 
 typedef struct fx_rec_op {
@@ -71,8 +74,9 @@ static uint8_t *fx_rec_alloc(fx_context *ctx, uint8_t type, uint8_t flags, uint3
     p = rec->base + rec->used;
     h.type = type;
     h.flags = flags;
-    h.pad = 0;
-    h.bytes = fx_align8(bytes);
+    h.bytes = (uint16_t)fx_align8(bytes);
+    h.row_hi = 0;
+    h.row_lo = 0;
     memcpy(p, &h, sizeof h);
     rec->used += need;
     return p + sizeof h;
@@ -121,6 +125,23 @@ int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value)
     return 1;
 }
 
+/* The window rows of a triangle's y extent into its record's header.  Window y lies
+ * within +-2^21 (1/256 pixel, the guard band), so the offset 2^22 keeps the divisions
+ * by 256 on non-negative numbers and the rows fit 16 bits. */
+static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
+{
+    fx_rec_header h;
+    int32_t lo = v[0]->y, hi = v[0]->y, k;
+    for (k = 1; k < 3; k++) {
+        if (v[k]->y < lo) lo = v[k]->y;
+        if (v[k]->y > hi) hi = v[k]->y;
+    }
+    memcpy(&h, payload - sizeof h, sizeof h);
+    h.row_hi = (int16_t)(((hi - 128 + (1 << 22)) >> 8) - (1 << 14));
+    h.row_lo = (int16_t)(((lo + 128 + 255 + (1 << 22)) >> 8) - (1 << 14));
+    memcpy(payload - sizeof h, &h, sizeof h);
+}
+
 static void fx_record_flat(fx_context *ctx, uint8_t flags, const fx_vtx *v[3])
 {
     fx_rec_flat f;
@@ -135,6 +156,7 @@ static void fx_record_flat(fx_context *ctx, uint8_t flags, const fx_vtx *v[3])
     }
     memcpy(f.rgba, v[2]->rgba, sizeof f.rgba);
     memcpy(p, &f, sizeof f);
+    fx_record_rows(p, v);
 }
 
 void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2)
@@ -154,6 +176,7 @@ void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
     p = fx_rec_alloc(r->rec, FX_REC_TRI, flags, 3u * one);
     if (p == NULL)
         return;
+    fx_record_rows(p, v);
     for (k = 0; k < 3; k++, p += one) {
         if (full) {
             memcpy(p, v[k], sizeof(fx_vtx));
@@ -205,18 +228,6 @@ fx_error fx_frame_begin(fx_context *ctx, void *arena, uint32_t arena_bytes,
     ctx->band_rows = band_rows;
     ctx->band_row0 = 0;
     return FX_NO_ERROR;
-}
-
-/* A triangle's window rows meet the band's: the rows its y extent can cover. */
-static int fx_tri_in_band(const fx_vtx *v, int32_t y0, int32_t y1)
-{
-    int32_t lo = v[0].y, hi = v[0].y, k;
-    for (k = 1; k < 3; k++) {
-        if (v[k].y < lo) lo = v[k].y;
-        if (v[k].y > hi) hi = v[k].y;
-    }
-    /* some centre 256 y + 128 with y in [y0, y1) lies in [lo, hi] */
-    return hi >= 256 * y0 + 128 && lo <= 256 * y1 - 128;
 }
 
 static void fx_load_tri(const uint8_t *p, uint8_t flags, fx_vtx v[3])
@@ -271,9 +282,9 @@ static void fx_replay_band(fx_context *ctx)
             ready = 0;
         } else if (h.type == FX_REC_TRI) {
             uint8_t vp = (uint8_t)((h.flags & FX_REC_VIEWPORT) != 0);
-            fx_load_tri(p, h.flags, v);
-            if (!fx_tri_in_band(v, y0, y1))
+            if (h.row_hi < y0 || h.row_lo > y1)
                 continue;
+            fx_load_tri(p, h.flags, v);
             if (!ready || vp != ready_vp) {
                 ready = fx_raster_begin(ctx, r, vp);
                 ready_vp = vp;
