@@ -1,6 +1,6 @@
 // fixel-bench: fill rate of fixel and of OSMesa on the same pass files.
 //
-//   fixel-bench [-n FRAMES] [--sizes 320x240,640x480] [--budget SECONDS] [--bands H]
+//   fixel-bench [-n FRAMES] [--sizes 320x240:rgb565,640x480:rgba8888] [--budget SECONDS] [--bands H]
 //               [--fixel-only] [--csv FILE] FILE.pass...
 //
 // A frame is one execution of the whole command list of a file (every pass, no PNGs);
@@ -14,7 +14,8 @@
 // The last column is fixel / llvmpipe-1-thread.  Never fails on speed.
 //
 // --sizes overrides the size written in the files (bench files draw in normalized device
-// coordinates so that they fit any size).
+// coordinates so that they fit any size), and with :FORMAT (rgb565 rgb565be rgba8888
+// xrgb8888) fixel's colour format; OSMesa always renders RGBA8888.
 //
 // --bands H adds fixel in band mode (docs/bands.md: every frame recorded and replayed in
 // bands of H rows) and its time relative to full-frame mode.  --fixel-only leaves OSMesa
@@ -76,20 +77,38 @@ Timing time_frames(int frames, double budget_ms, Frame frame) {
     return t;
 }
 
-bool load(const std::string &path, int w, int h, pf::File &f, std::string &err) {
+// A --sizes entry: WxH, optionally :FORMAT (the colour buffer's); 0x0 = the file's own.
+struct Size {
+    int w = 0, h = 0;
+    pf::Sym format = pf::Sym::None;
+    std::string text;   // as given
+};
+
+const std::pair<const char *, pf::Sym> kColorFormats[] = {
+    {"rgb565", pf::Sym::Rgb565}, {"rgb565be", pf::Sym::Rgb565be},
+    {"rgba8888", pf::Sym::Rgba8888}, {"xrgb8888", pf::Sym::Xrgb8888}};
+
+const char *color_format_name(pf::Sym s) {
+    for (const auto &c : kColorFormats)
+        if (c.second == s) return c.first;
+    return "?";
+}
+
+bool load(const std::string &path, const Size &sz, pf::File &f, std::string &err) {
     if (!pf::parse_file(path, f, err)) return false;
-    if (w > 0) {
-        f.width = w;
-        f.height = h;
+    if (sz.w > 0) {
+        f.width = sz.w;
+        f.height = sz.h;
     }
+    if (sz.format != pf::Sym::None) f.color_format = sz.format;
     return true;
 }
 
 // Child: time OSMesa in this process and print "ok <median_ms> <frames> <renderer>".
-int child(const std::string &path, int w, int h, int frames, double budget_ms) {
+int child(const std::string &path, const Size &sz, int frames, double budget_ms) {
     pf::File f;
     std::string err;
-    if (!load(path, w, h, f, err)) {
+    if (!load(path, sz, f, err)) {
         std::printf("error %s\n", err.c_str());
         return 1;
     }
@@ -123,7 +142,7 @@ const Config kConfigs[] = {
     {"softpipe", "softpipe", nullptr},
 };
 
-Timing spawn(const char *self, const Config &c, const std::string &path, int w, int h, int frames,
+Timing spawn(const char *self, const Config &c, const std::string &path, const Size &sz, int frames,
              double budget_s) {
     Timing t;
     int fd[2];
@@ -145,7 +164,7 @@ Timing spawn(const char *self, const Config &c, const std::string &path, int w, 
             setenv("LP_NUM_THREADS", c.threads, 1);
         else
             unsetenv("LP_NUM_THREADS");
-        std::string size = std::to_string(w) + "x" + std::to_string(h);
+        std::string size = sz.text.empty() ? "0x0" : sz.text;
         std::string n = std::to_string(frames), b = std::to_string(budget_s);
         execl(self, self, "--child", path.c_str(), "--size", size.c_str(), "-n", n.c_str(),
               "--budget", b.c_str(), static_cast<char *>(nullptr));
@@ -168,8 +187,18 @@ Timing spawn(const char *self, const Config &c, const std::string &path, int w, 
     return t;
 }
 
-bool parse_size(const std::string &s, int &w, int &h) {
-    return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0 && w <= 2048 && h <= 2048;
+bool parse_size(const std::string &s, Size &sz) {
+    sz = Size();
+    sz.text = s;
+    size_t colon = s.find(':');
+    if (colon != std::string::npos) {
+        for (const auto &c : kColorFormats)
+            if (s.substr(colon + 1) == c.first) sz.format = c.second;
+        if (sz.format == pf::Sym::None) return false;
+    }
+    if (s.compare(0, colon, "0x0") == 0) return true;
+    return std::sscanf(s.c_str(), "%dx%d", &sz.w, &sz.h) == 2 && sz.w > 0 && sz.h > 0 &&
+           sz.w <= 2048 && sz.h <= 2048;
 }
 
 int usage() {
@@ -183,7 +212,7 @@ int usage() {
 int main(int argc, char **argv) {
     int frames = 20;
     double budget_s = 2.0;
-    std::vector<std::pair<int, int>> sizes;
+    std::vector<Size> sizes;
     std::vector<std::string> files;
     bool is_child = false, fixel_only = false;
     int bands = 0;
@@ -201,9 +230,9 @@ int main(int argc, char **argv) {
             while (p <= list.size()) {
                 size_t q = list.find(',', p);
                 if (q == std::string::npos) q = list.size();
-                int w, h;
-                if (!parse_size(list.substr(p, q - p), w, h)) return usage();
-                sizes.push_back({w, h});
+                Size sz;
+                if (!parse_size(list.substr(p, q - p), sz)) return usage();
+                sizes.push_back(sz);
                 p = q + 1;
             }
         } else if (a == "--bands" && has) {
@@ -223,10 +252,9 @@ int main(int argc, char **argv) {
     }
     if (files.empty()) return usage();
     if (is_child) {
-        int w = sizes.empty() ? 0 : sizes[0].first, h = sizes.empty() ? 0 : sizes[0].second;
-        return child(files[0], w, h, frames, budget_s * 1000.0);
+        return child(files[0], sizes.empty() ? Size() : sizes[0], frames, budget_s * 1000.0);
     }
-    if (sizes.empty()) sizes.push_back({0, 0});   // the files' own sizes
+    if (sizes.empty()) sizes.push_back(Size());   // the files' own sizes and formats
 
     std::printf("fixel-bench: Mpixel/s = width*height*layers / median frame time (%d frames max, "
                 "%.1f s budget per renderer)\n", frames, budget_s);
@@ -242,16 +270,32 @@ int main(int argc, char **argv) {
     }
     char band_head[32];
     std::snprintf(band_head, sizeof band_head, "bands-%d", bands);
-    std::printf("%-26s %9s %6s %10s", "file", "size", "layers", "fixel");
+    std::printf("%-20s %18s %6s %10s", "file", "size", "layers", "fixel");
     if (!fixel_only)
         std::printf(" %11s %11s %10s %8s", "llvmpipe-1", "llvmpipe-N", "softpipe", "fx/lp-1");
     if (bands) std::printf(" %10s %10s", band_head, "band/full");
     std::printf("\n");
+    // The bound of a flat opaque fill: memset of a colour buffer of the same size (the
+    // issue's target is fixel's flat pass within 2x of it).
+    for (const auto &sz : sizes) {
+        if (sz.w == 0) continue;
+        size_t bpp = sz.format == pf::Sym::Rgb565 || sz.format == pf::Sym::Rgb565be ? 2 : 4;
+        std::vector<uint8_t> buf(static_cast<size_t>(sz.w) * sz.h * bpp);
+        volatile uint8_t sink = 0;
+        Timing t = time_frames(frames, budget_s * 1000.0, [&](std::string &) {
+            for (int k = 0; k < 10; k++) std::memset(buf.data(), 0x40 + k, buf.size());
+            sink = sink + buf[buf.size() / 2];
+            return true;
+        });
+        double rate = static_cast<double>(sz.w) * sz.h * 10 / 1e6 / (t.median_ms / 1000.0);
+        std::printf("%-20s %18s %6d %10.1f\n", "memset", sz.text.c_str(), 10, rate);
+        if (csv) std::fprintf(csv, "memset,%s,10,%.1f,,,,,,\n", sz.text.c_str(), rate);
+    }
     for (const std::string &path : files) {
         for (const auto &sz : sizes) {
             pf::File f;
             std::string err;
-            if (!load(path, sz.first, sz.second, f, err)) {
+            if (!load(path, sz, f, err)) {
                 std::printf("%s\n", err.c_str());
                 continue;
             }
@@ -273,7 +317,7 @@ int main(int argc, char **argv) {
             Timing t[5];
             t[0] = time_fixel(0);
             for (int c = 0; c < 3 && !fixel_only; c++)
-                t[c + 1] = spawn(argv[0], kConfigs[c], path, f.width, f.height, frames, budget_s);
+                t[c + 1] = spawn(argv[0], kConfigs[c], path, sz, frames, budget_s);
             if (bands) t[4] = time_fixel(bands);
             auto rate = [&](const Timing &x) {
                 char b[32];
@@ -293,8 +337,8 @@ int main(int argc, char **argv) {
             };
             std::string name = path.substr(path.find_last_of('/') + 1);
             char size[32];
-            std::snprintf(size, sizeof size, "%dx%d", f.width, f.height);
-            std::printf("%-26s %9s %6d %10s", name.c_str(), size, layers, rate(t[0]).c_str());
+            std::snprintf(size, sizeof size, "%dx%d:%s", f.width, f.height, color_format_name(f.color_format));
+            std::printf("%-20s %18s %6d %10s", name.c_str(), size, layers, rate(t[0]).c_str());
             if (!fixel_only)
                 std::printf(" %11s %11s %10s %8s", rate(t[1]).c_str(), rate(t[2]).c_str(),
                             rate(t[3]).c_str(), ratio(t[1], t[0]).c_str());

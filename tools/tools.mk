@@ -78,7 +78,7 @@ demo: deps $(TOOLS_BIN) lightmap-demo
 
 # Fill-rate table, fixel vs OSMesa (never fails on speed).
 BENCH_FRAMES ?= 20
-BENCH_SIZES  ?= 320x240,640x480
+BENCH_SIZES  ?= 320x240:rgb565,640x480:rgba8888
 # Then the gallery scenes at their own sizes, fixel alone: full frame against band mode
 # in 16-row bands (docs/bands.md).  Tables also land as CSV in $(OUT)/bench*.csv.
 bench: $(OUT)/fixel-bench
