@@ -80,10 +80,12 @@ demo: deps $(TOOLS_BIN) lightmap-demo
 BENCH_FRAMES ?= 20
 BENCH_SIZES  ?= 320x240:rgb565,640x480:rgba8888
 # Then the gallery scenes at their own sizes, fixel alone: full frame against band mode
-# in 16-row bands (docs/bands.md).  Tables also land as CSV in $(OUT)/bench*.csv.
+# in 16-row bands (docs/bands.md).  Tables also land as CSV in $(OUT)/bench*.csv, the
+# first one plotted in $(OUT)/bench.png (fixel / llvmpipe-1 per pass and size).
 bench: $(OUT)/fixel-bench
 	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --sizes $(BENCH_SIZES) --bands 16 --csv $(OUT)/bench.csv \
 	    $(sort $(wildcard tests/bench/*.pass))
+	$(PYTHON) tools/bench-plot $(OUT)/bench.csv $(OUT)/bench.png
 	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --budget 0.5 --fixel-only --bands 16 --csv $(OUT)/bench-bands.csv \
 	    $(sort $(wildcard tests/passes/*.pass))
 
