@@ -37,6 +37,12 @@ static uint8_t texels[16 * 16 * 4];
 static uint8_t light_texels[8 * 8];
 static fx_texture tex, tex_bilinear, light;
 static fx_window_vertex quad[6];
+static int16_t accum[BENCH_W * BENCH_H * 4];
+/* Small triangles over a 60 x 60 square: strips of 4 x 5-pixel cells (10-pixel
+ * triangles) and of 10 x 10 cells (50-pixel triangles), one strip per row of cells. */
+#define GRID 60
+static fx_window_vertex strips10[12][2 * (15 + 1)];
+static fx_window_vertex strips50[6][2 * (6 + 1)];
 
 volatile uint32_t bench_sink;
 void bench_mark(uint32_t id);
@@ -71,6 +77,35 @@ static void set_quad(fx_fixed z, int varying)
         v->tex[1][3] = FX_ONE;
         v->fog = xy[i][1] ? FX_ONE : FX_ONE / 8;   /* fog coordinate 0.125 .. 1 */
     }
+}
+
+static void grid_strips(fx_window_vertex *v, int cols, int rows, int cw, int ch)
+{
+    int i, j, k;
+    uint8_t *b = (uint8_t *)v;
+    for (k = 0; k < (int)sizeof(fx_window_vertex) * rows * 2 * (cols + 1); k++)
+        b[k] = 0;
+    for (j = 0; j < rows; j++)
+        for (i = 0; i <= cols; i++)
+            for (k = 0; k < 2; k++) {
+                fx_window_vertex *w = &v[(j * (cols + 1) + i) * 2 + k];
+                w->x = FX_FIXED(i * cw);
+                w->y = FX_FIXED((j + 1 - k) * ch);
+                w->z = FX_ONE / 2;
+                w->w = FX_ONE;
+                w->rgba[0] = (uint8_t)(40 * i);
+                w->rgba[1] = (uint8_t)(255 - 20 * j);
+                w->rgba[2] = (uint8_t)(60 + 30 * k);
+                w->rgba[3] = 255;
+            }
+}
+
+static void draw_strips(fx_window_vertex *v, int cols, int rows)
+{
+    int k, j;
+    for (k = 0; k < BENCH_LAYERS; k++)
+        for (j = 0; j < rows; j++)
+            fx_draw_window(&ctx, FX_TRIANGLE_STRIP, v + j * 2 * (cols + 1), (uint32_t)(2 * (cols + 1)));
 }
 
 static void layers(void)
@@ -145,8 +180,42 @@ NOINLINE void bench_class_fog(void)
     layers();
 }
 
+NOINLINE void bench_class_alpha_test(void)
+{
+    layers();
+}
+
+/* the jittered-AA pattern on the buffer: ACCUM 1/4 four times, then RETURN */
+NOINLINE void bench_class_accum(void)
+{
+    int k;
+    for (k = 0; k < BENCH_LAYERS; k++)
+        fx_accum(&ctx, FX_ACCUM_OP, FX_ONE / 4);
+    fx_accum(&ctx, FX_RETURN, FX_ONE);
+}
+
+NOINLINE void bench_class_tris10(void)
+{
+    draw_strips(&strips10[0][0], 15, 12);
+}
+
+NOINLINE void bench_class_tris50(void)
+{
+    draw_strips(&strips50[0][0], 6, 6);
+}
+
 static const char *const names[] = {"flat", "smooth", "depth", "depth_stencil", "blend",
-                                    "additive", "texture", "bilinear", "two_units", "fog"};
+                                    "additive", "texture", "bilinear", "two_units", "fog",
+                                    "alpha_test", "accum", "tris10", "tris50"};
+/* pixels each class draws (accum: pixel operations, BENCH_LAYERS ACCUM and a RETURN) */
+static const uint32_t pixels[] = {
+    BENCH_LAYERS * BENCH_W * BENCH_H, BENCH_LAYERS * BENCH_W * BENCH_H,
+    BENCH_LAYERS * BENCH_W * BENCH_H, BENCH_LAYERS * BENCH_W * BENCH_H,
+    BENCH_LAYERS * BENCH_W * BENCH_H, BENCH_LAYERS * BENCH_W * BENCH_H,
+    BENCH_LAYERS * BENCH_W * BENCH_H, BENCH_LAYERS * BENCH_W * BENCH_H,
+    BENCH_LAYERS * BENCH_W * BENCH_H, BENCH_LAYERS * BENCH_W * BENCH_H,
+    BENCH_LAYERS * BENCH_W * BENCH_H, (BENCH_LAYERS + 1) * BENCH_W * BENCH_H,
+    BENCH_LAYERS * GRID * GRID, BENCH_LAYERS * GRID * GRID};
 
 static char *put_dec(char *p, uint32_t v)
 {
@@ -163,7 +232,7 @@ static char *put_dec(char *p, uint32_t v)
 
 int main(void)
 {
-    fx_buffer cb, db, sb;
+    fx_buffer cb, db, sb, ab;
     char line[96], *p;
     const char *s;
     uint32_t i, err;
@@ -179,6 +248,8 @@ int main(void)
     fx_attach(&ctx, FX_COLOR_BACK, &cb);
     fx_attach(&ctx, FX_DEPTH, &db);
     fx_attach(&ctx, FX_STENCIL, &sb);
+    fx_buffer_init(&ab, FX_ACCUM16, BENCH_W, BENCH_H, accum, sizeof accum);
+    fx_attach(&ctx, FX_ACCUM, &ab);
     fx_draw_buffer(&ctx, FX_BACK);
     fx_viewport(&ctx, 0, 0, BENCH_W, BENCH_H);
     fx_texture_init(&tex, FX_RGBA8888, 16, 16, texels, sizeof texels);
@@ -262,6 +333,31 @@ int main(void)
     bench_mark(18);
     bench_class_fog();
     bench_mark(19);
+    reset_state();
+    fx_enable(&ctx, FX_ALPHA_TEST);
+    fx_alpha_func(&ctx, FX_GREATER, FX_ONE / 4);   /* alpha 128..228: every fragment passes */
+    bench_mark(20);
+    bench_class_alpha_test();
+    bench_mark(21);
+    reset_state();
+    fx_disable(&ctx, FX_ALPHA_TEST);
+    layers();
+    fx_clear(&ctx, FX_ACCUM_BUFFER_BIT);
+    bench_mark(22);
+    bench_class_accum();
+    bench_mark(23);
+    grid_strips(&strips10[0][0], 15, 12, 4, 5);
+    grid_strips(&strips50[0][0], 6, 6, 10, 10);
+    reset_state();
+    fx_shade_model(&ctx, FX_SMOOTH);
+    fx_enable(&ctx, FX_DEPTH_TEST);
+    fx_depth_func(&ctx, FX_ALWAYS);
+    bench_mark(24);
+    bench_class_tris10();
+    bench_mark(25);
+    bench_mark(26);
+    bench_class_tris50();
+    bench_mark(27);
 
     err = (uint32_t)fx_get_error(&ctx);
     for (i = 0; i < sizeof names / sizeof names[0]; i++) {
@@ -271,7 +367,7 @@ int main(void)
         for (s = names[i]; *s; s++)
             *p++ = *s;
         *p++ = ' ';
-        p = put_dec(p, (uint32_t)BENCH_LAYERS * BENCH_W * BENCH_H);
+        p = put_dec(p, pixels[i]);
         for (s = " pixels\n"; *s; s++)
             *p++ = *s;
         *p = 0;
