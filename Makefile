@@ -28,7 +28,7 @@ HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools
 OIIO_LIBS     = -lOpenImageIO -lOpenImageIO_Util
 SAN           = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: all lib check-core unit unit-san unit-cfg tools conformance band-check mipmap-test test demo bench deps clean
+.PHONY: all lib check-core unit unit-san unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
 
 all: lib $(if $(CROSS_COMPILE),,tools)
 
@@ -83,7 +83,7 @@ TOOLS_MK := tools/tools.mk
 deps:
 	@sh tools/setup-deps.sh
 
-test: deps check-core unit unit-san unit-cfg conformance band-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e
+test: deps check-core unit unit-san unit-cfg conformance band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e
 
 clean:
 	rm -rf $(OUT)

@@ -114,6 +114,15 @@ void fx_logic(uint8_t op, const uint8_t s[4], const uint8_t d[4], uint8_t out[4]
 #define FX_SPAN_GENERAL 0
 #define FX_SPAN_FILL 1
 #define FX_SPAN_FAST 2
+#define FX_SPAN_TEXTURED 3
+
+#if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
+/* span_tex.c: the fast textured spans.  fx_pick_textured sets r->span_kind and
+ * r->fast_case and returns 1 when one handles the draw's texturing (the key's other
+ * conditions are checked by the caller). */
+int fx_pick_textured(fx_raster *r);
+void fx_span_textured(const fx_raster *r, const fx_frag_run *run);
+#endif
 
 /* Writes one run with the span the draw chose.  Every span's contract: every pixel of
  * the run lies inside the raster's clip rectangle, which lies inside every attached

@@ -348,6 +348,9 @@ void fx_span(const fx_raster *r, const fx_frag_run *run)
         break;
     }
 #endif
+#if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
+    case FX_SPAN_TEXTURED: fx_span_textured(r, run); break;
+#endif
     default: fx_span_general(r, run); break;
     }
 }
@@ -378,6 +381,12 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
     uint32_t blend = (key >> FX_KEY_BLEND_SHIFT) & 3u;
     uint32_t depth = (key & FX_KEY_DEPTH) ? ((key & FX_KEY_DEPTH16) ? 1u : 2u) : 0u;
     r->span_kind = FX_SPAN_GENERAL;
+#if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
+    /* textured: unit 0 alone with no other fragment operation but the depth test */
+    if (!force_general && (key & (FX_FAST_MASK | FX_KEY_STENCIL | FX_KEY_BLEND)) ==
+                              (FX_KEY_TEXTURE | FX_KEY_FULL_MASK) && fx_pick_textured(r))
+        return;
+#endif
     if (force_general || (key & FX_FAST_MASK) != FX_KEY_FULL_MASK ||
         ((key & FX_KEY_BLEND) && blend == FX_BLEND_OTHER))
         return;

@@ -1,6 +1,7 @@
 // fixel-bandcheck: band mode must give the bytes of full-frame mode (docs/bands.md).
 //
 //   fixel-bandcheck [--bands 1,7,16,240] FILE.pass...
+//   fixel-bandcheck --general FILE.pass...
 //
 // Each file is rendered by fixel once whole, then for every band height H (clamped to
 // the file's height) twice in band mode (fx_frame_begin / fx_frame_end into H-row band
@@ -11,6 +12,9 @@
 //   one frame:  the whole file recorded as a single frame (a multi-pass effect drawn
 //               band by band, as firmware does); the buffers at the end must equal the
 //               full-frame render's at its end.
+// With --general instead: each file is rendered twice whole, with the span the state
+// key picks and with every draw forced through the general span; every buffer must be
+// identical after every pass (the fast spans' contract, src/span.c).
 // Prints one line per file and the first differing byte (buffer, pixel row, offset) of
 // each failure; exit status 1 when any file fails.
 #include <algorithm>
@@ -44,9 +48,10 @@ const char *buffer_name(const FixelRenderer &r, size_t k) {
 // Renders f; band_rows 0 is full-frame mode.  snaps gets the buffers at every pass's end
 // (per-pass and full-frame mode) or once at the end (one frame).
 bool render(const pf::File &f, int band_rows, bool per_pass, std::vector<Buffers> &snaps,
-            std::string &err, std::unique_ptr<FixelRenderer> &r) {
+            std::string &err, std::unique_ptr<FixelRenderer> &r, bool general = false) {
     r.reset(new FixelRenderer(f));
     r->set_bands(band_rows, per_pass);
+    r->set_force_general(general);
     SnapFn snap = [&](const pf::Pass &, const std::vector<uint8_t> &, std::string &) {
         snaps.push_back(copy_of(*r));
         return true;
@@ -123,8 +128,36 @@ bool check_file(const std::string &path, const std::vector<int> &heights) {
     return ok;
 }
 
+// The fast spans against the general span: identical bytes after every pass.
+bool check_general(const std::string &path) {
+    pf::File f;
+    std::string err;
+    if (!pf::parse_file(path, f, err)) {
+        std::printf("error %s\n", err.c_str());
+        return false;
+    }
+    std::vector<Buffers> fast, general;
+    std::unique_ptr<FixelRenderer> a, b;
+    if (!render(f, 0, true, fast, err, a) || !render(f, 0, true, general, err, b, true)) {
+        std::printf("error %s: %s\n", path.c_str(), err.c_str());
+        return false;
+    }
+    for (size_t s = 0; s < fast.size(); s++) {
+        std::string d = diff(*a, f, general[s], fast[s]);
+        if (!d.empty()) {
+            std::printf("error %s: pass '%s': the chosen spans differ from the general span: %s\n",
+                        path.c_str(), f.passes[s].name.c_str(), d.c_str());
+            return false;
+        }
+    }
+    std::printf("ok %s: %zu passes, fast spans identical to the general span\n", path.c_str(),
+                fast.size());
+    return true;
+}
+
 int usage() {
-    std::fprintf(stderr, "usage: fixel-bandcheck [--bands H,H,...] FILE.pass...\n");
+    std::fprintf(stderr, "usage: fixel-bandcheck [--bands H,H,...] FILE.pass...\n"
+                         "       fixel-bandcheck --general FILE.pass...\n");
     return 2;
 }
 
@@ -133,9 +166,12 @@ int usage() {
 int main(int argc, char **argv) {
     std::vector<int> heights = {1, 7, 16, 240};
     std::vector<std::string> files;
+    bool general = false;
     for (int k = 1; k < argc; k++) {
         std::string a = argv[k];
-        if (a == "--bands" && k + 1 < argc) {
+        if (a == "--general") {
+            general = true;
+        } else if (a == "--bands" && k + 1 < argc) {
             heights.clear();
             std::string list = argv[++k];
             size_t p = 0;
@@ -155,7 +191,7 @@ int main(int argc, char **argv) {
     if (files.empty()) return usage();
     int failed = 0;
     for (const std::string &path : files)
-        if (!check_file(path, heights)) failed++;
+        if (!(general ? check_general(path) : check_file(path, heights))) failed++;
     std::printf("fixel-bandcheck: %zu files, %d failed\n", files.size(), failed);
     return failed ? 1 : 0;
 }

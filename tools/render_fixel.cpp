@@ -292,6 +292,7 @@ bool FixelRenderer::setup(std::string &err) {
         if (!check(nullptr, "fx_attach (band buffers)", err)) return false;
         if (!arena_) arena_.reset(new uint64_t[kArenaBytes / sizeof(uint64_t)]);
     }
+    if (force_general_) fx_force_general_spans(ctx, 1);
     fx_draw_buffer(ctx, FX_BACK);
     fx_viewport(ctx, 0, 0, w, h);
     fx_scissor(ctx, 0, 0, w, h);
@@ -628,7 +629,9 @@ bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
         case Op::Accum: fx_accum(ctx, fx_of(a[0].e), a[1].x); break;
         case Op::ClearAccum: fx_clear_accum(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
         case Op::AccumSaturate: fx_accum_saturate(ctx, static_cast<int>(a[0].i)); break;
-        case Op::ForceGeneralSpans: fx_force_general_spans(ctx, static_cast<int>(a[0].i)); break;
+        case Op::ForceGeneralSpans:
+            if (!force_general_) fx_force_general_spans(ctx, static_cast<int>(a[0].i));
+            break;
         case Op::DrawArrays:
         case Op::DrawElements:
             if (!draw(c, err)) return false;

@@ -26,6 +26,9 @@ public:
     // snapshot is taken after fx_frame_end; otherwise the whole command list is one
     // frame and no snapshot is taken (compare frame_bytes afterwards).
     void set_bands(int rows, bool frame_per_pass);
+    // Every draw through the general span (fx_force_general_spans; the file's own
+    // force_general_spans commands are then ignored), set before setup.
+    void set_force_general(bool on) { force_general_ = on; }
     // Every frame-size buffer's bytes (back, front, depth, stencil, accum), in that order,
     // with the name of each: what band mode must reproduce exactly.
     void frame_bytes(std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const;
@@ -43,6 +46,7 @@ private:
     std::vector<uint8_t> mem_back_, mem_front_, mem_depth_, mem_stencil_, mem_accum_;
     fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};
     // Band mode: band buffers (the attached ones), the arena, the next band expected.
+    bool force_general_ = false;
     int band_rows_ = 0;
     bool frame_per_pass_ = true;
     std::vector<uint8_t> band_mem_[5];

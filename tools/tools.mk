@@ -67,6 +67,11 @@ BAND_HEIGHTS ?= 1,7,16,240
 band-check: $(OUT)/fixel-bandcheck
 	$(OUT)/fixel-bandcheck --bands $(BAND_HEIGHTS) $(sort $(wildcard tests/passes/*.pass tests/regress/*.pass embedded/passes/*.pass))
 
+# The spans the state key picks against the general span (fx_force_general_spans) on
+# every pass file of the corpus and the bench passes: identical bytes (src/span.c).
+span-check: $(OUT)/fixel-bandcheck
+	$(OUT)/fixel-bandcheck --general $(sort $(wildcard tests/passes/*.pass tests/regress/*.pass embedded/passes/*.pass tests/bench/*.pass))
+
 # The corpus plus any example pass files, rendered and shown side by side in
 # $(OUT)/index.html.  Failing passes are shown, not fatal.
 # The light-mapped room (tools/lightmap) is baked first: the seed's sequence light map,

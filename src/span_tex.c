@@ -1,0 +1,176 @@
+/* Fast textured spans (FX_CFG_FAST_SPANS 2): the common textured state, chosen once per
+ * draw.  Unit 0 alone, REPLACE or MODULATE, an RGBA8888 or RGB565 texture whose sides
+ * are powers of two, REPEAT on both axes, one filter for minification and
+ * magnification (so no level of detail), no fog, alpha test, stencil, blending or
+ * logic op, a full colour mask; depth test optional.
+ *
+ * fx_span_tex is the template: its contract is the general span's (span.c) for those
+ * keys, with the colour format, the texture format and the filter as constant
+ * arguments.  It repeats the general path's arithmetic step for step (fx_shade,
+ * fx_texture_sample, fx_env_fixed in texture.c and texenv.c), so the bytes are the
+ * same: tests/unit/test_raster.c and `make span-check` compare it with the general
+ * path. */
+#include "fx_internal.h"
+#include "fx_depth.h"
+#include "fx_pixel.h"
+
+#if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
+
+#define TEX_RGBA8888 0u
+#define TEX_RGB565 1u
+
+static FX_ALWAYS_INLINE uint32_t fx_mul88_fast(uint32_t a, uint32_t b)
+{
+    return (a * b + FX_C88_ONE / 2) / FX_C88_ONE;
+}
+
+/* Texel (i, j) as 8-bit RGBA: RGB565 expanded by bit replication (texture.c). */
+static FX_ALWAYS_INLINE void fx_fetch(const uint8_t *level, uint32_t row_bytes, uint32_t i,
+                                      uint32_t j, uint32_t tex_format, uint32_t out[4])
+{
+    const uint8_t *p = level + j * row_bytes;
+    if (tex_format == TEX_RGBA8888) {
+        p += 4u * i;
+        out[0] = p[0];
+        out[1] = p[1];
+        out[2] = p[2];
+        out[3] = p[3];
+    } else {
+        uint32_t v = (uint32_t)p[2u * i] | (uint32_t)p[2u * i + 1u] << 8;
+        uint32_t r5 = v >> 11, g6 = (v >> 5) & 63u, b5 = v & 31u;
+        out[0] = (r5 << 3) | (r5 >> 2);
+        out[1] = (g6 << 2) | (g6 >> 4);
+        out[2] = (b5 << 3) | (b5 >> 2);
+        out[3] = 255u;
+    }
+}
+
+/* The sample at u, v (FX_UV_FRAC fraction bits), 8.8 per channel.  Masking with
+ * size - 1 is REPEAT on a power of two for any integer, so the shifts may be logical. */
+static FX_ALWAYS_INLINE void fx_sample_fast(const fx_texture *t, uint32_t u, uint32_t v,
+                                            uint32_t tex_format, uint32_t linear, uint32_t out[4])
+{
+    const uint8_t *level = (const uint8_t *)t->level[0];
+    uint32_t wm = (uint32_t)t->width - 1u, hm = (uint32_t)t->height - 1u;
+    uint32_t row_bytes = (uint32_t)t->width * (tex_format == TEX_RGBA8888 ? 4u : 2u), k;
+    if (!linear) {
+        fx_fetch(level, row_bytes, (u >> FX_UV_FRAC) & wm, (v >> FX_UV_FRAC) & hm, tex_format, out);
+        for (k = 0; k < 4; k++)
+            out[k] <<= 8;
+        return;
+    }
+    {
+        /* GL: i0 = floor(u - 1/2), weight frac(u - 1/2); 12-bit weights */
+        uint32_t us = u - (1u << (FX_UV_FRAC - 1)), vs = v - (1u << (FX_UV_FRAC - 1));
+        uint32_t x0 = (us >> FX_UV_FRAC) & wm, x1 = ((us >> FX_UV_FRAC) + 1u) & wm;
+        uint32_t y0 = (vs >> FX_UV_FRAC) & hm, y1 = ((vs >> FX_UV_FRAC) + 1u) & hm;
+        uint32_t a = (us >> (FX_UV_FRAC - 12)) & 4095u, b = (vs >> (FX_UV_FRAC - 12)) & 4095u;
+        uint32_t w00 = (4096u - a) * (4096u - b), w10 = a * (4096u - b);
+        uint32_t w01 = (4096u - a) * b, w11 = a * b;
+        uint32_t c00[4], c10[4], c01[4], c11[4];
+        fx_fetch(level, row_bytes, x0, y0, tex_format, c00);
+        fx_fetch(level, row_bytes, x1, y0, tex_format, c10);
+        fx_fetch(level, row_bytes, x0, y1, tex_format, c01);
+        fx_fetch(level, row_bytes, x1, y1, tex_format, c11);
+        for (k = 0; k < 4; k++)
+            out[k] = (c00[k] * w00 + c10[k] * w10 + c01[k] * w01 + c11[k] * w11 + (1u << 15)) >> 16;
+    }
+}
+
+static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *run, fx_format f,
+                                         uint32_t tex_format, uint32_t linear)
+{
+    uint32_t row = (uint32_t)(r->height - 1 - run->y);
+    uint8_t *crow = r->color + row * r->color_stride;
+    uint8_t *drow = r->depth_test ? r->depth + row * r->depth_stride : NULL;
+    uint32_t depth_bits = r->depth_test ? r->depth_bits : 0u;
+    const fx_texture *t = &r->st->unit[0].tex;
+    int modulate = r->st->unit[0].mode == 1;
+    /* an RGB texture leaves alpha to the primary colour in both modes */
+    uint32_t tex_channels = tex_format == TEX_RGBA8888 ? 4u : 3u;
+    uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
+    uint32_t u = (uint32_t)run->u[0], du = (uint32_t)run->du[0];
+    uint32_t v = (uint32_t)run->v[0], dv = (uint32_t)run->dv[0];
+    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k;
+    for (k = 0; k < 4; k++) {
+        c[k] = run->c[k];
+        dc[k] = run->dc[k];
+    }
+    for (; x < end; x++) {
+        if (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits)) {
+            uint32_t texel[4], out[4];
+            uint8_t rgba[4];
+            fx_sample_fast(t, u, v, tex_format, linear, texel);
+            for (k = 0; k < 4; k++) {
+                uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
+                if ((uint32_t)k >= tex_channels)
+                    out[k] = primary;
+                else
+                    out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
+                rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
+            }
+            fx_pixel_store_masked(f, crow, x, rgba, 0xF);
+        }
+        z += dz;
+        u += du;
+        v += dv;
+        for (k = 0; k < 4; k++)
+            c[k] += dc[k];
+    }
+}
+
+/* Cases: colour format (RGB565, RGB565_BE, RGBA8888, XRGB8888) * 4 + texture format
+ * * 2 + filter, each an inlined instance of the template. */
+void fx_span_textured(const fx_raster *r, const fx_frag_run *run)
+{
+    switch (r->fast_case) {
+    case 0: fx_span_tex(r, run, FX_RGB565, TEX_RGBA8888, 0); break;
+    case 1: fx_span_tex(r, run, FX_RGB565, TEX_RGBA8888, 1); break;
+    case 2: fx_span_tex(r, run, FX_RGB565, TEX_RGB565, 0); break;
+    case 3: fx_span_tex(r, run, FX_RGB565, TEX_RGB565, 1); break;
+    case 4: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGBA8888, 0); break;
+    case 5: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGBA8888, 1); break;
+    case 6: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGB565, 0); break;
+    case 7: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGB565, 1); break;
+    case 8: fx_span_tex(r, run, FX_RGBA8888, TEX_RGBA8888, 0); break;
+    case 9: fx_span_tex(r, run, FX_RGBA8888, TEX_RGBA8888, 1); break;
+    case 10: fx_span_tex(r, run, FX_RGBA8888, TEX_RGB565, 0); break;
+    case 11: fx_span_tex(r, run, FX_RGBA8888, TEX_RGB565, 1); break;
+    case 12: fx_span_tex(r, run, FX_XRGB8888, TEX_RGBA8888, 0); break;
+    case 13: fx_span_tex(r, run, FX_XRGB8888, TEX_RGBA8888, 1); break;
+    case 14: fx_span_tex(r, run, FX_XRGB8888, TEX_RGB565, 0); break;
+    default: fx_span_tex(r, run, FX_XRGB8888, TEX_RGB565, 1); break;
+    }
+}
+
+static int fx_pow2(uint32_t n)
+{
+    return (n & (n - 1u)) == 0;
+}
+
+int fx_pick_textured(fx_raster *r)
+{
+    const struct fx_texunit *u = &r->st->unit[0];
+    const fx_texture *t = &u->tex;
+    uint32_t fmt, tex_format;
+    if (r->texturing != 1u || (r->tex_lod & 1u) || u->mode > 1 || t->wrap_s != 0 ||
+        t->wrap_t != 0 || t->mag_filter > 1 || !fx_pow2(t->width) || !fx_pow2(t->height))
+        return 0;
+    if (t->format == FX_RGBA8888)
+        tex_format = TEX_RGBA8888;
+    else if (t->format == FX_RGB565)
+        tex_format = TEX_RGB565;
+    else
+        return 0;
+    switch (r->color_format) {
+    case FX_RGB565: fmt = 0; break;
+    case FX_RGB565_BE: fmt = 1; break;
+    case FX_RGBA8888: fmt = 2; break;
+    default: fmt = 3; break;
+    }
+    r->span_kind = FX_SPAN_TEXTURED;
+    r->fast_case = (uint8_t)(fmt * 4u + tex_format * 2u + t->mag_filter);
+    return 1;
+}
+
+#endif
