@@ -185,9 +185,12 @@ static void fx_span_fill(const fx_raster *r, const fx_frag_run *run)
 /* ---- specialised spans ------------------------------------------------------------
  * fx_span_fast is the template: it is written once and each case below inlines it with
  * constant arguments, so the compiler folds away every test on them.  Its contract: the
- * key has no alpha test, logic op, texturing or fog, the colour mask is full;
+ * key has no logic op, texturing or fog (nor alpha test unless FX_FAST_ALPHA; the test
+ * is then a run-time branch), the colour mask is full;
  * depth_bits (0: no depth test, 16 or 24), blend (FX_BLEND_* but OTHER; 0: none) and
  * stencil (1: the stencil test is on) are the draw's.  The depth function and depth writes stay run-time values. */
+
+#define FX_FAST_ALPHA (FX_CFG_FAST_SPANS >= 2)
 
 #if FX_CFG_FAST_SPANS >= 1
 static uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32_t a, uint32_t d)
@@ -217,10 +220,15 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
         dc[k] = run->dc[k];
     }
     for (; x < end; x++) {
-        int live = stencil ? fx_stencil_depth(r, row, x, z, drow, depth_bits, run->back)
+        int live;
+        fx_rgba8_of(c, rgba);
+        /* the alpha test comes first: a fragment it rejects leaves depth and stencil */
+        live = !(FX_FAST_ALPHA && r->alpha_test) ||
+               fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref);
+        if (live)
+            live = stencil ? fx_stencil_depth(r, row, x, z, drow, depth_bits, run->back)
                            : (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits));
         if (live) {
-            fx_rgba8_of(c, rgba);
             if (blend) {
                 uint8_t dst[4];
                 fx_pixel_load(f, crow, x, dst);
@@ -355,11 +363,12 @@ void fx_span(const fx_raster *r, const fx_frag_run *run)
     }
 }
 
-/* Keys the fast spans handle: no alpha test, logic op, texturing or fog, and a full
- * colour mask; stencil with depth and no blending (constant colour without depth or
- * blending is a plain fill). */
-#define FX_FAST_MASK (FX_KEY_ALPHA | FX_KEY_LOGIC | FX_KEY_TEXTURE | FX_KEY_FOG | \
-                      FX_KEY_FULL_MASK)
+/* Keys the fast spans handle: no logic op, texturing or fog, and a full colour mask;
+ * stencil with depth and no blending (constant colour without depth or blending is a
+ * plain fill); the alpha test only where FX_FAST_ALPHA (FX_CFG_FAST_SPANS 2: the size
+ * builds keep their spans small). */
+#define FX_FAST_MASK (FX_KEY_LOGIC | FX_KEY_TEXTURE | FX_KEY_FOG | FX_KEY_FULL_MASK | \
+                      (FX_FAST_ALPHA ? 0u : FX_KEY_ALPHA))
 
 /* The colour formats with fast spans in this build (FX_CFG_FAST_SPANS). */
 static int fx_fast_format(uint32_t format)
@@ -397,7 +406,7 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
         r->fast_case = (uint8_t)(8u + depth);
         return;
     }
-    if (depth == 0 && blend == 0 && !(key & FX_KEY_VARYING)) {
+    if (depth == 0 && blend == 0 && !(key & (FX_KEY_VARYING | FX_KEY_ALPHA))) {
         r->span_kind = FX_SPAN_FILL;
         return;
     }

@@ -1,8 +1,8 @@
 /* Fast textured spans (FX_CFG_FAST_SPANS 2): the common textured state, chosen once per
  * draw.  Unit 0 alone, REPLACE or MODULATE, an RGBA8888 or RGB565 texture whose sides
  * are powers of two, REPEAT on both axes, one filter for minification and
- * magnification (so no level of detail), no fog, alpha test, stencil, blending or
- * logic op, a full colour mask; depth test optional.
+ * magnification (so no level of detail), no fog, stencil, blending or logic op, a
+ * full colour mask; alpha and depth tests optional (billboards).
  *
  * fx_span_tex is the template: its contract is the general span's (span.c) for those
  * keys, with the colour format, the texture format and the filter as constant
@@ -97,20 +97,21 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         dc[k] = run->dc[k];
     }
     for (; x < end; x++) {
-        if (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits)) {
-            uint32_t texel[4], out[4];
-            uint8_t rgba[4];
-            fx_sample_fast(t, u, v, tex_format, linear, texel);
-            for (k = 0; k < 4; k++) {
-                uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
-                if ((uint32_t)k >= tex_channels)
-                    out[k] = primary;
-                else
-                    out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
-                rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
-            }
-            fx_pixel_store_masked(f, crow, x, rgba, 0xF);
+        uint32_t texel[4], out[4];
+        uint8_t rgba[4];
+        fx_sample_fast(t, u, v, tex_format, linear, texel);
+        for (k = 0; k < 4; k++) {
+            uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
+            if ((uint32_t)k >= tex_channels)
+                out[k] = primary;
+            else
+                out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
+            rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
         }
+        /* the alpha test first: a fragment it rejects leaves the depth buffer alone */
+        if ((!r->alpha_test || fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref)) &&
+            (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits)))
+            fx_pixel_store_masked(f, crow, x, rgba, 0xF);
         z += dz;
         u += du;
         v += dv;
