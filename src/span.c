@@ -185,12 +185,27 @@ static void fx_span_fill(const fx_raster *r, const fx_frag_run *run)
 /* ---- specialised spans ------------------------------------------------------------
  * fx_span_fast is the template: it is written once and each case below inlines it with
  * constant arguments, so the compiler folds away every test on them.  Its contract: the
- * key has no logic op, texturing or fog (nor alpha test unless FX_FAST_ALPHA; the test
- * is then a run-time branch), the colour mask is full;
+ * key has no logic op or texturing (nor alpha test or fog unless FX_FAST_ALPHA and
+ * FX_FAST_FOG; each is then a run-time branch), the colour mask is full;
  * depth_bits (0: no depth test, 16 or 24), blend (FX_BLEND_* but OTHER; 0: none) and
  * stencil (1: the stencil test is on) are the draw's.  The depth function and depth writes stay run-time values. */
 
 #define FX_FAST_ALPHA (FX_CFG_FAST_SPANS >= 2)
+#define FX_FAST_FOG (FX_CFG_FAST_SPANS >= 2 && FX_CFG_FOG)
+
+#if FX_FAST_FOG
+/* A fogged untextured fragment as fx_shade makes it: the colour in 8.8, fog, rounded. */
+static FX_ALWAYS_INLINE void fx_fog_fast(const fx_raster *r, const int32_t c[4], int32_t fog,
+                                         uint8_t rgba[4])
+{
+    uint32_t p[4], k;
+    for (k = 0; k < 4; k++)
+        p[k] = (uint32_t)(c[k] + 128) >> 8;
+    fx_fog_apply(r->st, fog, p);
+    for (k = 0; k < 4; k++)
+        rgba[k] = (uint8_t)((p[k] + 128u) >> 8);
+}
+#endif
 
 #if FX_CFG_FAST_SPANS >= 1
 static uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32_t a, uint32_t d)
@@ -213,7 +228,7 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
     uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
     /* locals: the stores below could alias the run as far as the compiler knows */
     uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
-    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k;
+    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog;
     uint8_t rgba[4];
     for (k = 0; k < 4; k++) {
         c[k] = run->c[k];
@@ -221,7 +236,12 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
     }
     for (; x < end; x++) {
         int live;
-        fx_rgba8_of(c, rgba);
+#if FX_FAST_FOG
+        if (r->fog)
+            fx_fog_fast(r, c, fog, rgba);
+        else
+#endif
+            fx_rgba8_of(c, rgba);
         /* the alpha test comes first: a fragment it rejects leaves depth and stencil */
         live = !(FX_FAST_ALPHA && r->alpha_test) ||
                fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref);
@@ -244,6 +264,7 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
         c[1] += dc[1];
         c[2] += dc[2];
         c[3] += dc[3];
+        fog += run->dfog;
     }
 }
 #endif
@@ -363,12 +384,12 @@ void fx_span(const fx_raster *r, const fx_frag_run *run)
     }
 }
 
-/* Keys the fast spans handle: no logic op, texturing or fog, and a full colour mask;
- * stencil with depth and no blending (constant colour without depth or blending is a
- * plain fill); the alpha test only where FX_FAST_ALPHA (FX_CFG_FAST_SPANS 2: the size
- * builds keep their spans small). */
-#define FX_FAST_MASK (FX_KEY_LOGIC | FX_KEY_TEXTURE | FX_KEY_FOG | FX_KEY_FULL_MASK | \
-                      (FX_FAST_ALPHA ? 0u : FX_KEY_ALPHA))
+/* Keys the fast spans handle: no logic op or texturing, and a full colour mask; stencil
+ * with depth and no blending (constant colour without depth, blending, alpha test or
+ * fog is a plain fill); the alpha test and fog only where FX_FAST_ALPHA and FX_FAST_FOG
+ * (FX_CFG_FAST_SPANS 2: the size builds keep their spans small). */
+#define FX_FAST_MASK (FX_KEY_LOGIC | FX_KEY_TEXTURE | FX_KEY_FULL_MASK | \
+                      (FX_FAST_ALPHA ? 0u : FX_KEY_ALPHA) | (FX_FAST_FOG ? 0u : FX_KEY_FOG))
 
 /* The colour formats with fast spans in this build (FX_CFG_FAST_SPANS). */
 static int fx_fast_format(uint32_t format)
@@ -406,7 +427,7 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
         r->fast_case = (uint8_t)(8u + depth);
         return;
     }
-    if (depth == 0 && blend == 0 && !(key & (FX_KEY_VARYING | FX_KEY_ALPHA))) {
+    if (depth == 0 && blend == 0 && !(key & (FX_KEY_VARYING | FX_KEY_ALPHA | FX_KEY_FOG))) {
         r->span_kind = FX_SPAN_FILL;
         return;
     }

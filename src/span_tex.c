@@ -1,8 +1,9 @@
 /* Fast textured spans (FX_CFG_FAST_SPANS 2): the common textured state, chosen once per
  * draw.  Unit 0 alone, REPLACE or MODULATE, an RGBA8888 or RGB565 texture whose sides
  * are powers of two, REPEAT on both axes, one filter for minification and
- * magnification (so no level of detail), no fog, stencil, blending or logic op, a
- * full colour mask; alpha and depth tests optional (billboards).
+ * magnification (so no level of detail), no stencil, blending or logic op, a full
+ * colour mask; fog, the alpha test and the depth test optional (fogged terrain,
+ * billboards).
  *
  * fx_span_tex is the template: its contract is the general span's (span.c) for those
  * keys, with the colour format, the texture format and the filter as constant
@@ -91,7 +92,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
     uint32_t u = (uint32_t)run->u[0], du = (uint32_t)run->du[0];
     uint32_t v = (uint32_t)run->v[0], dv = (uint32_t)run->dv[0];
-    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k;
+    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog;
     for (k = 0; k < 4; k++) {
         c[k] = run->c[k];
         dc[k] = run->dc[k];
@@ -106,8 +107,13 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
                 out[k] = primary;
             else
                 out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
-            rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
         }
+#if FX_CFG_FOG
+        if (r->fog)
+            fx_fog_apply(r->st, fog, out);
+#endif
+        for (k = 0; k < 4; k++)
+            rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
         /* the alpha test first: a fragment it rejects leaves the depth buffer alone */
         if ((!r->alpha_test || fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref)) &&
             (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits)))
@@ -115,6 +121,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         z += dz;
         u += du;
         v += dv;
+        fog += run->dfog;
         for (k = 0; k < 4; k++)
             c[k] += dc[k];
     }
