@@ -21,6 +21,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -128,6 +130,21 @@ bool check_file(const std::string &path, const std::vector<int> &heights) {
     return ok;
 }
 
+// The specialised spans of a FX_CFG_FAST_SPANS 2 build (src/fx_internal.h, span.c,
+// span_tex.c): the fill; per colour format the 11 cases of fx_span_fast (depth class
+// * 3 + blend class, then stencil with D16 and D24); the 16 textured cases, whose
+// number holds the colour format.  (kind, case, format), format -1: any.
+std::vector<std::tuple<int, int, int>> specialised_spans() {
+    std::vector<std::tuple<int, int, int>> all = {std::make_tuple(1, 0, -1)};
+    const int formats[4] = {FX_RGB565, FX_RGB565_BE, FX_RGBA8888, FX_XRGB8888};
+    for (int f : formats)
+        for (int c = 0; c <= 10; c++) all.push_back(std::make_tuple(2, c, f));
+    for (int c = 0; c < 16; c++) all.push_back(std::make_tuple(3, c, -1));
+    return all;
+}
+
+std::set<std::tuple<int, int, int>> g_used;   // over every file checked
+
 // The fast spans against the general span: identical bytes after every pass.
 bool check_general(const std::string &path) {
     pf::File f;
@@ -149,6 +166,10 @@ bool check_general(const std::string &path) {
                         path.c_str(), f.passes[s].name.c_str(), d.c_str());
             return false;
         }
+    }
+    for (const auto &t : a->spans_used()) {
+        g_used.insert(t);
+        g_used.insert(std::make_tuple(std::get<0>(t), std::get<1>(t), -1));
     }
     std::printf("ok %s: %zu passes, fast spans identical to the general span\n", path.c_str(),
                 fast.size());
@@ -192,6 +213,20 @@ int main(int argc, char **argv) {
     int failed = 0;
     for (const std::string &path : files)
         if (!(general ? check_general(path) : check_file(path, heights))) failed++;
+    if (general) {
+        // every specialised span must have been chosen by some file
+        int missing = 0;
+        std::vector<std::tuple<int, int, int>> all = specialised_spans();
+        for (const auto &t : all)
+            if (!g_used.count(t)) {
+                std::printf("error: no file selects span kind %d case %d format %d\n",
+                            std::get<0>(t), std::get<1>(t), std::get<2>(t));
+                missing++;
+            }
+        std::printf("fixel-bandcheck: %zu of %zu specialised spans selected by these files\n",
+                    all.size() - static_cast<size_t>(missing), all.size());
+        if (missing) failed++;
+    }
     std::printf("fixel-bandcheck: %zu files, %d failed\n", files.size(), failed);
     return failed ? 1 : 0;
 }

@@ -633,9 +633,12 @@ bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
             if (!force_general_) fx_force_general_spans(ctx, static_cast<int>(a[0].i));
             break;
         case Op::DrawArrays:
-        case Op::DrawElements:
+        case Op::DrawElements: {
             if (!draw(c, err)) return false;
+            const fx_raster &r = ctx->work.raster;
+            spans_.insert(std::make_tuple(int(r.span_kind), int(r.fast_case), int(r.color_format)));
             break;
+        }
         case Op::Snapshot:
             if (band_rows_ > 0 && !frame_per_pass_) break;   // one frame: no images
             if (band_rows_ > 0 && (!end_frame(err) || !begin_frame(err))) return false;

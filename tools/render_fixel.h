@@ -3,6 +3,8 @@
 #define FIXEL_TOOLS_RENDER_FIXEL_H
 
 #include <memory>
+#include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,9 @@ public:
     // Every draw through the general span (fx_force_general_spans; the file's own
     // force_general_spans commands are then ignored), set before setup.
     void set_force_general(bool on) { force_general_ = on; }
+    // The spans the draws of the last run chose: (span kind, fast case, colour format)
+    // as the state key picked them (fixel_work.h's fx_raster, read after each draw).
+    const std::set<std::tuple<int, int, int>> &spans_used() const { return spans_; }
     // Every frame-size buffer's bytes (back, front, depth, stencil, accum), in that order,
     // with the name of each: what band mode must reproduce exactly.
     void frame_bytes(std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const;
@@ -47,6 +52,7 @@ private:
     fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};
     // Band mode: band buffers (the attached ones), the arena, the next band expected.
     bool force_general_ = false;
+    std::set<std::tuple<int, int, int>> spans_;
     int band_rows_ = 0;
     bool frame_per_pass_ = true;
     std::vector<uint8_t> band_mem_[5];
