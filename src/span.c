@@ -185,8 +185,8 @@ static void fx_span_fill(const fx_raster *r, const fx_frag_run *run)
 /* ---- specialised spans ------------------------------------------------------------
  * fx_span_fast is the template: it is written once and each case below inlines it with
  * constant arguments, so the compiler folds away every test on them.  Its contract: the
- * key has no logic op or texturing (nor alpha test or fog unless FX_FAST_ALPHA and
- * FX_FAST_FOG; each is then a run-time branch), the colour mask is full;
+ * key has no logic op or texturing, the colour mask is full; the alpha test and fog
+ * only with extras = 1 (case 11, FX_FAST_ALPHA and FX_FAST_FOG), as run-time branches;
  * depth_bits (0: no depth test, 16 or 24), blend (FX_BLEND_* but OTHER; 0: none) and
  * stencil (1: the stencil test is on) are the draw's.  The depth function and depth writes stay run-time values. */
 
@@ -221,7 +221,8 @@ static uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32_t a, uint32_t d)
 
 #if FX_CFG_FAST_SPANS >= 1
 static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run *run, fx_format f,
-                                uint32_t depth_bits, uint32_t blend, uint32_t stencil)
+                                uint32_t depth_bits, uint32_t blend, uint32_t stencil,
+                                uint32_t extras)
 {
     uint32_t row = (uint32_t)(r->height - 1 - run->y);
     uint8_t *crow = r->color + row * r->color_stride;
@@ -235,20 +236,23 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
         dc[k] = run->dc[k];
     }
     for (; x < end; x++) {
-        int live;
+        int live = 1;
+        if (extras) {
+            /* the colour first: the alpha test rejects before depth and stencil */
 #if FX_FAST_FOG
-        if (r->fog)
-            fx_fog_fast(r, c, fog, rgba);
-        else
+            if (r->fog)
+                fx_fog_fast(r, c, fog, rgba);
+            else
 #endif
-            fx_rgba8_of(c, rgba);
-        /* the alpha test comes first: a fragment it rejects leaves depth and stencil */
-        live = !(FX_FAST_ALPHA && r->alpha_test) ||
-               fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref);
+                fx_rgba8_of(c, rgba);
+            live = !r->alpha_test || fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref);
+        }
         if (live)
             live = stencil ? fx_stencil_depth(r, row, x, z, drow, depth_bits, run->back)
                            : (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits));
         if (live) {
+            if (!extras)
+                fx_rgba8_of(c, rgba);
             if (blend) {
                 uint8_t dst[4];
                 fx_pixel_load(f, crow, x, dst);
@@ -264,30 +268,45 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
         c[1] += dc[1];
         c[2] += dc[2];
         c[3] += dc[3];
-        fog += run->dfog;
+        if (extras)
+            fog += run->dfog;
     }
 }
+
+#if FX_CFG_FAST_SPANS >= 2
+/* Case 11 of every format: the alpha test or fog on, with the depth, stencil and blend
+ * classes read at run time (one instance per format, not one per class). */
+static FX_ALWAYS_INLINE void fx_span_fast_extras(const fx_raster *r, const fx_frag_run *run,
+                                                 fx_format f)
+{
+    uint32_t blend = r->blend ? (r->key >> FX_KEY_BLEND_SHIFT) & 3u : 0u;
+    fx_span_fast(r, run, f, r->depth_test ? r->depth_bits : 0u, blend, r->stencil_test, 1);
+}
+#endif
 #endif
 
 /* One function per colour format, its cases (depth class * 3 + blend class, then 9 and
- * 10 for stencil with D16 or D24, opaque) each an inlined instance of the template:
- * direct calls only, no table of pointers. */
+ * 10 for stencil with D16 or D24, opaque, and 11 for the alpha test or fog) each an
+ * inlined instance of the template: direct calls only, no table of pointers. */
 #if FX_CFG_FAST_SPANS >= 2
 static void fx_span_fast_565(const fx_raster *r, const fx_frag_run *run)
 {
     switch (r->fast_case) {
-    case 0: fx_span_fast(r, run, FX_RGB565, 0, 0, 0); break;
-    case 1: fx_span_fast(r, run, FX_RGB565, 0, FX_BLEND_ALPHA, 0); break;
-    case 2: fx_span_fast(r, run, FX_RGB565, 0, FX_BLEND_ADDITIVE, 0); break;
-    case 3: fx_span_fast(r, run, FX_RGB565, 16, 0, 0); break;
-    case 4: fx_span_fast(r, run, FX_RGB565, 16, FX_BLEND_ALPHA, 0); break;
-    case 5: fx_span_fast(r, run, FX_RGB565, 16, FX_BLEND_ADDITIVE, 0); break;
-    case 6: fx_span_fast(r, run, FX_RGB565, 24, 0, 0); break;
-    case 7: fx_span_fast(r, run, FX_RGB565, 24, FX_BLEND_ALPHA, 0); break;
-    case 8: fx_span_fast(r, run, FX_RGB565, 24, FX_BLEND_ADDITIVE, 0); break;
+    case 0: fx_span_fast(r, run, FX_RGB565, 0, 0, 0, 0); break;
+    case 1: fx_span_fast(r, run, FX_RGB565, 0, FX_BLEND_ALPHA, 0, 0); break;
+    case 2: fx_span_fast(r, run, FX_RGB565, 0, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 3: fx_span_fast(r, run, FX_RGB565, 16, 0, 0, 0); break;
+    case 4: fx_span_fast(r, run, FX_RGB565, 16, FX_BLEND_ALPHA, 0, 0); break;
+    case 5: fx_span_fast(r, run, FX_RGB565, 16, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 6: fx_span_fast(r, run, FX_RGB565, 24, 0, 0, 0); break;
+    case 7: fx_span_fast(r, run, FX_RGB565, 24, FX_BLEND_ALPHA, 0, 0); break;
+    case 8: fx_span_fast(r, run, FX_RGB565, 24, FX_BLEND_ADDITIVE, 0, 0); break;
 #if FX_CFG_STENCIL
-    case 9: fx_span_fast(r, run, FX_RGB565, 16, 0, 1); break;
-    case 10: fx_span_fast(r, run, FX_RGB565, 24, 0, 1); break;
+    case 9: fx_span_fast(r, run, FX_RGB565, 16, 0, 1, 0); break;
+    case 10: fx_span_fast(r, run, FX_RGB565, 24, 0, 1, 0); break;
+#endif
+#if FX_CFG_FAST_SPANS >= 2
+    case 11: fx_span_fast_extras(r, run, FX_RGB565); break;
 #endif
     default: break;
     }
@@ -298,18 +317,21 @@ static void fx_span_fast_565(const fx_raster *r, const fx_frag_run *run)
 static void fx_span_fast_565be(const fx_raster *r, const fx_frag_run *run)
 {
     switch (r->fast_case) {
-    case 0: fx_span_fast(r, run, FX_RGB565_BE, 0, 0, 0); break;
-    case 1: fx_span_fast(r, run, FX_RGB565_BE, 0, FX_BLEND_ALPHA, 0); break;
-    case 2: fx_span_fast(r, run, FX_RGB565_BE, 0, FX_BLEND_ADDITIVE, 0); break;
-    case 3: fx_span_fast(r, run, FX_RGB565_BE, 16, 0, 0); break;
-    case 4: fx_span_fast(r, run, FX_RGB565_BE, 16, FX_BLEND_ALPHA, 0); break;
-    case 5: fx_span_fast(r, run, FX_RGB565_BE, 16, FX_BLEND_ADDITIVE, 0); break;
-    case 6: fx_span_fast(r, run, FX_RGB565_BE, 24, 0, 0); break;
-    case 7: fx_span_fast(r, run, FX_RGB565_BE, 24, FX_BLEND_ALPHA, 0); break;
-    case 8: fx_span_fast(r, run, FX_RGB565_BE, 24, FX_BLEND_ADDITIVE, 0); break;
+    case 0: fx_span_fast(r, run, FX_RGB565_BE, 0, 0, 0, 0); break;
+    case 1: fx_span_fast(r, run, FX_RGB565_BE, 0, FX_BLEND_ALPHA, 0, 0); break;
+    case 2: fx_span_fast(r, run, FX_RGB565_BE, 0, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 3: fx_span_fast(r, run, FX_RGB565_BE, 16, 0, 0, 0); break;
+    case 4: fx_span_fast(r, run, FX_RGB565_BE, 16, FX_BLEND_ALPHA, 0, 0); break;
+    case 5: fx_span_fast(r, run, FX_RGB565_BE, 16, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 6: fx_span_fast(r, run, FX_RGB565_BE, 24, 0, 0, 0); break;
+    case 7: fx_span_fast(r, run, FX_RGB565_BE, 24, FX_BLEND_ALPHA, 0, 0); break;
+    case 8: fx_span_fast(r, run, FX_RGB565_BE, 24, FX_BLEND_ADDITIVE, 0, 0); break;
 #if FX_CFG_STENCIL
-    case 9: fx_span_fast(r, run, FX_RGB565_BE, 16, 0, 1); break;
-    case 10: fx_span_fast(r, run, FX_RGB565_BE, 24, 0, 1); break;
+    case 9: fx_span_fast(r, run, FX_RGB565_BE, 16, 0, 1, 0); break;
+    case 10: fx_span_fast(r, run, FX_RGB565_BE, 24, 0, 1, 0); break;
+#endif
+#if FX_CFG_FAST_SPANS >= 2
+    case 11: fx_span_fast_extras(r, run, FX_RGB565_BE); break;
 #endif
     default: break;
     }
@@ -320,18 +342,21 @@ static void fx_span_fast_565be(const fx_raster *r, const fx_frag_run *run)
 static void fx_span_fast_8888(const fx_raster *r, const fx_frag_run *run)
 {
     switch (r->fast_case) {
-    case 0: fx_span_fast(r, run, FX_RGBA8888, 0, 0, 0); break;
-    case 1: fx_span_fast(r, run, FX_RGBA8888, 0, FX_BLEND_ALPHA, 0); break;
-    case 2: fx_span_fast(r, run, FX_RGBA8888, 0, FX_BLEND_ADDITIVE, 0); break;
-    case 3: fx_span_fast(r, run, FX_RGBA8888, 16, 0, 0); break;
-    case 4: fx_span_fast(r, run, FX_RGBA8888, 16, FX_BLEND_ALPHA, 0); break;
-    case 5: fx_span_fast(r, run, FX_RGBA8888, 16, FX_BLEND_ADDITIVE, 0); break;
-    case 6: fx_span_fast(r, run, FX_RGBA8888, 24, 0, 0); break;
-    case 7: fx_span_fast(r, run, FX_RGBA8888, 24, FX_BLEND_ALPHA, 0); break;
-    case 8: fx_span_fast(r, run, FX_RGBA8888, 24, FX_BLEND_ADDITIVE, 0); break;
+    case 0: fx_span_fast(r, run, FX_RGBA8888, 0, 0, 0, 0); break;
+    case 1: fx_span_fast(r, run, FX_RGBA8888, 0, FX_BLEND_ALPHA, 0, 0); break;
+    case 2: fx_span_fast(r, run, FX_RGBA8888, 0, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 3: fx_span_fast(r, run, FX_RGBA8888, 16, 0, 0, 0); break;
+    case 4: fx_span_fast(r, run, FX_RGBA8888, 16, FX_BLEND_ALPHA, 0, 0); break;
+    case 5: fx_span_fast(r, run, FX_RGBA8888, 16, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 6: fx_span_fast(r, run, FX_RGBA8888, 24, 0, 0, 0); break;
+    case 7: fx_span_fast(r, run, FX_RGBA8888, 24, FX_BLEND_ALPHA, 0, 0); break;
+    case 8: fx_span_fast(r, run, FX_RGBA8888, 24, FX_BLEND_ADDITIVE, 0, 0); break;
 #if FX_CFG_STENCIL
-    case 9: fx_span_fast(r, run, FX_RGBA8888, 16, 0, 1); break;
-    case 10: fx_span_fast(r, run, FX_RGBA8888, 24, 0, 1); break;
+    case 9: fx_span_fast(r, run, FX_RGBA8888, 16, 0, 1, 0); break;
+    case 10: fx_span_fast(r, run, FX_RGBA8888, 24, 0, 1, 0); break;
+#endif
+#if FX_CFG_FAST_SPANS >= 2
+    case 11: fx_span_fast_extras(r, run, FX_RGBA8888); break;
 #endif
     default: break;
     }
@@ -342,18 +367,21 @@ static void fx_span_fast_8888(const fx_raster *r, const fx_frag_run *run)
 static void fx_span_fast_x888(const fx_raster *r, const fx_frag_run *run)
 {
     switch (r->fast_case) {
-    case 0: fx_span_fast(r, run, FX_XRGB8888, 0, 0, 0); break;
-    case 1: fx_span_fast(r, run, FX_XRGB8888, 0, FX_BLEND_ALPHA, 0); break;
-    case 2: fx_span_fast(r, run, FX_XRGB8888, 0, FX_BLEND_ADDITIVE, 0); break;
-    case 3: fx_span_fast(r, run, FX_XRGB8888, 16, 0, 0); break;
-    case 4: fx_span_fast(r, run, FX_XRGB8888, 16, FX_BLEND_ALPHA, 0); break;
-    case 5: fx_span_fast(r, run, FX_XRGB8888, 16, FX_BLEND_ADDITIVE, 0); break;
-    case 6: fx_span_fast(r, run, FX_XRGB8888, 24, 0, 0); break;
-    case 7: fx_span_fast(r, run, FX_XRGB8888, 24, FX_BLEND_ALPHA, 0); break;
-    case 8: fx_span_fast(r, run, FX_XRGB8888, 24, FX_BLEND_ADDITIVE, 0); break;
+    case 0: fx_span_fast(r, run, FX_XRGB8888, 0, 0, 0, 0); break;
+    case 1: fx_span_fast(r, run, FX_XRGB8888, 0, FX_BLEND_ALPHA, 0, 0); break;
+    case 2: fx_span_fast(r, run, FX_XRGB8888, 0, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 3: fx_span_fast(r, run, FX_XRGB8888, 16, 0, 0, 0); break;
+    case 4: fx_span_fast(r, run, FX_XRGB8888, 16, FX_BLEND_ALPHA, 0, 0); break;
+    case 5: fx_span_fast(r, run, FX_XRGB8888, 16, FX_BLEND_ADDITIVE, 0, 0); break;
+    case 6: fx_span_fast(r, run, FX_XRGB8888, 24, 0, 0, 0); break;
+    case 7: fx_span_fast(r, run, FX_XRGB8888, 24, FX_BLEND_ALPHA, 0, 0); break;
+    case 8: fx_span_fast(r, run, FX_XRGB8888, 24, FX_BLEND_ADDITIVE, 0, 0); break;
 #if FX_CFG_STENCIL
-    case 9: fx_span_fast(r, run, FX_XRGB8888, 16, 0, 1); break;
-    case 10: fx_span_fast(r, run, FX_XRGB8888, 24, 0, 1); break;
+    case 9: fx_span_fast(r, run, FX_XRGB8888, 16, 0, 1, 0); break;
+    case 10: fx_span_fast(r, run, FX_XRGB8888, 24, 0, 1, 0); break;
+#endif
+#if FX_CFG_FAST_SPANS >= 2
+    case 11: fx_span_fast_extras(r, run, FX_XRGB8888); break;
 #endif
     default: break;
     }
@@ -420,6 +448,14 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
     if (force_general || (key & FX_FAST_MASK) != FX_KEY_FULL_MASK ||
         ((key & FX_KEY_BLEND) && blend == FX_BLEND_OTHER))
         return;
+    if (FX_CFG_FAST_SPANS >= 2 && (key & (FX_KEY_ALPHA | FX_KEY_FOG))) {
+        /* only where FX_FAST_ALPHA / FX_FAST_FOG let them through FX_FAST_MASK */
+        if ((key & FX_KEY_STENCIL) && (depth == 0 || blend != 0))
+            return;
+        r->span_kind = FX_SPAN_FAST;
+        r->fast_case = 11;
+        return;
+    }
     if (key & FX_KEY_STENCIL) {
         if (depth == 0 || blend != 0 || !fx_fast_format(key & FX_KEY_FORMAT_MASK))
             return;

@@ -131,14 +131,15 @@ bool check_file(const std::string &path, const std::vector<int> &heights) {
 }
 
 // The specialised spans of a FX_CFG_FAST_SPANS 2 build (src/fx_internal.h, span.c,
-// span_tex.c): the fill; per colour format the 11 cases of fx_span_fast (depth class
-// * 3 + blend class, then stencil with D16 and D24); the 16 textured cases, whose
+// span_tex.c): the fill; per colour format the 12 cases of fx_span_fast (depth class
+// * 3 + blend class, stencil with D16 and D24, the alpha test or fog); the 16 textured
+// cases, whose
 // number holds the colour format.  (kind, case, format), format -1: any.
 std::vector<std::tuple<int, int, int>> specialised_spans() {
     std::vector<std::tuple<int, int, int>> all = {std::make_tuple(1, 0, -1)};
     const int formats[4] = {FX_RGB565, FX_RGB565_BE, FX_RGBA8888, FX_XRGB8888};
     for (int f : formats)
-        for (int c = 0; c <= 10; c++) all.push_back(std::make_tuple(2, c, f));
+        for (int c = 0; c <= 11; c++) all.push_back(std::make_tuple(2, c, f));
     for (int c = 0; c < 16; c++) all.push_back(std::make_tuple(3, c, -1));
     return all;
 }
