@@ -125,9 +125,9 @@ int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value)
     return 1;
 }
 
-/* The window rows of a triangle's y extent into its record's header.  Window y lies
- * within +-2^21 (1/256 pixel, the guard band), so the offset 2^22 keeps the divisions
- * by 256 on non-negative numbers and the rows fit 16 bits. */
+/* The window rows of a triangle's y extent into its record's header.  Window y (1/256
+ * pixel) lies within the guard band, |y| <= 256 FX_GUARD_PIXELS < 2^22, so the offset
+ * 2^22 keeps the divisions by 256 on non-negative numbers and the rows fit 16 bits. */
 static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
 {
     fx_rec_header h;
