@@ -141,8 +141,8 @@ $(EMB)/scenes_small.c: $(EMB)/pass2c $(EMB_PASSES) embedded/embedded.mk
 	@head -1 $(EMB)/scenes_small.log
 
 # ---- the scene player: host, qemu-user (armhf, aarch64), bare metal ----------------------
-EMB_PLAYER_SRC := embedded/player.c
-EMB_PLAYER_DEP := $(EMB_PLAYER_SRC) embedded/player.h embedded/fxp_scene.h embedded/fxp_hash.h $(EMB_GEN)/stamp
+EMB_PLAYER_SRC := embedded/player.c embedded/fxp_fmt.c
+EMB_PLAYER_DEP := $(EMB_PLAYER_SRC) embedded/player.h embedded/fxp_fmt.h embedded/fxp_scene.h embedded/fxp_hash.h $(EMB_GEN)/stamp
 EMB_PLAYER_INC := -Iinclude -Iembedded -I$(EMB_GEN)
 EMB_FW_CFLAGS  := -std=c99 -Wall -Wextra -ffreestanding -fno-builtin -fno-tree-loop-distribute-patterns \
                   -ffunction-sections -fdata-sections $(EMB_PLAYER_INC)
@@ -236,12 +236,12 @@ $(EMB)/compare.txt: $(foreach r,$(EMB_RUNS),$(subst :, ,$(r))) $(EMB_SCR)/compar
 # The stencil mirror and the shadow volumes at 320x240 in 16-row bands from a static arena
 # (embedded/band): the host build checks band mode against the full frame, each machine's
 # "band" lines (the frame hashes) must equal the host's.
-EMB_BAND_SRC      := embedded/band/band_main.c embedded/band/band_scenes.c
-EMB_BAND_DEP      := $(EMB_BAND_SRC) embedded/band/band_scenes.h
+EMB_BAND_SRC      := embedded/band/band_main.c embedded/band/band_scenes.c embedded/fxp_fmt.c
+EMB_BAND_DEP      := $(EMB_BAND_SRC) embedded/band/band_scenes.h embedded/fxp_fmt.h embedded/fxp_hash.h
 EMB_BAND_MACHINES := an386 an385 virt32
 $(EMB)/band-host/band: $(EMB_BAND_DEP) $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O2 -g -Wall -Wextra -Werror -DBAND_HOST -Iinclude -Iembedded/band $(EMB_BAND_SRC) $(LIB) -o $@
+	$(CC) -std=c99 -O2 -g -Wall -Wextra -Werror -DBAND_HOST -Iinclude -Iembedded -Iembedded/band $(EMB_BAND_SRC) $(LIB) -o $@
 $(EMB)/band-host/run.txt: $(EMB)/band-host/band
 	$< > $@ || { cat $@; mv $@ $@.failed; echo "embedded: band mode differs from the full frame"; exit 1; }
 
@@ -273,16 +273,16 @@ $(EMB_PLUGIN): embedded/plugin/fxcount.c embedded/plugin/qemu_plugin_api.h
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O2 -Wall -Wextra -shared -fPIC -fvisibility=hidden $< -o $@
 
-$(EMB)/bench-m4f/bench.elf: embedded/fw/bench_main.c embedded/fw/semihost.c embedded/fw/startup_cm.c embedded/fw/semihost.h \
+$(EMB)/bench-m4f/bench.elf: embedded/fw/bench_main.c embedded/fxp_fmt.c embedded/fxp_fmt.h embedded/fw/semihost.c embedded/fw/startup_cm.c embedded/fw/semihost.h \
                             embedded/fw/mps2.ld $(EMB)/m4f/libfixel.a $(EMB)/m4f/mem.o
 	@mkdir -p $(dir $@)
 	$(m4f_PREFIX)gcc $(EMB_FW_CFLAGS) -Os -g $(m4f_ARCH) -nostdlib -nostartfiles -Lembedded/fw -T embedded/fw/mps2.ld \
-	    -Wl,--gc-sections embedded/fw/bench_main.c embedded/fw/semihost.c embedded/fw/startup_cm.c \
+	    -Wl,--gc-sections -Iembedded embedded/fw/bench_main.c embedded/fxp_fmt.c embedded/fw/semihost.c embedded/fw/startup_cm.c \
 	    $(EMB)/m4f/libfixel.a $(EMB)/m4f/mem.o -lgcc -o $@
 
-$(EMB)/bench-host/bench: embedded/fw/bench_main.c $(LIB)
+$(EMB)/bench-host/bench: embedded/fw/bench_main.c embedded/fxp_fmt.c embedded/fxp_fmt.h $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O2 -g -DBENCH_HOST -Iinclude $< $(LIB) -o $@
+	$(CC) -std=c99 -O2 -g -DBENCH_HOST -Iinclude -Iembedded $< embedded/fxp_fmt.c $(LIB) -o $@
 
 $(EMB)/bench-m4f/ipp.md: $(EMB)/bench-m4f/bench.elf $(EMB_PLUGIN) $(EMB_SCR)/ipp.py $(EMB)/bench-host/bench
 	$(EMB_PY) $(EMB_SCR)/ipp.py --elf $< --plugin $(EMB_PLUGIN) --prefix $(m4f_PREFIX) \

@@ -8,6 +8,7 @@
 #include <stdint.h>
 #include "fixel.h"
 #include "fxp_scene.h"
+#include "fxp_fmt.h"
 
 typedef void (*fxp_puts_fn)(const char *s);
 
@@ -26,9 +27,5 @@ void fxp_run_set(const fxp_scene_set *set, fx_context *ctx, void *arena, uint32_
 int fxp_run_quiet(const fxp_scene_set *set, uint32_t index, fx_context *ctx, void *arena,
                   uint32_t arena_bytes);
 
-/* Formatting helpers for firmware without printf. */
-char *fxp_fmt_hex(char *p, uint32_t v);
-char *fxp_fmt_dec(char *p, uint32_t v);
-char *fxp_fmt_str(char *p, const char *s);
 
 #endif

@@ -11,6 +11,8 @@
 #include <stdint.h>
 #include "band_scenes.h"
 #include "fixel.h"
+#include "fxp_fmt.h"
+#include "fxp_hash.h"
 
 #define W BAND_SCENE_W
 #define H BAND_SCENE_H
@@ -40,19 +42,9 @@ typedef struct frame_hash {
     uint32_t next_row;
 } frame_hash;
 
-static uint32_t fnv1a(uint32_t h, const void *p, uint32_t n)
-{
-    const uint8_t *b = (const uint8_t *)p;
-    while (n--) {
-        h ^= *b++;
-        h *= 16777619u;
-    }
-    return h;
-}
-
 static void hash_start(frame_hash *h)
 {
-    h->color = h->depth = 2166136261u;
+    h->color = h->depth = FXP_FNV_BASIS;
     h->next_row = 0;
 }
 
@@ -63,8 +55,8 @@ static int hash_band(void *user, const fx_context *c, uint16_t first_row, uint16
     (void)c;
     if (first_row != h->next_row)
         return 1;
-    h->color = fnv1a(h->color, band_color, (uint32_t)rows * W * 2u);
-    h->depth = fnv1a(h->depth, band_depth, (uint32_t)rows * W * 2u);
+    h->color = fxp_fnv_bytes(h->color, (const uint8_t *)band_color, (uint32_t)rows * W * 2u);
+    h->depth = fxp_fnv_bytes(h->depth, (const uint8_t *)band_depth, (uint32_t)rows * W * 2u);
     h->next_row += rows;
     return 0;
 }
@@ -79,34 +71,6 @@ static const scene scenes[] = {
     {"mirror", band_scene_mirror, 1},
     {"shadow", band_scene_shadow, 2},
 };
-
-static char *put_str(char *p, const char *s)
-{
-    while (*s)
-        *p++ = *s++;
-    return p;
-}
-
-static char *put_dec(char *p, uint32_t v)
-{
-    char t[10];
-    int n = 0;
-    do {
-        t[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v);
-    while (n)
-        *p++ = t[--n];
-    return p;
-}
-
-static char *put_hex(char *p, uint32_t v)
-{
-    int k;
-    for (k = 28; k >= 0; k -= 4)
-        *p++ = "0123456789abcdef"[(v >> k) & 15u];
-    return p;
-}
 
 /* The attachments of a scene: colour, depth and stencil of `rows` rows at the memory
  * given (the band's, or on the host the full frame's). */
@@ -161,8 +125,8 @@ static int full_frame_matches(const scene *s, const frame_hash *band)
     attach(s, H, full_color, full_depth, full_stencil);
     s->draw(&ctx);
     hash_start(&f);
-    f.color = fnv1a(f.color, full_color, sizeof full_color);
-    f.depth = fnv1a(f.depth, full_depth, sizeof full_depth);
+    f.color = fxp_fnv_bytes(f.color, (const uint8_t *)full_color, sizeof full_color);
+    f.depth = fxp_fnv_bytes(f.depth, (const uint8_t *)full_depth, sizeof full_depth);
     return fx_get_error(&ctx) == FX_NO_ERROR && f.color == band->color && f.depth == band->depth;
 }
 #endif
@@ -176,41 +140,41 @@ int main(void)
         const scene *s = &scenes[i];
         frame_hash h;
         fx_error e = draw_in_bands(s, &h, &used);
-        p = put_str(line, "band ");
-        p = put_str(p, s->name);
+        p = fxp_fmt_str(line, "band ");
+        p = fxp_fmt_str(p, s->name);
         if (e != FX_NO_ERROR) {
-            p = put_str(p, " FAILED error ");
-            p = put_dec(p, (uint32_t)e);
+            p = fxp_fmt_str(p, " FAILED error ");
+            p = fxp_fmt_dec(p, (uint32_t)e);
             failed = 1;
         } else {
-            p = put_str(p, " color ");
-            p = put_hex(p, h.color);
-            p = put_str(p, " depth ");
-            p = put_hex(p, h.depth);
+            p = fxp_fmt_str(p, " color ");
+            p = fxp_fmt_hex(p, h.color);
+            p = fxp_fmt_str(p, " depth ");
+            p = fxp_fmt_hex(p, h.depth);
         }
-        p = put_str(p, "\n");
+        p = fxp_fmt_str(p, "\n");
         *p = 0;
         out(line);
         stencil_bytes = fx_buffer_bytes((fx_format)(FX_STENCIL1 + s->planes - 1), W, BAND_ROWS);
         total = (uint32_t)sizeof band_color + (uint32_t)sizeof band_depth + stencil_bytes +
                 (uint32_t)sizeof ctx + used;
-        p = put_str(line, "# ");
-        p = put_str(p, s->name);
-        p = put_str(p, ": 320x240 in 16-row bands, RAM bytes: colour ");
-        p = put_dec(p, (uint32_t)sizeof band_color);
-        p = put_str(p, " + depth ");
-        p = put_dec(p, (uint32_t)sizeof band_depth);
-        p = put_str(p, " + stencil ");
-        p = put_dec(p, stencil_bytes);
-        p = put_str(p, " + context ");
-        p = put_dec(p, (uint32_t)sizeof ctx);
-        p = put_str(p, " + arena used ");
-        p = put_dec(p, used);
-        p = put_str(p, " (of ");
-        p = put_dec(p, (uint32_t)sizeof arena);
-        p = put_str(p, ") = ");
-        p = put_dec(p, total);
-        p = put_str(p, "\n");
+        p = fxp_fmt_str(line, "# ");
+        p = fxp_fmt_str(p, s->name);
+        p = fxp_fmt_str(p, ": 320x240 in 16-row bands, RAM bytes: colour ");
+        p = fxp_fmt_dec(p, (uint32_t)sizeof band_color);
+        p = fxp_fmt_str(p, " + depth ");
+        p = fxp_fmt_dec(p, (uint32_t)sizeof band_depth);
+        p = fxp_fmt_str(p, " + stencil ");
+        p = fxp_fmt_dec(p, stencil_bytes);
+        p = fxp_fmt_str(p, " + context ");
+        p = fxp_fmt_dec(p, (uint32_t)sizeof ctx);
+        p = fxp_fmt_str(p, " + arena used ");
+        p = fxp_fmt_dec(p, used);
+        p = fxp_fmt_str(p, " (of ");
+        p = fxp_fmt_dec(p, (uint32_t)sizeof arena);
+        p = fxp_fmt_str(p, ") = ");
+        p = fxp_fmt_dec(p, total);
+        p = fxp_fmt_str(p, "\n");
         *p = 0;
         out(line);
 #ifdef BAND_HOST

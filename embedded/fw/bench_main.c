@@ -8,6 +8,7 @@
  * Built for Cortex-M (semihosting) or, with -DBENCH_HOST, as a hosted program. */
 #include <stdint.h>
 #include "fixel.h"
+#include "fxp_fmt.h"
 
 #ifndef BENCH_W
 #define BENCH_W 64
@@ -217,24 +218,10 @@ static const uint32_t pixels[] = {
     BENCH_LAYERS * BENCH_W * BENCH_H, (BENCH_LAYERS + 1) * BENCH_W * BENCH_H,
     BENCH_LAYERS * GRID * GRID, BENCH_LAYERS * GRID * GRID};
 
-static char *put_dec(char *p, uint32_t v)
-{
-    char t[10];
-    int n = 0;
-    do {
-        t[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v);
-    while (n)
-        *p++ = t[--n];
-    return p;
-}
-
 int main(void)
 {
     fx_buffer cb, db, sb, ab;
     char line[96], *p;
-    const char *s;
     uint32_t i, err;
     for (i = 0; i < sizeof texels; i++)
         texels[i] = (uint8_t)(i * 37u + (i >> 6));
@@ -361,23 +348,17 @@ int main(void)
 
     err = (uint32_t)fx_get_error(&ctx);
     for (i = 0; i < sizeof names / sizeof names[0]; i++) {
-        p = line;
-        for (s = "bench class "; *s; s++)
-            *p++ = *s;
-        for (s = names[i]; *s; s++)
-            *p++ = *s;
-        *p++ = ' ';
-        p = put_dec(p, pixels[i]);
-        for (s = " pixels\n"; *s; s++)
-            *p++ = *s;
+        p = fxp_fmt_str(line, "bench class ");
+        p = fxp_fmt_str(p, names[i]);
+        p = fxp_fmt_str(p, " ");
+        p = fxp_fmt_dec(p, pixels[i]);
+        p = fxp_fmt_str(p, " pixels\n");
         *p = 0;
         out(line);
     }
-    p = line;
-    for (s = "bench error "; *s; s++)
-        *p++ = *s;
-    p = put_dec(p, err);
-    *p++ = '\n';
+    p = fxp_fmt_str(line, "bench error ");
+    p = fxp_fmt_dec(p, err);
+    p = fxp_fmt_str(p, "\n");
     *p = 0;
     out(line);
     return err != 0;
