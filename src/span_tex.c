@@ -46,16 +46,23 @@ static FX_ALWAYS_INLINE void fx_fetch(const uint8_t *level, uint32_t row_bytes, 
     }
 }
 
+/* Level 0 as the loop reads it, in locals: the colour stores go through bytes, which
+ * could alias the texture and the raster as far as the compiler knows. */
+typedef struct fx_fast_level {
+    const uint8_t *texels;
+    uint32_t wm, hm;            /* width - 1, height - 1: REPEAT on powers of two */
+    uint32_t row_bytes;
+} fx_fast_level;
+
 /* The sample at u, v (FX_UV_FRAC fraction bits), 8.8 per channel.  Masking with
  * size - 1 is REPEAT on a power of two for any integer, so the shifts may be logical. */
-static FX_ALWAYS_INLINE void fx_sample_fast(const fx_texture *t, uint32_t u, uint32_t v,
+static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u, uint32_t v,
                                             uint32_t tex_format, uint32_t linear, uint32_t out[4])
 {
-    const uint8_t *level = (const uint8_t *)t->level[0];
-    uint32_t wm = (uint32_t)t->width - 1u, hm = (uint32_t)t->height - 1u;
-    uint32_t row_bytes = (uint32_t)t->width * (tex_format == TEX_RGBA8888 ? 4u : 2u), k;
+    uint32_t k;
     if (!linear) {
-        fx_fetch(level, row_bytes, (u >> FX_UV_FRAC) & wm, (v >> FX_UV_FRAC) & hm, tex_format, out);
+        fx_fetch(lv->texels, lv->row_bytes, (u >> FX_UV_FRAC) & lv->wm, (v >> FX_UV_FRAC) & lv->hm,
+                 tex_format, out);
         for (k = 0; k < 4; k++)
             out[k] <<= 8;
         return;
@@ -63,16 +70,16 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_texture *t, uint32_t u, uin
     {
         /* GL: i0 = floor(u - 1/2), weight frac(u - 1/2); 12-bit weights */
         uint32_t us = u - (1u << (FX_UV_FRAC - 1)), vs = v - (1u << (FX_UV_FRAC - 1));
-        uint32_t x0 = (us >> FX_UV_FRAC) & wm, x1 = ((us >> FX_UV_FRAC) + 1u) & wm;
-        uint32_t y0 = (vs >> FX_UV_FRAC) & hm, y1 = ((vs >> FX_UV_FRAC) + 1u) & hm;
+        uint32_t x0 = (us >> FX_UV_FRAC) & lv->wm, x1 = ((us >> FX_UV_FRAC) + 1u) & lv->wm;
+        uint32_t y0 = (vs >> FX_UV_FRAC) & lv->hm, y1 = ((vs >> FX_UV_FRAC) + 1u) & lv->hm;
         uint32_t a = (us >> (FX_UV_FRAC - 12)) & 4095u, b = (vs >> (FX_UV_FRAC - 12)) & 4095u;
         uint32_t w00 = (4096u - a) * (4096u - b), w10 = a * (4096u - b);
         uint32_t w01 = (4096u - a) * b, w11 = a * b;
         uint32_t c00[4], c10[4], c01[4], c11[4];
-        fx_fetch(level, row_bytes, x0, y0, tex_format, c00);
-        fx_fetch(level, row_bytes, x1, y0, tex_format, c10);
-        fx_fetch(level, row_bytes, x0, y1, tex_format, c01);
-        fx_fetch(level, row_bytes, x1, y1, tex_format, c11);
+        fx_fetch(lv->texels, lv->row_bytes, x0, y0, tex_format, c00);
+        fx_fetch(lv->texels, lv->row_bytes, x1, y0, tex_format, c10);
+        fx_fetch(lv->texels, lv->row_bytes, x0, y1, tex_format, c01);
+        fx_fetch(lv->texels, lv->row_bytes, x1, y1, tex_format, c11);
         for (k = 0; k < 4; k++)
             out[k] = (c00[k] * w00 + c10[k] * w10 + c01[k] * w01 + c11[k] * w11 + (1u << 15)) >> 16;
     }
@@ -86,13 +93,20 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     uint8_t *drow = r->depth_test ? r->depth + row * r->depth_stride : NULL;
     uint32_t depth_bits = r->depth_test ? r->depth_bits : 0u;
     const fx_texture *t = &r->st->unit[0].tex;
+    fx_fast_level lv;
+    /* the state the loop tests, in locals (see fx_fast_level) */
     int modulate = r->st->unit[0].mode == 1;
-    /* an RGB texture leaves alpha to the primary colour in both modes */
-    uint32_t tex_channels = tex_format == TEX_RGBA8888 ? 4u : 3u;
+    uint8_t depth_func = r->depth_func, depth_write = r->depth_write;
+    uint8_t alpha_test = r->alpha_test, alpha_func = r->st->alpha_func;
+    uint8_t alpha_ref = r->st->alpha_ref, fogged = r->fog;
     uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
     uint32_t u = (uint32_t)run->u[0], du = (uint32_t)run->du[0];
     uint32_t v = (uint32_t)run->v[0], dv = (uint32_t)run->dv[0];
-    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog;
+    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog, dfog = run->dfog;
+    lv.texels = (const uint8_t *)t->level[0];
+    lv.wm = (uint32_t)t->width - 1u;
+    lv.hm = (uint32_t)t->height - 1u;
+    lv.row_bytes = (uint32_t)t->width * (tex_format == TEX_RGBA8888 ? 4u : 2u);
     for (k = 0; k < 4; k++) {
         c[k] = run->c[k];
         dc[k] = run->dc[k];
@@ -100,31 +114,33 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     for (; x < end; x++) {
         uint32_t texel[4], out[4];
         uint8_t rgba[4];
-        fx_sample_fast(t, u, v, tex_format, linear, texel);
-        for (k = 0; k < 4; k++) {
+        fx_sample_fast(&lv, u, v, tex_format, linear, texel);
+        for (k = 0; k < 3; k++) {
             uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
-            if ((uint32_t)k >= tex_channels)
-                out[k] = primary;
-            else
-                out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
+            out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
         }
+        /* an RGB texture leaves alpha to the primary colour in both modes */
+        out[3] = (uint32_t)(c[3] + 128) >> 8;
+        if (tex_format == TEX_RGBA8888)
+            out[3] = modulate ? fx_mul88_fast(out[3], texel[3]) : texel[3];
 #if FX_CFG_FOG
-        if (r->fog)
+        if (fogged)
             fx_fog_apply(r->st, fog, out);
 #endif
         for (k = 0; k < 4; k++)
             rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
         /* the alpha test first: a fragment it rejects leaves the depth buffer alone */
-        if ((!r->alpha_test || fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref)) &&
-            (depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits)))
+        if ((!alpha_test || fx_compare(alpha_func, rgba[3], alpha_ref)) &&
+            (depth_bits == 0 || fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write)))
             fx_pixel_store_masked(f, crow, x, rgba, 0xF);
         z += dz;
         u += du;
         v += dv;
-        fog += run->dfog;
+        fog += dfog;
         for (k = 0; k < 4; k++)
             c[k] += dc[k];
     }
+    (void)fogged;
 }
 
 /* Cases: colour format (RGB565, RGB565_BE, RGBA8888, XRGB8888) * 4 + texture format
