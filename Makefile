@@ -83,7 +83,7 @@ TOOLS_MK := tools/tools.mk
 deps:
 	@sh tools/setup-deps.sh
 
-test: deps check-core unit unit-san unit-cfg conformance band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e
+test: deps check-core unit unit-san unit-cfg examples conformance band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e
 
 clean:
 	rm -rf $(OUT)
@@ -91,6 +91,7 @@ clean:
 # Embedded cross builds, checks, qemu runs (docs/embedded.md).
 -include embedded/embedded.mk
 -include tools/lightmap/lightmap.mk
+-include docs/examples/examples.mk
 -include port/port.mk
 
 # make bench also prints the panel bus figures and the Cortex-M4 instruction counts.

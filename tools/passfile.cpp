@@ -92,13 +92,15 @@ const SymName kSymNames[] = {
     {Sym::EyePlane, "eye_plane"},
     {Sym::Exp, "exp"}, {Sym::Exp2, "exp2"},
     {Sym::Load, "load"}, {Sym::Mult, "mult"}, {Sym::Return, "return"},
+    {Sym::ClipPlane0, "clip_plane0"}, {Sym::ClipPlane1, "clip_plane1"},
 };
 
 // Sets of words an `e:<set>` argument accepts (terminated by Sym::None).
 const Sym kSetCap[] = {Sym::DepthTest, Sym::ScissorTest, Sym::CullFace, Sym::PolygonOffsetFill,
                        Sym::AlphaTest, Sym::StencilTest, Sym::Blend, Sym::ColorLogicOp,
                        Sym::Texture2d, Sym::Fog, Sym::TextureGenS, Sym::TextureGenT,
-                       Sym::TextureGenR, Sym::TextureGenQ, Sym::None};
+                       Sym::TextureGenR, Sym::TextureGenQ, Sym::ClipPlane0, Sym::ClipPlane1,
+                       Sym::None};
 const Sym kSetFunc[] = {Sym::Never, Sym::Less, Sym::Equal, Sym::Lequal, Sym::Greater,
                         Sym::Notequal, Sym::Gequal, Sym::Always, Sym::None};
 const Sym kSetShade[] = {Sym::Flat, Sym::Smooth, Sym::None};
@@ -162,6 +164,7 @@ const Sym kSetTexgenMode[] = {Sym::ObjectLinear, Sym::EyeLinear, Sym::SphereMap,
 const Sym kSetTexgenPlane[] = {Sym::ObjectPlane, Sym::EyePlane, Sym::None};
 const Sym kSetFogMode[] = {Sym::Linear, Sym::Exp, Sym::Exp2, Sym::None};
 const Sym kSetAccumOp[] = {Sym::Accum, Sym::Load, Sym::Add, Sym::Mult, Sym::Return, Sym::None};
+const Sym kSetDrawBuffer[] = {Sym::Front, Sym::Back, Sym::None};
 
 struct SetDef {
     const char *name;
@@ -181,6 +184,7 @@ const SetDef kSets[] = {
     {"operand_rgb", kSetOperandRgb}, {"operand_alpha", kSetOperandAlpha},
     {"texgen_coord", kSetTexgenCoord}, {"texgen_mode", kSetTexgenMode},
     {"texgen_plane", kSetTexgenPlane}, {"fog_mode", kSetFogMode}, {"accum_op", kSetAccumOp},
+    {"draw_buffer", kSetDrawBuffer},
 };
 
 // ---- the command table -----------------------------------------------------------------
@@ -311,6 +315,10 @@ const CmdSpec kCommands[] = {
     {"accum_saturate", Kind::Render, Op::AccumSaturate, "b", "", "accum_saturate 0|1 (fixel only)"},
     // testing aids
     {"force_general_spans", Kind::Render, Op::ForceGeneralSpans, "b", "", "force_general_spans 0|1 (fixel only)"},
+    // user clip planes and colour buffers (docs/multipass.md)
+    {"clip_plane", Kind::Render, Op::ClipPlane, "u f f f f", "", "clip_plane 0|1 A B C D"},
+    {"draw_buffer", Kind::Render, Op::DrawBuffer, "e:draw_buffer", "", "draw_buffer front|back"},
+    {"swap_buffers", Kind::Render, Op::SwapBuffers, "", "", "swap_buffers"},
 };
 
 // ---- compiled signatures ---------------------------------------------------------------
@@ -1182,6 +1190,8 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
         if (c.spec->op == Op::ActiveTexture && p.a[0].i > 1)
             return fail(ln, "active_texture takes 0 or 1");
         if (c.spec->op == Op::TexCoord && p.a[0].i > 1) return fail(ln, "texcoord: unit 0 or 1");
+        if (c.spec->op == Op::ClipPlane && p.a[0].i > 1)
+            return fail(ln, "clip_plane: plane 0 or 1 (fixel has two)");
         if ((c.spec->op == Op::FogParams || c.spec->op == Op::FogDensity) && p.a[0].f < 0)
             return fail(ln, "the fog density must be >= 0");
         if (c.spec->op == Op::TexEnv && !tex_env_value(ln, p.a)) return false;

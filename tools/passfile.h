@@ -81,6 +81,8 @@ enum class Sym : uint16_t {
     Exp, Exp2,
     // accumulation operations (and Accum, Add)
     Load, Mult, Return,
+    // user clip planes (enable / disable)
+    ClipPlane0, ClipPlane1,
     Count_
 };
 
@@ -151,9 +153,12 @@ enum class Op : uint8_t {
     ClearAccum,     // a: f r g b a
     AccumSaturate,  // a: b  (fixel only)
     ForceGeneralSpans,  // a: b  (fixel only)
+    ClipPlane,      // a: u plane (0 or 1), f a b c d
+    DrawBuffer,     // a: e front|back
+    SwapBuffers,
     DrawArrays,     // array, mode, first, count
     DrawElements,   // array, mode, itype, idx8/idx16
-    Snapshot        // end of pass `pass`: store the colour buffer as its image
+    Snapshot        // end of pass `pass`: store the back colour buffer as its image
 };
 
 // One parsed argument.  Numbers keep the value as written (f, what GL gets) and its

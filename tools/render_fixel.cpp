@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "pixels.h"
 
@@ -153,6 +154,8 @@ fx_enum fx_of(pf::Sym s) {
     case Sym::Load: return FX_LOAD;
     case Sym::Mult: return FX_MULT;
     case Sym::Return: return FX_RETURN;
+    case Sym::ClipPlane0: return FX_CLIP_PLANE0;
+    case Sym::ClipPlane1: return FX_CLIP_PLANE1;
     default: return static_cast<fx_enum>(0);   // fixel flags FX_INVALID_ENUM
     }
 }
@@ -631,6 +634,25 @@ bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
         case Op::AccumSaturate: fx_accum_saturate(ctx, static_cast<int>(a[0].i)); break;
         case Op::ForceGeneralSpans:
             if (!force_general_) fx_force_general_spans(ctx, static_cast<int>(a[0].i));
+            break;
+        case Op::ClipPlane: {
+            fx_fixed eq[4] = {a[1].x, a[2].x, a[3].x, a[4].x};
+            fx_clip_plane(ctx, a[0].i ? FX_CLIP_PLANE1 : FX_CLIP_PLANE0, eq);
+            break;
+        }
+        case Op::DrawBuffer: fx_draw_buffer(ctx, fx_of(a[0].e)); break;
+        case Op::SwapBuffers:
+            // the images are taken of back_: it follows the exchange.  Band mode cannot
+            // swap inside a frame (FX_INVALID_OPERATION): the frame so far is finished,
+            // and the next one's bands load from and store to the exchanged frame buffers.
+            if (band_rows_ > 0) {
+                if (!end_frame(err)) return false;
+                std::swap(back_, front_);
+                if (!begin_frame(err)) return false;
+            } else {
+                fx_swap_buffers(ctx);
+                std::swap(back_, front_);
+            }
             break;
         case Op::DrawArrays:
         case Op::DrawElements: {

@@ -148,6 +148,8 @@ GLenum gl_of(pf::Sym s) {
     case Sym::Load: return GL_LOAD;
     case Sym::Mult: return GL_MULT;
     case Sym::Return: return GL_RETURN;
+    case Sym::ClipPlane0: return GL_CLIP_PLANE0;
+    case Sym::ClipPlane1: return GL_CLIP_PLANE1;
     default: return GL_NONE;
     }
 }
@@ -344,6 +346,9 @@ void GLRenderer::draw(const pf::Command &c) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + active_));
         glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
         glMatrixMode(GL_MODELVIEW);
+        // fx_draw_window does not clip: nor do the user planes here (GL_ENABLE_BIT restores them)
+        glDisable(GL_CLIP_PLANE0);
+        glDisable(GL_CLIP_PLANE1);
     }
     if (edge_check_) feedback(c);
     draw_vertices(c);
@@ -465,11 +470,40 @@ void GLRenderer::feedback(const pf::Command &c) {
     }
 }
 
+// OSMesa has one colour buffer (its visual is single-buffered: glDrawBuffer(GL_BACK) is
+// an error).  The back/front pair is emulated: GL's buffer holds the draw buffer and
+// other_ the other one (RGBA bytes, bottom row first).  Exchanging them copies GL's
+// colour out with glReadPixels and other_ in with glDrawPixels with every fragment
+// operation off; depth, stencil and accumulation buffers are shared, as in fixel.
+void GLRenderer::exchange_color() {
+    int w = f_.width, h = f_.height;
+    size_t n = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
+    if (other_.size() != n) other_.assign(n, 0);   // a colour buffer starts all zero
+    std::vector<uint8_t> cur(n);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, cur.data());
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    const GLenum off[] = {GL_SCISSOR_TEST, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_DEPTH_TEST,
+                          GL_BLEND, GL_COLOR_LOGIC_OP, GL_FOG, GL_DITHER};
+    for (GLenum cap : off) glDisable(cap);
+    for (int u = 0; u < 2; u++) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + u));
+        glDisable(GL_TEXTURE_2D);
+    }
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glWindowPos2i(0, 0);
+    glDrawPixels(w, h, GL_RGBA, GL_UNSIGNED_BYTE, other_.data());
+    glPopAttrib();
+    other_.swap(cur);
+}
+
 bool GLRenderer::snapshot(const pf::Command &c, const SnapFn &snap, std::string &err) {
     glFinish();
     int w = f_.width, h = f_.height;
     std::vector<uint8_t> rgba(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
-    if (native565_) {
+    if (drawing_front_) {   // the back buffer is the emulated one
+        rgba = other_;
+        if (!native565_) px::quantize_reference(f_.color_format, rgba);
+    } else if (native565_) {
         std::vector<uint8_t> raw(static_cast<size_t>(w) * static_cast<size_t>(h) * 2);
         glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, raw.data());
         // native-endian 16-bit words; to_rgba8 wants fixel's little-endian layout
@@ -650,6 +684,18 @@ bool GLRenderer::run(const SnapFn *snap, std::string &err) {
         case Op::AccumSaturate:        // fixel only: Mesa always wraps
         case Op::ForceGeneralSpans:    // fixel only
             break;
+        case Op::ClipPlane: {
+            GLdouble eq[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
+            glClipPlane(a[0].i ? GL_CLIP_PLANE1 : GL_CLIP_PLANE0, eq);
+            break;
+        }
+        case Op::DrawBuffer: {
+            bool front = a[0].e == pf::Sym::Front;
+            if (front != drawing_front_) exchange_color();
+            drawing_front_ = front;
+            break;
+        }
+        case Op::SwapBuffers: exchange_color(); break;
         case Op::DrawArrays:
         case Op::DrawElements: draw(c); break;
         case Op::Snapshot:

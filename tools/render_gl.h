@@ -35,6 +35,7 @@ private:
     void draw_vertices(const pf::Command &c);
     void feedback(const pf::Command &c);
     bool snapshot(const pf::Command &c, const SnapFn &snap, std::string &err);
+    void exchange_color();
 
     const pf::File &f_;
     osmesa_context *ctx_ = nullptr;
@@ -48,6 +49,10 @@ private:
     std::vector<float> fb_;
     std::vector<unsigned> tex_ids_;   // GL texture object of each File::textures entry
     int active_ = 0;                  // the active texture unit
+    // draw_buffer / swap_buffers: GL's one colour buffer holds the draw buffer, other_
+    // the other colour buffer (see exchange_color)
+    bool drawing_front_ = false;
+    std::vector<uint8_t> other_;
 };
 
 #endif
