@@ -85,7 +85,8 @@ EMB_AVR_CC   ?= avr-gcc
 EMB_AVR_ARCH := -mmcu=atmega2560
 $(EMB)/avr/report.txt: $(CORE_SRC) $(wildcard src/*.h) include/fixel.h $(EMB_SCR)/avrbuild.sh
 	@mkdir -p $(dir $@)
-	sh $(EMB_SCR)/avrbuild.sh "$(EMB_AVR_CC)" "$(EMB_AVR_ARCH)" $(EMB)/avr $(CORE_SRC) > $@ 2>&1 || true
+	sh $(EMB_SCR)/avrbuild.sh "$(EMB_AVR_CC)" "$(EMB_AVR_ARCH)" $(EMB)/avr $(CORE_SRC) > $@.tmp 2>&1 \
+	    && mv $@.tmp $@ || { cat $@.tmp; echo "embedded: the 16-bit-int (avr) build warns or fails"; exit 1; }
 
 # ---- sizes per target and per feature ---------------------------------------------------
 # FX_CFG_* options the core is asked to honour: each built once on the flash target to

@@ -151,7 +151,11 @@ typedef enum fx_format {
 
 /* A caller-owned image: rows of `stride` bytes, top row first.  Stencil planes are stored
  * one after another, each `height` rows of `stride` bytes, 1 bit per pixel (bit x & 7 of
- * byte x >> 3, least significant first). */
+ * byte x >> 3, least significant first).  `data` and `stride` must be multiples of the
+ * format's word: 2 bytes for FX_RGB565, FX_RGB565_BE, FX_DEPTH16 and FX_ACCUM16, 4 for
+ * FX_RGBA8888, FX_XRGB8888 and FX_DEPTH24 (stencil: any); `stride` lies between the
+ * row's bytes and 8 * FX_MAX_SIZE.  fx_buffer_init and fx_attach refuse other
+ * descriptions with FX_INVALID_VALUE. */
 typedef struct fx_buffer {
     void *data;
     uint16_t width;
@@ -261,7 +265,7 @@ typedef enum fx_enum {
      * FX_PRIMARY_COLOR, FX_PREVIOUS; operands: FX_SRC_COLOR, FX_ONE_MINUS_SRC_COLOR,
      * FX_SRC_ALPHA, FX_ONE_MINUS_SRC_ALPHA */
     FX_TEXTURE0 = 0xD70, FX_TEXTURE1, FX_CONSTANT, FX_PRIMARY_COLOR, FX_PREVIOUS,
-    /* texture coordinate generation */
+    /* texture coordinate generation (FX_SPHERE_MAP is reserved: refused, see fx_texgen_mode) */
     FX_OBJECT_LINEAR = 0xD90, FX_EYE_LINEAR, FX_SPHERE_MAP,
     /* fog modes (FX_LINEAR above) */
     FX_EXP = 0xDA0, FX_EXP2,
@@ -363,7 +367,7 @@ typedef struct fx_state {
 
 typedef struct fx_texgen {
     uint8_t enabled;                    /* bit k: coordinate k (s t r q) is generated */
-    uint8_t mode[4];                    /* 0 OBJECT_LINEAR 1 EYE_LINEAR 2 SPHERE_MAP */
+    uint8_t mode[4];                    /* 0 OBJECT_LINEAR 1 EYE_LINEAR */
     fx_fixed object_plane[4][4];
     fx_fixed eye_plane[4][4];           /* as given, times the inverse modelview */
 } fx_texgen;
@@ -504,14 +508,16 @@ fx_error fx_texture_wrap(fx_texture *tex, fx_enum wrap_s, fx_enum wrap_t);
  * FX_ALPHA_SCALE take 1, 2 or 4 (as an integer). */
 void fx_tex_env(fx_context *ctx, fx_enum pname, int32_t value);
 void fx_tex_env_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a);
-/* Texture coordinates of unit `unit`: size 2..4 components of FX_FIXED_TYPE or
- * FX_SHORT (times scale); NULL disables the array and the current coordinates apply. */
+/* Texture coordinates of unit `unit`: size 1..4 components (s; s t; s t r; s t r q, the
+ * missing ones t = r = 0, q = 1, as glTexCoordPointer) of FX_FIXED_TYPE or FX_SHORT
+ * (times scale); NULL disables the array and the current coordinates apply. */
 void fx_texcoord_array(fx_context *ctx, uint8_t unit, uint8_t size, fx_enum type,
                        int32_t stride, uint32_t count, fx_fixed scale, const void *pointer);
 void fx_texcoord(fx_context *ctx, uint8_t unit, fx_fixed s, fx_fixed t, fx_fixed r, fx_fixed q);
 /* Texture coordinate generation on the active unit: coord FX_TEXTURE_GEN_S .. _Q (enable
- * each with fx_enable), mode FX_OBJECT_LINEAR, FX_EYE_LINEAR or FX_SPHERE_MAP, plane as
- * GL (the eye plane is transformed by the inverse of the current modelview). */
+ * each with fx_enable), mode FX_OBJECT_LINEAR or FX_EYE_LINEAR, plane as GL (the eye
+ * plane is transformed by the inverse of the current modelview).  FX_SPHERE_MAP is
+ * reserved: fixel does not generate sphere maps and refuses it with FX_INVALID_ENUM. */
 void fx_texgen_mode(fx_context *ctx, fx_enum coord, fx_enum mode);
 void fx_texgen_plane(fx_context *ctx, fx_enum coord, fx_enum mode, const fx_fixed plane[4]);
 /* Fog, per fragment from the interpolated eye distance |z_eye|: FX_LINEAR, FX_EXP,

@@ -88,10 +88,12 @@ typedef struct fx_raster {
     struct fx_work *work;       /* the context's scratch (below) */
 } fx_raster;
 
-/* Clip planes: near z >= -w, far z <= w, w >= FX_CLIP_W_MIN, and the guard band
- * |x|, |y| <= FX_GUARD_BAND * w.  Triangles crossing only the viewport edge are not cut
- * (the rasterizer bounds itself to the viewport), so they keep their exact edges. */
-#define FX_GUARD_BAND 2
+/* Clip planes: near z >= -w, far z <= w, w >= FX_CLIP_W_MIN, and the guard band: window
+ * x and y within +-FX_GUARD_PIXELS, whatever the viewport (an origin within
+ * +-FX_MAX_VIEWPORT and 1.5 of the largest viewport's width beyond it).  Triangles
+ * crossing only the viewport edge are not cut (the rasterizer bounds itself to the
+ * viewport), so they keep their exact edges. */
+#define FX_GUARD_PIXELS (FX_MAX_VIEWPORT + 3 * FX_MAX_VIEWPORT / 2)
 #define FX_CLIP_W_MIN 1
 #define FX_CLIP_PLANES 7
 /* A triangle gains at most one vertex per plane (3 + 7 + user planes); two spare slots

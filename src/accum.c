@@ -106,14 +106,15 @@ void fx_accum(fx_context *ctx, fx_enum op, fx_fixed value)
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
-    if (fx_record_op(ctx, FX_REC_ACCUM, (uint32_t)op, value))
-        return;
     cb = fx_draw_target(ctx);
-    /* GL: no accumulation buffer (or nothing to read) is an invalid operation */
+    /* GL: no accumulation buffer (or nothing to read) is an invalid operation; checked
+     * before a band frame records the call (attachments cannot change while it does) */
     if (ctx->accum.data == NULL || cb == NULL) {
         fx_set_error(ctx, FX_INVALID_OPERATION);
         return;
     }
+    if (fx_record_op(ctx, FX_REC_ACCUM, (uint32_t)op, value))
+        return;
     if (!fx_window_box(ctx, &ctx->accum, &box))
         return;
     if (op == FX_RETURN && ctx->state.color_mask != 0)

@@ -128,6 +128,8 @@ int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value)
 /* The window rows of a triangle's y extent into its record's header.  Window y (1/256
  * pixel) lies within the guard band, |y| <= 256 FX_GUARD_PIXELS < 2^22, so the offset
  * 2^22 keeps the divisions by 256 on non-negative numbers and the rows fit 16 bits. */
+#define FX_ROW_OFFSET ((int32_t)1 << 22)
+
 static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
 {
     fx_rec_header h;
@@ -137,8 +139,8 @@ static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
         if (v[k]->y > hi) hi = v[k]->y;
     }
     memcpy(&h, payload - sizeof h, sizeof h);
-    h.row_hi = (int16_t)(((hi - 128 + (1 << 22)) >> 8) - (1 << 14));
-    h.row_lo = (int16_t)(((lo + 128 + 255 + (1 << 22)) >> 8) - (1 << 14));
+    h.row_hi = (int16_t)(((hi - 128 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));
+    h.row_lo = (int16_t)(((lo + 128 + 255 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));
     memcpy(payload - sizeof h, &h, sizeof h);
 }
 

@@ -16,7 +16,8 @@
 
 /* Plane distance d = w_scale * w + sign * p[coord] - bias; a point is inside if d >= 0.
  * User planes (attr != 0) take d from that attribute: the eye-space distance, which is
- * affine in the clip-space interpolation parameter like every attribute. */
+ * affine in the clip-space interpolation parameter like every attribute.  The guard band
+ * (w_scale 0) is a window range, the same for every viewport (plane_distance). */
 typedef struct clip_plane {
     uint8_t coord;
     int8_t sign;
@@ -29,10 +30,10 @@ static const clip_plane planes[FX_CLIP_PLANES] = {
     { 2, 1, 1, 0, 0 },                  /* near: z >= -w */
     { 2, -1, 1, 0, 0 },                 /* far: z <= w */
     { 3, 0, 1, FX_CLIP_W_MIN, 0 },      /* w >= FX_CLIP_W_MIN: the divide by w is safe */
-    { 0, 1, FX_GUARD_BAND, 0, 0 },      /* x >= -G w */
-    { 0, -1, FX_GUARD_BAND, 0, 0 },     /* x <= G w */
-    { 1, 1, FX_GUARD_BAND, 0, 0 },      /* y >= -G w */
-    { 1, -1, FX_GUARD_BAND, 0, 0 },     /* y <= G w */
+    { 0, 1, 0, 0, 0 },                  /* window x >= -FX_GUARD_PIXELS */
+    { 0, -1, 0, 0, 0 },                 /* window x <= FX_GUARD_PIXELS */
+    { 1, 1, 0, 0, 0 },                  /* window y >= -FX_GUARD_PIXELS */
+    { 1, -1, 0, 0, 0 },                 /* window y <= FX_GUARD_PIXELS */
 };
 
 static const clip_plane user_plane_table[FX_USER_CLIP_PLANES] = {
@@ -40,25 +41,34 @@ static const clip_plane user_plane_table[FX_USER_CLIP_PLANES] = {
     { 0, 0, 0, 0, FX_ATTR_UCLIP + 1 },
 };
 
-/* The int64 bounds below assume |d| < 3 * 2^31, i.e. a guard band of at most 2. */
-typedef char fx_guard_band_fits[FX_GUARD_BAND <= 2 ? 1 : -1];
-
-static int64_t plane_distance(const clip_plane *pl, const int32_t p[4])
+/* The guard band: window x (o + (x / w + 1) b, o the viewport origin, b = 128 times its
+ * width, in 1/256 pixel) >= -G is (G + o + b) w + b x >= 0, and <= G is (G - o - b) w -
+ * b x >= 0; likewise y.  G + |o| + b <= 2^22 and b <= 2^19: |d| < 2^54.  Every viewport
+ * lies inside with 2048 pixels to spare (|o| <= 2^20, 2 b <= 2^20, G = 2.5 * 2^20), so
+ * no triangle with its vertices in the band is cut and its edges stay exactly those of
+ * its vertices. */
+static int64_t plane_distance(const clip_plane *pl, const int32_t p[4], const fx_viewmap *m)
 {
+    if (pl->w_scale == 0) {
+        int64_t b = (int64_t)(pl->coord ? m->h : m->w) * 128;
+        int64_t o = pl->coord ? m->y0 : m->x0;
+        return ((int64_t)FX_GUARD_PIXELS * 256 + pl->sign * (o + b)) * p[3] +
+               pl->sign * b * p[pl->coord];
+    }
     return (int64_t)pl->w_scale * p[3] + (int64_t)pl->sign * p[pl->coord] - pl->bias;
 }
 
 /* Bit k set: v is outside frustum plane k; bit FX_CLIP_PLANES + k: outside enabled user
  * plane k. */
-static uint16_t outcode(const fx_clip_vertex *v, uint8_t user)
+static uint16_t outcode(const fx_clip_vertex *v, const fx_viewmap *m)
 {
     uint16_t code = 0;
     uint8_t k;
     for (k = 0; k < FX_CLIP_PLANES; k++)
-        if (plane_distance(&planes[k], &v->a[FX_ATTR_POS]) < 0)
+        if (plane_distance(&planes[k], &v->a[FX_ATTR_POS], m) < 0)
             code = (uint16_t)(code | (1u << k));
     for (k = 0; k < FX_USER_CLIP_PLANES; k++)
-        if ((user & (1u << k)) && v->a[FX_ATTR_UCLIP + k] < 0)
+        if ((m->user_planes & (1u << k)) && v->a[FX_ATTR_UCLIP + k] < 0)
             code = (uint16_t)(code | (1u << (FX_CLIP_PLANES + k)));
     return code;
 }
@@ -79,7 +89,7 @@ static void bary_attrs(const fx_clip_vertex tri[3], const fx_bary *b, uint8_t fi
 }
 
 static int64_t bary_distance(const fx_clip_vertex tri[3], const clip_plane *pl,
-                             const fx_bary *b)
+                             const fx_bary *b, const fx_viewmap *m)
 {
     int32_t p[4];
     if (pl->attr != 0) {
@@ -87,7 +97,7 @@ static int64_t bary_distance(const fx_clip_vertex tri[3], const clip_plane *pl,
         return p[0];
     }
     bary_attrs(tri, b, FX_ATTR_POS, 4, p);
-    return plane_distance(pl, p);
+    return plane_distance(pl, p, m);
 }
 
 /* Appends b to the polygon unless it is full (only rounding-only crossings can get
@@ -100,14 +110,21 @@ static uint8_t emit(fx_bary *poly, uint8_t n, const fx_bary *b)
 }
 
 /* Appends the point where edge inside -> outside meets the plane (d_in > 0 > d_out):
- * t = d_in / (d_in - d_out) in S1.30 (d_in < 2^33, so d_in << 30 fits), then each
- * weight moves from the inside vertex by t towards the outside one. */
+ * t = d_in / (d_in - d_out) in S1.30, then each weight moves from the inside vertex by t
+ * towards the outside one.  Both terms are halved until the divisor is below 2^33, so
+ * d_in << 30 fits: only guard-band distances (up to 2^54) need it, and there t keeps
+ * 30 bits. */
 static uint8_t emit_crossing(fx_bary *poly, uint8_t n, const fx_bary *in, int64_t d_in,
                              const fx_bary *out, int64_t d_out)
 {
     fx_bary cut;
-    int64_t t = fx_div_round64(d_in * FX_BARY_ONE, d_in - d_out);
+    int64_t den = d_in - d_out, t;
     uint8_t k;
+    while (den >= ((int64_t)1 << 33)) {
+        d_in >>= 1;
+        den >>= 1;
+    }
+    t = fx_div_round64(d_in * FX_BARY_ONE, den);
     for (k = 0; k < 3; k++) {
         int64_t step = t * ((int64_t)out->b[k] - in->b[k]);
         cut.b[k] = in->b[k] + (int32_t)fx_shr64(step + (FX_BARY_ONE / 2), 30);
@@ -119,14 +136,14 @@ static uint8_t emit_crossing(fx_bary *poly, uint8_t n, const fx_bary *in, int64_
  * A vertex on the plane counts as inside and adds no crossing, so no duplicates appear.
  * Returns the new count. */
 static uint8_t clip_pass(const fx_clip_vertex tri[3], const clip_plane *pl, const fx_bary *in,
-                         uint8_t n, fx_bary *out)
+                         uint8_t n, fx_bary *out, const fx_viewmap *map)
 {
-    int64_t d_first = bary_distance(tri, pl, &in[0]);
+    int64_t d_first = bary_distance(tri, pl, &in[0], map);
     int64_t d_cur = d_first;
     uint8_t m = 0, k;
     for (k = 0; k < n; k++) {
         uint8_t next = (uint8_t)(k + 1u < n ? k + 1u : 0u);
-        int64_t d_next = next != 0 ? bary_distance(tri, pl, &in[next]) : d_first;
+        int64_t d_next = next != 0 ? bary_distance(tri, pl, &in[next], map) : d_first;
         if (d_cur >= 0) m = emit(out, m, &in[k]);
         if (d_cur > 0 && d_next < 0) m = emit_crossing(out, m, &in[k], d_cur, &in[next], d_next);
         else if (d_cur < 0 && d_next > 0)
@@ -137,7 +154,7 @@ static uint8_t clip_pass(const fx_clip_vertex tri[3], const clip_plane *pl, cons
 }
 
 uint8_t fx_clip_polygon(const fx_clip_vertex tri[3], fx_bary poly[FX_CLIP_MAX_VERTS],
-                        fx_bary scratch[FX_CLIP_MAX_VERTS], uint8_t user_planes)
+                        fx_bary scratch[FX_CLIP_MAX_VERTS], const fx_viewmap *map)
 {
     fx_bary *in = scratch, *out = poly, *swap;
     uint8_t n = 3, k;
@@ -149,11 +166,11 @@ uint8_t fx_clip_polygon(const fx_clip_vertex tri[3], fx_bary poly[FX_CLIP_MAX_VE
         const clip_plane *pl;
         if (k < FX_CLIP_PLANES)
             pl = &planes[k];
-        else if (user_planes & (1u << (k - FX_CLIP_PLANES)))
+        else if (map->user_planes & (1u << (k - FX_CLIP_PLANES)))
             pl = &user_plane_table[k - FX_CLIP_PLANES];
         else
             continue;
-        n = clip_pass(tri, pl, in, n, out);
+        n = clip_pass(tri, pl, in, n, out, map);
         if (n < 3) return 0;
         swap = in;
         in = out;
@@ -178,15 +195,15 @@ void fx_viewmap_init(fx_viewmap *map, const fx_state *state)
     map->depth_far = fx_clamp32(state->depth_far, 0, FX_ONE);
 }
 
-/* (c / w + 1) * size / 2 in 1/256 pixel, rounded: |c + w| < 2^32 and size <= 2^12 keep
- * the numerator below 2^51.  The result is held to the guard band, which only vertices
- * moved off it by the rounding of an intersection can leave. */
-static int32_t map_axis(int32_t c, int32_t w, int32_t size)
+/* Window coordinate o + (c / w + 1) * size / 2 in 1/256 pixel (o the viewport origin),
+ * rounded: |c + w| < 2^32 and size <= 2^12 keep the numerator below 2^51.  The result
+ * is held to the guard band, which only vertices moved off it by the rounding of an
+ * intersection can leave. */
+static int32_t map_axis(int32_t o, int32_t c, int32_t w, int32_t size)
 {
-    int64_t q = fx_div_round64(((int64_t)c + w) * size * 128, w);
-    int64_t lo = (int64_t)(1 - FX_GUARD_BAND) * size * 128;
-    int64_t hi = (int64_t)(1 + FX_GUARD_BAND) * size * 128;
-    return (int32_t)(q < lo ? lo : (q > hi ? hi : q));
+    const int64_t lim = (int64_t)FX_GUARD_PIXELS * 256;
+    int64_t q = o + fx_div_round64(((int64_t)c + w) * size * 128, w);
+    return (int32_t)(q < -lim ? -lim : (q > lim ? lim : q));
 }
 
 /* Window depth n + (z / w + 1) / 2 * (f - n) in FX_Z units.  First as a fraction of 2^32:
@@ -210,8 +227,8 @@ static void map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
     const int32_t *p = &v->a[FX_ATTR_POS];
     int32_t w = p[3] < FX_CLIP_W_MIN ? FX_CLIP_W_MIN : p[3];
     uint8_t k;
-    out->x = m->x0 + map_axis(p[0], w, m->w);
-    out->y = m->y0 + map_axis(p[1], w, m->h);
+    out->x = map_axis(m->x0, p[0], w, m->w);
+    out->y = map_axis(m->y0, p[1], w, m->h);
     out->z = map_depth(m, p[2], w);
     out->w = w;
     for (k = 0; k < 4; k++) out->rgba[k] = fx_clamp32(colour->a[FX_ATTR_RGBA + k], 0, FX_C_MAX);
@@ -263,15 +280,15 @@ void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
     fx_bary *poly = r->work->poly;
     fx_bary *scratch_poly = r->work->clip_scratch.poly;
     fx_vtx *window = r->work->clip_scratch.window;
-    uint16_t c0 = outcode(&tri[0], map->user_planes);
-    uint16_t c1 = outcode(&tri[1], map->user_planes);
-    uint16_t c2 = outcode(&tri[2], map->user_planes);
+    uint16_t c0 = outcode(&tri[0], map);
+    uint16_t c1 = outcode(&tri[1], map);
+    uint16_t c2 = outcode(&tri[2], map);
     uint8_t n;
     if ((c0 & c1 & c2) != 0) return;
     if ((c0 | c1 | c2) == 0) {
         raster_unclipped(r, map, tri, window);
         return;
     }
-    n = fx_clip_polygon(tri, poly, scratch_poly, map->user_planes);
+    n = fx_clip_polygon(tri, poly, scratch_poly, map);
     if (n >= 3) raster_fan(r, map, tri, poly, n, window);
 }

@@ -79,10 +79,11 @@ static int32_t fx_exp_neg(int64_t x)
     return fx_exp2_neg((x * FX_LOG2E) >> 16);
 }
 
-int32_t fx_fog_factor(const fx_state *st, int32_t c)
+/* c is the fog coordinate; its magnitude (up to 2^31, INT32_MIN included) is taken in
+ * 64 bits: density * |c| < 2^62, (end - |c|) * 2^16 < 2^49. */
+int32_t fx_fog_factor(const fx_state *st, int32_t coord)
 {
-    int64_t dc, f;
-    if (c < 0) c = -c;
+    int64_t c = coord < 0 ? -(int64_t)coord : coord, dc, f;
     switch (st->fog_mode) {
     case 0: /* LINEAR */
         if (st->fog_end == st->fog_start)
@@ -99,9 +100,11 @@ int32_t fx_fog_factor(const fx_state *st, int32_t c)
     }
 }
 
+/* f comes from a run's linear steps, which may overshoot [0, 1] by a few 2^-16 at a
+ * run's end: held to it, so 65536 - g never wraps. */
 void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3])
 {
-    uint32_t k, g = (uint32_t)f;
+    uint32_t k, g = (uint32_t)fx_clamp32(f, 0, FX_F_ONE);
     for (k = 0; k < 3; k++)
         rgb[k] = (rgb[k] * g + ((uint32_t)st->fog_color[k] << 8) * (65536u - g) + 32768u) >> 16;
 }

@@ -173,8 +173,10 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
  * Clang inline on request only.  Elsewhere it is a plain inline (slower, same bytes). */
 #if defined(__GNUC__)
 #define FX_ALWAYS_INLINE inline __attribute__((always_inline))
+#define FX_NOINLINE __attribute__((noinline))
 #else
 #define FX_ALWAYS_INLINE inline
+#define FX_NOINLINE
 #endif
 
 /* Floor division and floor shift of signed values, portable (C99 leaves >> of a
@@ -252,11 +254,9 @@ void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
                         const fx_fixed object[4], const fx_fixed eye[4], int32_t out[4]);
 
 
-/* Window x, y the clipper can produce, in pixels: viewport origin within
- * +-FX_MAX_VIEWPORT plus the guard band, (FX_GUARD_BAND + 1) / 2 viewport widths beyond
- * it.  fx_draw_window stays within FX_MAX_WINDOW_COORD, which is smaller. */
-#define FX_VTX_XY_MAX_PIXELS \
-    (FX_MAX_VIEWPORT + (FX_GUARD_BAND + 1) * FX_MAX_VIEWPORT / 2)
+/* Window x, y the clipper can produce, in pixels: the guard band.  fx_draw_window stays
+ * within FX_MAX_WINDOW_COORD, which is smaller. */
+#define FX_VTX_XY_MAX_PIXELS FX_GUARD_PIXELS
 
 
 /* The viewport and depth range of a draw, bounded to the documented limits. */
@@ -274,7 +274,7 @@ void fx_viewmap_init(fx_viewmap *map, const fx_state *state);
  * Writes the polygon, in tri's winding, to poly and returns its vertex count (0 when
  * fewer than 3 remain); scratch is working memory. */
 uint8_t fx_clip_polygon(const fx_clip_vertex tri[3], fx_bary poly[FX_CLIP_MAX_VERTS],
-                        fx_bary scratch[FX_CLIP_MAX_VERTS], uint8_t user_planes);
+                        fx_bary scratch[FX_CLIP_MAX_VERTS], const fx_viewmap *map);
 
 /* Maps polygon vertex b of tri to window coordinates; flat != 0 gives it tri[2]'s colour
  * (the provoking vertex of the original triangle). */

@@ -487,12 +487,10 @@ int fx_mat_affine_inverse(const fx_fixed m[16], fx_fixed inv[16])
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++)
             inv[j * 4 + i] = fx_sat32(fx_div_round64(cof[j * 3 + i] * ((int64_t)1 << 32), det));
-    for (i = 0; i < 3; i++) {
-        int64_t sum = 0;
-        for (j = 0; j < 3; j++)
-            sum += (int64_t)inv[j * 4 + i] * m[12 + j];
-        inv[12 + i] = fx_sat32(-fx_div_round64(sum, FX_ONE));
-    }
+    /* -A^-1 t: row i of A^-1 (stride 4) times (t, 1), whose fourth term inv[12 + i] is
+     * still 0; fx_dot4 sums the products of up to 2^62 without overflow */
+    for (i = 0; i < 3; i++)
+        inv[12 + i] = fx_sat32(-(int64_t)fx_dot4(&inv[i], 4, &m[12]));
     inv[15] = FX_ONE;
     return 1;
 }

@@ -101,13 +101,15 @@ static int64_t fx_offset_z(int32_t z, int64_t off)
     return v;
 }
 
-/* Some value is not linear in window space: perspective, fog by EXP / EXP2, or a
- * projective texture coordinate (q differs between the vertices). */
+/* Some value is not linear in window space: perspective, fog in any mode (EXP and EXP2
+ * are curves; LINEAR bends where the coordinate crosses start or end, the clamp to
+ * [0, 1], or 0, the magnitude, and a span stepped linearly would cut across the bend:
+ * finding D16), or a projective texture coordinate (q differs between the vertices). */
 static int fx_tri_nonlinear(const fx_tri *t)
 {
     const fx_raster *r = t->r;
     uint32_t u;
-    if (!t->affine || (r->fog && r->st->fog_mode != 0))
+    if (!t->affine || r->fog)
         return 1;
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
         if ((r->texturing & (1u << u)) &&
@@ -185,6 +187,17 @@ static int64_t fx_weight_clamp(int64_t w)
     return w > lim ? lim : (w < -lim ? -lim : w);
 }
 
+/* b / sum as 0.30 through r = 2^60 / sum, clamped.  |b| < 2^32 (l < 2^31, q <= 2^30);
+ * b * r overflows only where |b| >= 2 sum, and there the quotient is beyond 2^31 - 12,
+ * so the clamp's value is known without it.  Out of line: one copy for both weights. */
+static FX_NOINLINE int64_t fx_persp_weight(int64_t b, int64_t sum, int64_t r)
+{
+    const int64_t lim = ((int64_t)1 << 30) - 1;
+    if (b >= 2 * sum) return lim;
+    if (b <= -2 * sum) return -lim;
+    return fx_weight_clamp(fx_shr64(b * r, 30));
+}
+
 /* Weights at the point whose edge functions are e1, e2 (opposite vertices 1 and 2). */
 static void fx_weights_at(const fx_tri *t, int64_t e1, int64_t e2, fx_weights *w)
 {
@@ -200,16 +213,21 @@ static void fx_weights_at(const fx_tri *t, int64_t e1, int64_t e2, fx_weights *w
         int64_t sum = b0 + b1 + b2;
         if (sum > 0) {  /* <= 0 only for w ratios beyond 2^30 or far off the triangle */
             int64_t r = ((int64_t)1 << 60) / sum;
-            w->m1 = fx_weight_clamp(fx_shr64(b1 * r, 30));
-            w->m2 = fx_weight_clamp(fx_shr64(b2 * r, 30));
+            w->m1 = fx_persp_weight(b1, sum, r);
+            w->m2 = fx_persp_weight(b2, sum, r);
         }
     }
 }
 
-/* base + d1 w1 + d2 w2 for |d| < 2^32 and weights from fx_weights_at: below 2^63. */
+/* base + (d1 w1 + d2 w2) / 2^30, floored, for |d| < 2^32 and weights from
+ * fx_weights_at (within [-2^29, 1.5 * 2^30] off the triangle): each product is below
+ * 1.5 * 2^62 but their sum may not be, so the two are shifted apart and their low 30
+ * bits added separately (exactly the floor of the whole sum). */
 static int64_t fx_lerp2(int64_t base, int64_t d1, int64_t d2, int64_t w1, int64_t w2)
 {
-    return base + fx_shr64(d1 * w1 + d2 * w2, 30);
+    const int64_t low = ((int64_t)1 << 30) - 1;
+    int64_t p1 = d1 * w1, p2 = d2 * w2;
+    return base + fx_shr64(p1, 30) + fx_shr64(p2, 30) + (((p1 & low) + (p2 & low)) >> 30);
 }
 
 static int64_t fx_attr(const fx_weights *w, int32_t a0, int32_t a1, int32_t a2)
@@ -231,7 +249,7 @@ static void fx_texcoord_at(const fx_tri *t, const fx_weights *w, uint32_t u, int
         *pu = *pv = 0;
         return;
     }
-    /* |s| < 2^33 and size <= 2^11: s * size * 2^16 < 2^60 */
+    /* |s| < 2^34 (weights of fx_weights_at) and size <= 2^11: s * size * 2^16 < 2^61 */
     *pu = s * tex->width * ((int64_t)1 << FX_UV_FRAC) / q;
     *pv = tt * tex->height * ((int64_t)1 << FX_UV_FRAC) / q;
     if (*pu > lim) *pu = lim;
@@ -498,7 +516,10 @@ static int32_t fx_max3(int32_t a, int32_t b, int32_t c)
 }
 
 /* Polygon offset (GL 1.5 3.5.5): factor * max|dz/dx|,|dz/dy| + units * r, in FX_Z units,
- * where r is one LSB of the attached depth buffer. */
+ * where r is one LSB of the attached depth buffer.  The slope of a sliver reaches 2^61;
+ * held to 2^47 it still saturates the depth (fx_offset_z) for any factor but 0: a factor
+ * of one LSB gives 2^31, units add at most 2^29 (2^14 * 2^31 >> 16).  The product is
+ * taken in two parts: (slope >> 16) * factor < 2^62, the low part and units < 2^48. */
 static int64_t fx_offset(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
                          const fx_vtx *v2, int64_t area2)
 {
@@ -512,8 +533,10 @@ static int64_t fx_offset(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
     if (ny < 0) ny = -ny;
     m = nx > ny ? nx : ny;
     slope = (m / area2) * 256 + ((m % area2) * 256) / area2;
+    if (slope > ((int64_t)1 << 47)) slope = (int64_t)1 << 47;
     lsb = (int64_t)1 << (r->depth_bits == 16 ? FX_Z_FRAC + 8 : FX_Z_FRAC);
-    return fx_shr64(slope * r->offset_factor + lsb * r->offset_units, 16);
+    return (slope >> 16) * r->offset_factor +
+           fx_shr64((slope & 0xFFFF) * r->offset_factor + lsb * r->offset_units, 16);
 }
 
 /* The triangle's pixel bounds inside the clip rectangle, in memory coordinates. */

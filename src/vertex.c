@@ -388,9 +388,10 @@ void fx_depth_sort(fx_context *ctx, uint16_t *indices, uint32_t triangles, int32
             fx_set_error(ctx, FX_INVALID_VALUE);
             return;
         }
-    /* three eye z below 2^31 each: their sum over 2 still fits the keys */
+    /* the key is the centroid's eye z, the sum of three int32 over 3 (truncated, which
+     * keeps the order): it fits int32 wherever the vertices are */
     for (i = 0; i < triangles; i++)
-        keys[i] = (int32_t)fx_shr64(triangle_eye_z(ctx, indices + 3u * i), 1);
+        keys[i] = (int32_t)(triangle_eye_z(ctx, indices + 3u * i) / 3);
     /* binary insertion: stable, in place, no recursion; the farthest (most negative
      * eye z, GL looks down -z) first */
     for (i = 1; i < triangles; i++) {

@@ -1,7 +1,8 @@
 #!/bin/sh
 # avrbuild.sh CC ARCH OUTDIR SRC...  The 16-bit-int target (AVR: int is 16 bits): every
 # core file compiled with the core's warning set; reports what compiles, the warnings
-# (-Wconversion finds int-width assumptions) and the flash size.  Not a gate yet.
+# (-Wconversion finds int-width assumptions) and the flash size.  Exits 1 when a file
+# fails to compile or warns: the core must stay clean on 16-bit int.
 cc=$1 arch=$2 out=$3
 shift 3
 mkdir -p "$out"
@@ -32,3 +33,4 @@ size=0
 [ -n "$objs" ] && size=$(avr-size $objs | awk 'NR > 1 {s += $1 + $2} END {print s}')
 echo "avr ($cc $arch, 16-bit int): $ok files compile, $bad fail, $warn warnings; $size bytes of flash for the files that compile"
 echo "$details" | sed '/^$/d'
+[ "$bad" -eq 0 ] && [ "$warn" -eq 0 ]

@@ -248,14 +248,6 @@ static void finding(const char *fmt, const char *a, long b, long c)
     abort();
 }
 
-/* Known findings not yet fixed can be silenced while hunting for more:
- * FUZZ_IGNORE=tag,tag (tags in tests/fuzz/README.md). */
-static int ignored(const char *tag)
-{
-    const char *e = getenv("FUZZ_IGNORE");
-    return e != NULL && strstr(e, tag) != NULL;
-}
-
 /* ---- memory handed to fixel ------------------------------------------------------------ */
 #define GUARD 32
 #define GPAT 0xA5
@@ -1125,8 +1117,8 @@ static int do_op(rd *r, int op)
         e = renum(r, set_texgen_coord);
         e2 = renum(r, set_texgen_mode);
         fx_texgen_mode(ctx, e, e2);
-        if (!is_in(e, set_texgen_coord) ||
-            (e2 != FX_OBJECT_LINEAR && e2 != FX_EYE_LINEAR && e2 != FX_SPHERE_MAP))
+        /* FX_SPHERE_MAP is reserved and refused (fixel.h, X8) */
+        if (!is_in(e, set_texgen_coord) || (e2 != FX_OBJECT_LINEAR && e2 != FX_EYE_LINEAR))
             expect(FX_INVALID_ENUM, clear, "fx_texgen_mode");
         break;
     case OP_TEXGEN_PLANE: {
@@ -1140,8 +1132,7 @@ static int do_op(rd *r, int op)
         e = renum(r, set_texgen_coord);
         e2 = renum(r, set_texgen_mode);
         fx_texgen_plane(ctx, e, e2, r8(r) < 10 ? NULL : (const fx_fixed *)(const void *)g->data);
-        if (!is_in(e, set_texgen_coord) ||
-            (e2 != FX_OBJECT_LINEAR && e2 != FX_EYE_LINEAR && e2 != FX_SPHERE_MAP))
+        if (!is_in(e, set_texgen_coord) || (e2 != FX_OBJECT_LINEAR && e2 != FX_EYE_LINEAR))
             expect(FX_INVALID_ENUM, clear, "fx_texgen_plane");
         break;
     }
@@ -1160,8 +1151,14 @@ static int do_op(rd *r, int op)
         break;
     case OP_ACCUM:
         e = renum(r, set_accum_op);
-        fx_accum(ctx, e, rfix(r));
-        if (!is_in(e, set_accum_op)) expect(FX_INVALID_ENUM, clear, "fx_accum");
+        {
+            /* Y1, Y2 (and W11 in a recording frame): the attachments as they are now */
+            int no_target = ctx->accum.data == NULL ||
+                            ctx->color[ctx->state.draw_back ? 0 : 1].data == NULL;
+            fx_accum(ctx, e, rfix(r));
+            if (!is_in(e, set_accum_op)) expect(FX_INVALID_ENUM, clear, "fx_accum");
+            else if (no_target) expect(FX_INVALID_OPERATION, clear, "fx_accum");
+        }
         break;
     case OP_CLEAR_ACCUM:
         fx_clear_accum(ctx, rfix(r), rfix(r), rfix(r), rfix(r));
@@ -1210,8 +1207,7 @@ static int do_op(rd *r, int op)
                              (uint16_t)(r8(r) < 200 ? r8(r) : r16(r)), r8(r) < 200 ? 24 : r8(r),
                              (uint8_t)(r8(r) % 10), (uint8_t)(r8(r) % 3), r32(r), r32(r), r32(r),
                              r32(r), r32(r));
-        if (got != FX_NO_ERROR && memcmp(&before, g->data, sizeof before) != 0 &&
-            !ignored("band-memory-plan"))
+        if (got != FX_NO_ERROR && memcmp(&before, g->data, sizeof before) != 0)
             finding("fx_band_memory changed *plan on error%s", "", 0, 0);
         break;
     }
@@ -1662,8 +1658,7 @@ static int run_ops(rd *r, int equiv)
             finding("the pending error %s%ld was replaced by %ld", "", (long)pending, (long)W.ctx->error);
         if (pending == FX_NO_ERROR && W.ctx->error != FX_NO_ERROR &&
             W.ctx->error != FX_OUT_OF_MEMORY && W.ctx->error != FX_BAND_ABORTED &&
-            op != OP_INIT && op != OP_GET_ERROR &&
-            !(op == OP_FRAME_END && ignored("band-accum-deferred"))) {
+            op != OP_INIT && op != OP_GET_ERROR) {
             /* everything but fx_work, the draw path's scratch */
             const size_t len = offsetof(fx_context, work);
             fx_context now;

@@ -22,7 +22,7 @@ echo "integer-audit: unit tests"
 for t in tests/unit/*.c; do
     n=$(basename "$t" .c)
     if $CC $CFLAGS $SAN "$t" src/*.c -lm -o "$OUT/$n" 2>>"$OUT/build.log"; then
-        "./$OUT/$n" >/dev/null 2>>"$LOG" || true
+        "$OUT/$n" >/dev/null 2>>"$LOG" || true
     else
         echo "integer-audit: $n did not build (see $OUT/build.log)"
     fi
@@ -35,8 +35,7 @@ for target in api equiv; do
     if $CC $CFLAGS $SAN -fsanitize=fuzzer $def tests/fuzz/fuzz_api.c src/*.c -o "$OUT/fuzz_$target" 2>>"$OUT/build.log"; then
         mkdir -p "$OUT/corpus-$target" "$OUT/seeds-$target"
         tar xzf tests/fuzz/corpus/$target.tar.gz -C "$OUT/seeds-$target"
-        FUZZ_IGNORE=band-memory-plan,band-accum-deferred \
-            "./$OUT/fuzz_$target" -seed=1 -runs="$RUNS" -max_len=4096 \
+        "$OUT/fuzz_$target" -seed=1 -runs="$RUNS" -max_len=4096 \
             "$OUT/corpus-$target" "$OUT/seeds-$target" >/dev/null 2>>"$LOG" || true
     fi
 done
@@ -49,7 +48,10 @@ grep -h "^src/.*runtime error" "$LOG" |
             s/(left shift of ).*/\1.../; s/(negation of ).*/\1.../' |
     sort | uniq -c | sort -k2 > "$OUT/integer-audit.txt"
 echo "integer-audit: $(wc -l < "$OUT/integer-audit.txt") distinct reports in src/ -> $OUT/integer-audit.txt"
+# (the character before "signed" keeps "unsigned" out of the signed count)
 for k in "signed integer overflow" "unsigned integer overflow" "implicit conversion" "shift" "negation" "division"; do
-    printf '  %-26s %s\n' "$k" "$(grep -c "$k" "$OUT/integer-audit.txt")"
+    pat="$k"
+    [ "$k" = "signed integer overflow" ] && pat="[^n]$k"
+    printf '  %-26s %s\n' "$k" "$(grep -c "$pat" "$OUT/integer-audit.txt")"
 done
 exit 0

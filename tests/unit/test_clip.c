@@ -50,6 +50,15 @@ static void map_init(fx_viewmap *map, int32_t x, int32_t y, int32_t w, int32_t h
     s.depth_near = n;
     s.depth_far = f;
     fx_viewmap_init(map, &s);
+    map->user_planes = 0;
+}
+
+/* A VW x VH viewport at the origin, no user planes. */
+static const fx_viewmap *small_map(void)
+{
+    static fx_viewmap map;
+    map_init(&map, 0, 0, VW, VH, 0, FX_ONE);
+    return &map;
 }
 
 static int bary_is(const fx_bary *b, int32_t b0, int32_t b1, int32_t b2)
@@ -64,10 +73,37 @@ static void test_inside_unchanged(void)
     tri[0] = cv(-1, -1, -1, 1, 255, 0, 0, 255);
     tri[1] = cv(2, -2, 1, 1, 0, 255, 0, 255);     /* on the guard band and far plane */
     tri[2] = cv(0, 1, 0, 1, 0, 0, 255, 255);
-    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, 0), 3);
+    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, small_map()), 3);
     CHECK(bary_is(&poly[0], FX_BARY_ONE, 0, 0));
     CHECK(bary_is(&poly[1], 0, FX_BARY_ONE, 0));
     CHECK(bary_is(&poly[2], 0, 0, FX_BARY_ONE));
+}
+
+/* The guard band is a window range, the same for every viewport (finding D15): a
+ * vertex 4.5 viewports below a small viewport's centre is not cut, one beyond
+ * FX_VTX_XY_MAX_PIXELS is, at that line. */
+static void test_guard_band(void)
+{
+    fx_clip_vertex tri[3];
+    fx_bary poly[FX_CLIP_MAX_VERTS], scratch[FX_CLIP_MAX_VERTS];
+    fx_vtx v;
+    double far_x = 2.0 * (FX_VTX_XY_MAX_PIXELS + 100) / VW - 1;
+    uint8_t n, k;
+    int on_band = 0;
+    tri[0] = cv(0, 0, 0, 1, 255, 0, 0, 255);
+    tri[1] = cv(1, 0, 0, 1, 0, 255, 0, 255);
+    tri[2] = cv(0.5, -4.5, 0, 1, 0, 0, 255, 255);
+    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, small_map()), 3);
+    CHECK(bary_is(&poly[2], 0, 0, FX_BARY_ONE));
+    tri[2] = cv(far_x, 0.5, 0, 1, 0, 0, 255, 255);
+    n = fx_clip_polygon(tri, poly, scratch, small_map());
+    CHECK_EQ(n, 4);
+    for (k = 0; k < n; k++) {
+        fx_clip_to_window(small_map(), tri, &poly[k], 0, &v);
+        CHECK(v.x <= FX_VTX_XY_MAX_PIXELS * 256);
+        if (v.x >= FX_VTX_XY_MAX_PIXELS * 256 - 1) on_band++;
+    }
+    CHECK_EQ(on_band, 2);
 }
 
 /* v0 beyond the near plane: both its edges are cut halfway, in the input's winding. */
@@ -81,7 +117,7 @@ static void test_near_cut(void)
     tri[0] = cv(0, 0, -2, 1, 255, 0, 0, 255);
     tri[1] = cv(1, 0, 0, 1, 0, 255, 0, 255);
     tri[2] = cv(0, 1, 0, 1, 0, 0, 255, 255);
-    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, 0), 4);
+    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, small_map()), 4);
     CHECK(bary_is(&poly[0], half, half, 0));
     CHECK(bary_is(&poly[1], 0, FX_BARY_ONE, 0));
     CHECK(bary_is(&poly[2], 0, 0, FX_BARY_ONE));
@@ -111,17 +147,17 @@ static void test_rejects(void)
     tri[0] = cv(0, 0, -3, 1, 0, 0, 0, 0);
     tri[1] = cv(1, 0, -2, 1, 0, 0, 0, 0);
     tri[2] = cv(0, 1, -5, 1, 0, 0, 0, 0);
-    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, 0), 0);
+    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, small_map()), 0);
     /* all behind the eye */
     tri[0] = cv(0, 0, 0.5, -1, 0, 0, 0, 0);
     tri[1] = cv(1, 0, 0.5, -2, 0, 0, 0, 0);
     tri[2] = cv(0, 1, 0.5, -1, 0, 0, 0, 0);
-    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, 0), 0);
+    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, small_map()), 0);
     /* degenerate: every vertex at w = 0 */
     tri[0] = cv(0, 0, 0, 0, 0, 0, 0, 0);
     tri[1] = cv(0, 0, 0, 0, 0, 0, 0, 0);
     tri[2] = cv(0, 0, 0, 0, 0, 0, 0, 0);
-    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, 0), 0);
+    CHECK_EQ(fx_clip_polygon(tri, poly, scratch, small_map()), 0);
 }
 
 static void test_viewport_mapping(void)
@@ -195,8 +231,8 @@ static void test_shared_edges(void)
             b[1] = b[0];
             b[0] = s;
         }
-        na = fx_clip_polygon(a, pa, scratch, 0);
-        nb = fx_clip_polygon(b, pb, scratch, 0);
+        na = fx_clip_polygon(a, pa, scratch, &map);
+        nb = fx_clip_polygon(b, pb, scratch, &map);
         for (i = 0; i < na; i++) {
             fx_vtx va;
             /* where P, Q and the third vertex sit in b */
@@ -245,7 +281,7 @@ static void test_extremes(void)
                 else tri[i].a[k] = rnd(-(1 << 18), 1 << 18);
             }
         }
-        n = fx_clip_polygon(tri, poly, scratch, 0);
+        n = fx_clip_polygon(tri, poly, scratch, &map);
         if (n > 0) clipped++;
         if (n > FX_CLIP_MAX_VERTS || n == 1 || n == 2) bad++;
         for (i = 0; i < n; i++) {
@@ -316,7 +352,7 @@ static void count_clipped(unsigned char *hits, const fx_viewmap *map, const fx_c
 {
     fx_bary poly[FX_CLIP_MAX_VERTS], scratch[FX_CLIP_MAX_VERTS];
     fx_vtx v0, prev, cur;
-    uint8_t n = fx_clip_polygon(tri, poly, scratch, 0), k;
+    uint8_t n = fx_clip_polygon(tri, poly, scratch, map), k;
     if (n < 3) return;
     fx_clip_to_window(map, tri, &poly[0], 0, &v0);
     fx_clip_to_window(map, tri, &poly[1], 0, &prev);
@@ -390,6 +426,48 @@ static void test_mesh_watertight(void)
     CHECK_EQ(bad, 0);
 }
 
+/* A fan around a point inside the viewport whose outer vertices lie on a square 700
+ * viewport half-widths out (22400 pixels, beyond the guard band): every triangle is cut
+ * by the band planes, its neighbours share the cut edges, and every pixel is covered
+ * exactly once (the band cuts stay watertight). */
+static void test_guard_band_watertight(void)
+{
+    fx_viewmap map;
+    unsigned char hits[VW * VH];
+    fx_clip_vertex ring[16], centre;
+    fx_bary poly[FX_CLIP_MAX_VERTS], scratch[FX_CLIP_MAX_VERTS];
+    int k, bad = 0, cut = 0;
+    uint8_t n, i;
+    const double far = 700.0;
+    map_init(&map, 0, 0, VW, VH, 0, FX_ONE);
+    centre = cv(0.1, 0.05, 0, 1, 255, 255, 255, 255);
+    for (k = 0; k < 16; k++) {
+        int side = k / 4, step = k % 4;
+        double u = -far + 2 * far * step / 4 + rnd(-1000, 1000) * 0.01;
+        double x = side == 0 ? u : side == 1 ? far : side == 2 ? -u : -far;
+        double y = side == 0 ? -far : side == 1 ? u : side == 2 ? far : -u;
+        ring[k] = cv(x, y, 0, 1, 255, 255, 255, 255);
+    }
+    memset(hits, 0, sizeof hits);
+    for (k = 0; k < 16; k++) {
+        fx_clip_vertex t[3];
+        t[0] = centre;
+        t[1] = ring[k];
+        t[2] = ring[(k + 1) % 16];
+        n = fx_clip_polygon(t, poly, scratch, &map);
+        for (i = 0; i < n; i++)
+            if (poly[i].b[0] != FX_BARY_ONE && poly[i].b[1] != FX_BARY_ONE &&
+                poly[i].b[2] != FX_BARY_ONE)
+                break;
+        if (i < n) cut++;           /* a vertex on a band plane, not one of t's */
+        count_clipped(hits, &map, t);
+    }
+    for (k = 0; k < VW * VH; k++)
+        if (hits[k] != 1) bad++;
+    CHECK_EQ(cut, 16);
+    CHECK_EQ(bad, 0);
+}
+
 /* The clipped polygon keeps the triangle's winding in window space. */
 static void test_winding(void)
 {
@@ -411,7 +489,7 @@ static void test_winding(void)
                    * (long long)((double)tri[2].a[1] / tri[2].a[3] * 65536 - (double)tri[0].a[1] / tri[0].a[3] * 65536)
                - (long long)((double)tri[2].a[0] / tri[2].a[3] * 65536 - (double)tri[0].a[0] / tri[0].a[3] * 65536)
                      * (long long)((double)tri[1].a[1] / tri[1].a[3] * 65536 - (double)tri[0].a[1] / tri[0].a[3] * 65536);
-        n = fx_clip_polygon(tri, poly, scratch, 0);
+        n = fx_clip_polygon(tri, poly, scratch, &map);
         if (n < 3 || n == 3) continue;
         for (k = 0; k < n; k++) fx_clip_to_window(&map, tri, &poly[k], 0, &v[k]);
         for (k = 0; k < n; k++) {
@@ -432,10 +510,12 @@ int main(void)
     test_inside_unchanged();
     test_near_cut();
     test_rejects();
+    test_guard_band();
     test_viewport_mapping();
     test_shared_edges();
     test_extremes();
     test_mesh_watertight();
+    test_guard_band_watertight();
     test_winding();
     return UNIT_END();
 }

@@ -10,15 +10,14 @@
  * the context is byte for byte what it was (fx_work, the draw path's scratch, aside),
  * that the buffers are unchanged and that the guards are intact.
  *
- * Rows marked "finding" in docs/errors.md describe behaviour that differs from the
- * contract and is reported for a fix: their tests check the contract and are compiled
- * only with -DFX_CONTRACT_FINDINGS (the current behaviour is checked otherwise, so the
- * test passes today and the switch shows what a fix must achieve). */
+ * The findings of docs/errors.md section 4 that touched a row (D1, D2, D3, D5, D9 ..
+ * D13) are fixed: the rows' tests check the contract as written, with no switch. */
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "fixel.h"
+#include "fx_internal.h"
 #include "unit.h"
 
 #define W 16
@@ -433,7 +432,21 @@ static void test_texturing(void)
     EXPECT("X6", fx_texcoord_array(&ctx, 0, 5, FX_FIXED_TYPE, 0, 4, 0, texels), FX_INVALID_VALUE);
     EXPECT("X6", fx_texcoord_array(&ctx, 0, 0, FX_FIXED_TYPE, 0, 4, 0, texels), FX_INVALID_VALUE);
     EXPECT("X6", fx_texcoord_array(&ctx, 0, 2, FX_SHORT, -2, 4, FX_ONE, texels), FX_INVALID_VALUE);
-    OK("X6", fx_texcoord_array(&ctx, 0, 1, FX_FIXED_TYPE, 0, 4, 0, texels));   /* size 1: see the row */
+    {
+        /* size 1 (finding D1, fixed: fixel.h says 1..4): s from the array, then t = r = 0
+         * and q = 1 whatever the current coordinates are */
+        static const fx_fixed s1[4] = {FX_ONE / 4, FX_ONE / 2, 3 * FX_ONE / 4, FX_ONE};
+        static const fx_fixed obj[4] = {0, 0, 0, FX_ONE};
+        int32_t tc[4];
+        fx_texcoord(&ctx, 0, 7 * FX_ONE, 7 * FX_ONE, 7 * FX_ONE, 7 * FX_ONE);
+        OK("X6", fx_texcoord_array(&ctx, 0, 1, FX_FIXED_TYPE, 0, 4, 0, s1));
+        fx_vertex_texcoord(&ctx, 0, 2, obj, obj, tc);
+        CHECK_EQ(tc[0], 3 * FX_ONE / 4);
+        CHECK_EQ(tc[1], 0);
+        CHECK_EQ(tc[2], 0);
+        CHECK_EQ(tc[3], FX_ONE);
+        fx_texcoord(&ctx, 0, 0, 0, 0, FX_ONE);
+    }
     OK("X6", fx_texcoord_array(&ctx, 0, 2, FX_FIXED_TYPE, 0, 4, 0, NULL));      /* disables */
     EXPECT("X7", fx_texcoord(&ctx, 2, 0, 0, 0, FX_ONE), FX_INVALID_VALUE);
     EXPECT("X8", fx_texgen_mode(&ctx, FX_TEXTURE_GEN_S + 4, FX_OBJECT_LINEAR), FX_INVALID_ENUM);
@@ -547,15 +560,21 @@ static void test_band(void)
     setup();
     fx_attach(&ctx, FX_ACCUM, NULL);
     CHECK_EQ(fx_frame_begin(&ctx, arena, sizeof arena, H, 4), FX_NO_ERROR);
-    fx_accum(&ctx, FX_LOAD, FX_ONE);
-#ifdef FX_CONTRACT_FINDINGS
-    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);        /* the contract */
+    /* finding D5, fixed: the error comes from fx_accum, which changes nothing (the frame
+     * records nothing of it), and the frame ends without error */
+    EXPECT("W11", fx_accum(&ctx, FX_LOAD, FX_ONE), FX_INVALID_OPERATION);
     CHECK_EQ(fx_frame_end(&ctx, NULL, NULL), FX_NO_ERROR);
-#else
-    CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);                 /* today: recorded ... */
+    CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
+    /* with the accumulation buffer but no colour buffer to read (the draw buffer FRONT
+     * detached) it is the same */
+    setup();
+    fx_attach(&ctx, FX_COLOR_FRONT, NULL);
+    CHECK_EQ(fx_frame_begin(&ctx, arena, sizeof arena, H, 4), FX_NO_ERROR);
+    fx_draw_buffer(&ctx, FX_FRONT);
+    EXPECT("W11", fx_accum(&ctx, FX_ACCUM_OP, FX_ONE), FX_INVALID_OPERATION);
+    fx_draw_buffer(&ctx, FX_BACK);
     CHECK_EQ(fx_frame_end(&ctx, NULL, NULL), FX_NO_ERROR);
-    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);        /* ... and failing at replay */
-#endif
+    CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
 }
 
 /* ---- matrices ------------------------------------------------------------------------------ */
@@ -688,7 +707,6 @@ static void test_geometry(void)
 static void test_extremes(void)
 {
     ROW("G17");
-#ifdef FX_CONTRACT_FINDINGS
     {
         /* tests/fuzz/reproducers/plane_transform_overflow.c: int64 sums of four products */
         static const fx_fixed big[4] = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MAX};
@@ -730,7 +748,6 @@ static void test_extremes(void)
         CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
         CHECK(guards_ok());
     }
-#endif
 }
 
 /* ---- the rows of docs/errors.md ---------------------------------------------------------- */
