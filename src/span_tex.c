@@ -14,18 +14,15 @@
 #include "fx_internal.h"
 #include "fx_depth.h"
 #include "fx_pixel.h"
+#include "fx_texel.h"
 
 #if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
 
 #define TEX_RGBA8888 0u
 #define TEX_RGB565 1u
 
-static FX_ALWAYS_INLINE uint32_t fx_mul88_fast(uint32_t a, uint32_t b)
-{
-    return (a * b + FX_C88_ONE / 2) / FX_C88_ONE;
-}
-
-/* Texel (i, j) as 8-bit RGBA: RGB565 expanded by bit replication (texture.c). */
+/* Texel (i, j) as 8-bit RGBA, as texture.c's fx_texel expands the two formats; in
+ * 32-bit values, which the blend below keeps in registers. */
 static FX_ALWAYS_INLINE void fx_fetch(const uint8_t *level, uint32_t row_bytes, uint32_t i,
                                       uint32_t j, uint32_t tex_format, uint32_t out[4])
 {
@@ -38,10 +35,9 @@ static FX_ALWAYS_INLINE void fx_fetch(const uint8_t *level, uint32_t row_bytes, 
         out[3] = p[3];
     } else {
         uint32_t v = (uint32_t)p[2u * i] | (uint32_t)p[2u * i + 1u] << 8;
-        uint32_t r5 = v >> 11, g6 = (v >> 5) & 63u, b5 = v & 31u;
-        out[0] = (r5 << 3) | (r5 >> 2);
-        out[1] = (g6 << 2) | (g6 >> 4);
-        out[2] = (b5 << 3) | (b5 >> 2);
+        out[0] = fx_expand5(v >> 11);
+        out[1] = fx_expand6((v >> 5) & 63u);
+        out[2] = fx_expand5(v & 31u);
         out[3] = 255u;
     }
 }
@@ -59,7 +55,7 @@ typedef struct fx_fast_level {
 static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u, uint32_t v,
                                             uint32_t tex_format, uint32_t linear, uint32_t out[4])
 {
-    uint32_t k;
+    uint32_t c[4][4], k;
     if (!linear) {
         fx_fetch(lv->texels, lv->row_bytes, (u >> FX_UV_FRAC) & lv->wm, (v >> FX_UV_FRAC) & lv->hm,
                  tex_format, out);
@@ -68,20 +64,19 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u,
         return;
     }
     {
-        /* GL: i0 = floor(u - 1/2), weight frac(u - 1/2); 12-bit weights */
+        /* GL: i0 = floor(u - 1/2), weight frac(u - 1/2) */
         uint32_t us = u - (1u << (FX_UV_FRAC - 1)), vs = v - (1u << (FX_UV_FRAC - 1));
         uint32_t x0 = (us >> FX_UV_FRAC) & lv->wm, x1 = ((us >> FX_UV_FRAC) + 1u) & lv->wm;
         uint32_t y0 = (vs >> FX_UV_FRAC) & lv->hm, y1 = ((vs >> FX_UV_FRAC) + 1u) & lv->hm;
-        uint32_t a = (us >> (FX_UV_FRAC - 12)) & 4095u, b = (vs >> (FX_UV_FRAC - 12)) & 4095u;
-        uint32_t w00 = (4096u - a) * (4096u - b), w10 = a * (4096u - b);
-        uint32_t w01 = (4096u - a) * b, w11 = a * b;
-        uint32_t c00[4], c10[4], c01[4], c11[4];
-        fx_fetch(lv->texels, lv->row_bytes, x0, y0, tex_format, c00);
-        fx_fetch(lv->texels, lv->row_bytes, x1, y0, tex_format, c10);
-        fx_fetch(lv->texels, lv->row_bytes, x0, y1, tex_format, c01);
-        fx_fetch(lv->texels, lv->row_bytes, x1, y1, tex_format, c11);
-        for (k = 0; k < 4; k++)
-            out[k] = (c00[k] * w00 + c10[k] * w10 + c01[k] * w01 + c11[k] * w11 + (1u << 15)) >> 16;
+        uint32_t w[4];
+        fx_bilinear_weights(us, vs, w);
+        fx_fetch(lv->texels, lv->row_bytes, x0, y0, tex_format, c[0]);
+        fx_fetch(lv->texels, lv->row_bytes, x1, y0, tex_format, c[1]);
+        fx_fetch(lv->texels, lv->row_bytes, x0, y1, tex_format, c[2]);
+        fx_fetch(lv->texels, lv->row_bytes, x1, y1, tex_format, c[3]);
+        for (k = 0; k < 4; k++)   /* fx_bilinear on 32-bit texels */
+            out[k] = (c[0][k] * w[0] + c[1][k] * w[1] + c[2][k] * w[2] + c[3][k] * w[3] +
+                      (1u << 15)) >> 16;
     }
 }
 
@@ -117,12 +112,12 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         fx_sample_fast(&lv, u, v, tex_format, linear, texel);
         for (k = 0; k < 3; k++) {
             uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
-            out[k] = modulate ? fx_mul88_fast(primary, texel[k]) : texel[k];
+            out[k] = modulate ? fx_mul88(primary, texel[k]) : texel[k];
         }
         /* an RGB texture leaves alpha to the primary colour in both modes */
         out[3] = (uint32_t)(c[3] + 128) >> 8;
         if (tex_format == TEX_RGBA8888)
-            out[3] = modulate ? fx_mul88_fast(out[3], texel[3]) : texel[3];
+            out[3] = modulate ? fx_mul88(out[3], texel[3]) : texel[3];
 #if FX_CFG_FOG
         if (fogged)
             fx_fog_apply(r->st, fog, out);

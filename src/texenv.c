@@ -5,16 +5,12 @@
  * an interpolated colour keep their fraction until the fragment is rounded to 8 bits,
  * as OSMesa's float pipeline keeps it. */
 #include "fx_internal.h"
+#include "fx_texel.h"
 
 #if FX_CFG_TEXTURE
 
 #define ONE FX_C88_ONE
 #define HALF ((int32_t)(FX_C88_ONE / 2))
-
-static uint32_t fx_mul88(uint32_t a, uint32_t b)
-{
-    return (a * b + ONE / 2) / ONE;
-}
 
 static uint32_t fx_min_one(uint32_t v)
 {

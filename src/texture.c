@@ -5,6 +5,7 @@
  * keep 12 bits of precision before the combiner rounds once at the end. */
 #include <string.h>
 #include "fx_internal.h"
+#include "fx_texel.h"
 
 #if FX_CFG_TEXTURE
 
@@ -166,18 +167,6 @@ uint8_t fx_texture_base(const fx_texture *t)
     }
 }
 
-static uint8_t fx_expand4(uint32_t v) { return (uint8_t)(v * 17u); }
-static uint8_t fx_expand5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
-static uint8_t fx_expand6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
-
-static void fx_unpack565(uint32_t v, uint8_t out[4])
-{
-    out[0] = fx_expand5(v >> 11);
-    out[1] = fx_expand6((v >> 5) & 63u);
-    out[2] = fx_expand5(v & 31u);
-    out[3] = 255;
-}
-
 static void fx_palette_entry(const fx_texture *t, uint32_t index, uint8_t out[4])
 {
     const uint8_t *p = (const uint8_t *)t->palette;
@@ -277,19 +266,15 @@ static void fx_sample_level(const fx_texture *t, uint8_t level, int linear, int3
         /* GL: i0 = floor(u - 1/2), weight frac(u - 1/2); 12-bit weights */
         int32_t us = u - (1 << (FX_UV_FRAC - 1)), vs = v - (1 << (FX_UV_FRAC - 1));
         int32_t i0 = fx_shr32(us, FX_UV_FRAC), j0 = fx_shr32(vs, FX_UV_FRAC);
-        uint32_t a = ((uint32_t)us >> (FX_UV_FRAC - 12)) & 4095u;
-        uint32_t b = ((uint32_t)vs >> (FX_UV_FRAC - 12)) & 4095u;
         uint32_t x0 = fx_wrap(t->wrap_s, i0, w), x1 = fx_wrap(t->wrap_s, i0 + 1, w);
         uint32_t y0 = fx_wrap(t->wrap_t, j0, h), y1 = fx_wrap(t->wrap_t, j0 + 1, h);
-        uint32_t w00 = (4096u - a) * (4096u - b), w10 = a * (4096u - b);
-        uint32_t w01 = (4096u - a) * b, w11 = a * b;
+        uint32_t wt[4];
+        fx_bilinear_weights((uint32_t)us, (uint32_t)vs, wt);
         fx_texel(t, base, row_bytes, x0, y0, c[0]);
         fx_texel(t, base, row_bytes, x1, y0, c[1]);
         fx_texel(t, base, row_bytes, x0, y1, c[2]);
         fx_texel(t, base, row_bytes, x1, y1, c[3]);
-        for (k = 0; k < 4; k++)
-            out[k] = (c[0][k] * w00 + c[1][k] * w10 + c[2][k] * w01 + c[3][k] * w11 +
-                      (1u << 15)) >> 16;
+        fx_bilinear(c, wt, out);
     }
 }
 
