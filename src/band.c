@@ -290,6 +290,8 @@ static void fx_replay_band(fx_context *ctx)
             if (!ready || vp != ready_vp) {
                 ready = fx_raster_begin(ctx, r, vp);
                 ready_vp = vp;
+                /* the band's dirty box, in band memory rows (fx_frame_end moves it) */
+                r->dirty = &ctx->dirty;
             }
             if (ready)
                 fx_raster_triangle(r, &v[0], &v[1], &v[2]);
@@ -318,13 +320,25 @@ fx_error fx_frame_end(fx_context *ctx, fx_band_fn band_done, void *user)
     if (ctx->rec.overflow) {
         result = FX_OUT_OF_MEMORY;
     } else {
+        fx_rect frame_dirty = ctx->dirty;
         saved = ctx->state;
         ctx->rec.mode = FX_REC_REPLAYING;
         for (row0 = 0; row0 < ctx->frame_height; row0 += ctx->band_rows) {
             uint16_t rows = (uint16_t)(ctx->frame_height - row0 < ctx->band_rows
                                            ? ctx->frame_height - row0 : ctx->band_rows);
+            fx_rect d;
             ctx->band_row0 = (uint16_t)row0;
+            /* Draws and clears of a band grow the dirty box in the band's memory rows:
+             * each band's box, moved down by the band's first row, joins the frame's,
+             * so fx_dirty_rect gives the whole frame's box (issue 17, C4).  The
+             * callback sees the frame's box so far. */
+            memset(&ctx->dirty, 0, sizeof ctx->dirty);
             fx_replay_band(ctx);
+            d = ctx->dirty;
+            if (d.w != 0)
+                fx_dirty_add(&frame_dirty, d.x, d.y + (int32_t)row0, d.x + d.w,
+                             d.y + d.h + (int32_t)row0);
+            ctx->dirty = frame_dirty;
             if (band_done && band_done(user, ctx, (uint16_t)row0, rows) != 0) {
                 result = FX_BAND_ABORTED;
                 fx_set_error(ctx, FX_BAND_ABORTED);

@@ -49,6 +49,39 @@ void fx_texcoord(fx_context *ctx, uint8_t unit, fx_fixed s, fx_fixed t, fx_fixed
     ctx->current_texcoord[unit][3] = q;
 }
 
+/* The fields of a texture description the sampler relies on: a texture format, level
+ * pointers for every level supplied, and for FX_P4 / FX_P8 with a palette its format
+ * and enough entries (a palette-less FX_P4 / FX_P8 is an incomplete texture: the unit
+ * is off, as fx_texture_complete says).  Issue 17, C3: a format that is no texture
+ * format, a bad palette format or a short palette used to be accepted and read out of
+ * bounds when sampled. */
+static int fx_texture_fields_ok(const fx_texture *tex)
+{
+    uint32_t k;
+    switch (tex->format) {
+    case FX_RGBA8888: case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551: case FX_LA88:
+    case FX_L8: case FX_A8:
+        break;
+    case FX_P4:
+    case FX_P8:
+        if (tex->palette == NULL)
+            break;
+        if (tex->palette_format != FX_RGB565 && tex->palette_format != FX_RGBA8888)
+            return 0;
+        if (tex->palette_size < (tex->format == FX_P4 ? 16u : 256u))
+            return 0;
+        break;
+    default:
+        return 0;
+    }
+    if (tex->levels == 0 || tex->levels > FX_MAX_LEVELS)
+        return 0;
+    for (k = 0; k < tex->levels; k++)
+        if (tex->level[k] == NULL)
+            return 0;
+    return 1;
+}
+
 void fx_bind_texture(fx_context *ctx, const fx_texture *tex)
 {
     struct fx_texunit *u;
@@ -62,7 +95,7 @@ void fx_bind_texture(fx_context *ctx, const fx_texture *tex)
     if (tex->levels == 0 || tex->levels > FX_MAX_LEVELS || tex->level[0] == NULL ||
         tex->width == 0 || tex->height == 0 || tex->width > FX_MAX_SIZE ||
         tex->height > FX_MAX_SIZE || tex->wrap_s > 2 || tex->wrap_t > 2 ||
-        tex->min_filter > 5 || tex->mag_filter > 1) {
+        tex->min_filter > 5 || tex->mag_filter > 1 || !fx_texture_fields_ok(tex)) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }

@@ -225,10 +225,17 @@ static int32_t fx_combine(uint8_t fn, uint32_t a0, uint32_t a1, uint32_t a2)
     }
 }
 
+/* v (8.8, signed) times 2^shift, clamped to [0, 1].  Negative values clamp to 0 before
+ * the shift: a left shift of a negative value is undefined (issue 17, C2). */
 static uint32_t fx_scale_clamp(int32_t v, uint8_t shift)
 {
-    int64_t s = (int64_t)v << shift;
-    return s < 0 ? 0 : (s > ONE ? ONE : (uint32_t)s);
+    uint32_t s;
+    if (v <= 0)
+        return 0;
+    s = (uint32_t)v;
+    if (s > (ONE >> shift))
+        return ONE;
+    return s << shift;
 }
 
 /* 4 * sum((a - 1/2)(b - 1/2)) over RGB, in 8.8 (ARB_texture_env_dot3). */

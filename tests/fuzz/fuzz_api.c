@@ -452,10 +452,14 @@ static int make_buffer(rd *r, fx_buffer *out, fx_format f)
     }
     need = (size_t)b.stride * b.height * planes;
     b.data = NULL;
-    if (model_buffer_ok(&(fx_buffer){(void *)(uintptr_t)16, b.width, b.height, b.stride, f}) &&
-        misalign == 0) {
+    /* Honest memory for every description fixel accepts, misaligned ones included where
+     * the format allows them (stencil: any address, B4).  Issue 17, C5: the harness gave
+     * a misaligned stencil buffer, which fixel rightly accepts, a 64-byte token payload,
+     * and the clear of its 4 planes x 23 rows ran past it. */
+    if (model_buffer_ok(&(fx_buffer){(void *)(uintptr_t)(16u + misalign), b.width, b.height,
+                                     b.stride, f})) {
         if (need > (size_t)8 << 20) return 0;
-        g = new_region(need, 0, -1, "buffer");
+        g = new_region(need, misalign, -1, "buffer");
         if (!g) return 0;
         if (f >= FX_STENCIL1 && f <= FX_STENCIL8) {
             uint8_t tail = (b.width & 7u) ? (uint8_t)(0xFFu << (b.width & 7u)) : 0;
@@ -1037,6 +1041,36 @@ static int do_op(rd *r, int op)
         case 6: copy.wrap_t = 255; bad = 1; break;
         case 7: copy.min_filter = 6; bad = 1; break;
         case 8: copy.mag_filter = 2; bad = 1; break;
+        /* issue 17 C3: formats that are no texture format, a missing level pointer, a
+         * bad palette format or a short palette (never another valid format or palette
+         * format: those describe different memory, which fixel cannot check) */
+        case 9: {
+            static const uint8_t not_tex[] = {0, FX_XRGB8888, FX_DEPTH16, FX_DEPTH24,
+                                              FX_STENCIL1, FX_STENCIL8, FX_ACCUM16, 255};
+            copy.format = not_tex[r8(r) % N(not_tex)];
+            bad = 1;
+            break;
+        }
+        case 10:
+            if (copy.levels >= 1 && copy.levels < FX_MAX_LEVELS) {
+                copy.level[copy.levels] = NULL;
+                copy.levels++;
+                bad = 1;
+            }
+            break;
+        case 11:
+            if (copy.palette != NULL && (copy.format == FX_P4 || copy.format == FX_P8)) {
+                static const uint8_t not_pal[] = {0, FX_RGB565_BE, FX_XRGB8888, FX_L8, FX_P8, 255};
+                copy.palette_format = not_pal[r8(r) % N(not_pal)];
+                bad = 1;
+            }
+            break;
+        case 12:
+            if (copy.palette != NULL && (copy.format == FX_P4 || copy.format == FX_P8)) {
+                copy.palette_size = (uint16_t)(r8(r) % (copy.format == FX_P4 ? 16u : 256u));
+                bad = 1;
+            }
+            break;
         default: break;
         }
         bad = bad || copy.levels == 0;

@@ -191,6 +191,61 @@ static void test_band_errors(void)
     CHECK(ctx.depth.data != NULL);
 }
 
+/* Issue 17 C4: fx_dirty_rect after a band frame is the whole frame's box (memory rows
+ * of the frame), for a triangle alone and for a scissored clear plus a triangle. */
+static void dirty_scene(fx_context *ctx, int with_clear)
+{
+    fx_window_vertex wv[3];
+    int k;
+    fx_viewport(ctx, 0, 0, W, H);
+    if (with_clear) {
+        fx_enable(ctx, FX_SCISSOR_TEST);
+        fx_scissor(ctx, 3, 30, 9, 11);             /* window rows 30..40: memory 7..17 */
+        fx_clear(ctx, FX_COLOR_BUFFER_BIT);
+        fx_disable(ctx, FX_SCISSOR_TEST);
+    }
+    memset(wv, 0, sizeof wv);
+    for (k = 0; k < 3; k++) {
+        wv[k].w = FX_ONE;
+        wv[k].rgba[0] = wv[k].rgba[3] = 255;
+    }
+    wv[0].x = FX_FIXED(20); wv[0].y = FX_FIXED(2);
+    wv[1].x = FX_FIXED(33); wv[1].y = FX_FIXED(9);
+    wv[2].x = FX_FIXED(25); wv[2].y = FX_FIXED(21);
+    fx_draw_window(ctx, FX_TRIANGLES, wv, 3);
+}
+
+static void test_band_dirty(void)
+{
+    static const uint16_t heights[4] = { 1, 7, 16, H };
+    int with_clear, i;
+    for (with_clear = 0; with_clear < 2; with_clear++) {
+        fx_context ctx;
+        fx_rect whole, band;
+        fx_init(&ctx);
+        attach(&ctx, H, full_color, full_depth, full_stencil, full_accum);
+        dirty_scene(&ctx, with_clear);
+        fx_dirty_rect(&ctx, &whole);
+        CHECK(whole.w > 0 && whole.h > 0);
+        for (i = 0; i < 4; i++) {
+            band_copy bc;
+            memset(&bc, 0, sizeof bc);
+            bc.rows = heights[i];
+            fx_init(&ctx);
+            attach(&ctx, heights[i], band_color, band_depth, band_stencil, band_accum);
+            CHECK_EQ(fx_frame_begin(&ctx, arena_words, sizeof arena_words, H, heights[i]),
+                     FX_NO_ERROR);
+            dirty_scene(&ctx, with_clear);
+            CHECK_EQ(fx_frame_end(&ctx, copy_band, &bc), FX_NO_ERROR);
+            fx_dirty_rect(&ctx, &band);
+            CHECK_EQ(band.x, whole.x);
+            CHECK_EQ(band.y, whole.y);
+            CHECK_EQ(band.w, whole.w);
+            CHECK_EQ(band.h, whole.h);
+        }
+    }
+}
+
 static void test_memory_plan(void)
 {
     fx_memory_plan p;
@@ -211,6 +266,7 @@ int main(void)
 {
     test_bands_identical();
     test_band_errors();
+    test_band_dirty();
     test_memory_plan();
     return UNIT_END();
 }

@@ -417,6 +417,41 @@ static void test_texturing(void)
     bad = t;
     bad.mag_filter = 2;
     EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+    /* issue 17 C3: not a texture format, a level pointer missing, a bad palette */
+    bad = t;
+    bad.format = FX_XRGB8888;
+    EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+    bad = t;
+    bad.format = 0;
+    EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+    bad = t;
+    bad.format = FX_DEPTH16;
+    EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+    bad = t;
+    bad.levels = 2;                                                  /* level[1] NULL */
+    EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+    {
+        static uint8_t p4[8];
+        static uint16_t pal[256];
+        fx_texture pt;
+        CHECK_EQ(fx_texture_init(&pt, FX_P4, 4, 4, p4, sizeof p4), FX_NO_ERROR);
+        OK("X1", fx_bind_texture(&ctx, &pt));          /* no palette yet: incomplete, allowed */
+        CHECK_EQ(fx_texture_palette(&pt, FX_RGB565, 16, pal), FX_NO_ERROR);
+        OK("X1", fx_bind_texture(&ctx, &pt));
+        bad = pt;
+        bad.palette_format = FX_L8;
+        EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+        bad = pt;
+        bad.palette_format = 0;
+        EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+        bad = pt;
+        bad.palette_size = 15;
+        EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+        bad = pt;
+        bad.format = FX_P8;                                          /* 16 entries, 256 needed */
+        EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
+        fx_bind_texture(&ctx, NULL);
+    }
     OK("X1", fx_bind_texture(&ctx, &t));
     OK("X1", fx_bind_texture(&ctx, NULL));                           /* unbinds */
     EXPECT("X2", fx_active_texture(&ctx, FX_TEXTURE_UNITS), FX_INVALID_VALUE);

@@ -216,6 +216,33 @@ static void test_environments(void)
         int want = (int)floor((d > 1 ? 1 : d) * 255 + 0.5);
         CHECK(pixel(2, 2)[0] >= want - 1 && pixel(2, 2)[0] <= want + 1);
     }
+    /* issue 17 C2: SUBTRACT below 0 under RGB_SCALE 4 and ALPHA_SCALE 2 clamps to 0 (it
+     * used to shift the negative value left: undefined, caught by make unit-san);
+     * red: texture 200 - primary 100 > 0 stays scaled, green 100 - 200 and blue
+     * 50 - 255 go below 0, alpha 128 - 255 too */
+    fx_tex_env(&ctx, FX_COMBINE_RGB, FX_SUBTRACT);
+    fx_tex_env(&ctx, FX_SRC0_RGB, FX_TEXTURE);
+    fx_tex_env(&ctx, FX_SRC1_RGB, FX_PRIMARY_COLOR);
+    fx_tex_env(&ctx, FX_COMBINE_ALPHA, FX_SUBTRACT);
+    fx_tex_env(&ctx, FX_SRC0_ALPHA, FX_TEXTURE);
+    fx_tex_env(&ctx, FX_SRC1_ALPHA, FX_PRIMARY_COLOR);
+    fx_tex_env(&ctx, FX_RGB_SCALE, 4);
+    fx_tex_env(&ctx, FX_ALPHA_SCALE, 2);
+    CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
+    fx_draw_window(&ctx, FX_TRIANGLES, v, 3);
+    CHECK_EQ(pixel(2, 2)[0], 255);                         /* (200 - 100) 4, clamped */
+    CHECK_EQ(pixel(2, 2)[1], 0);
+    CHECK_EQ(pixel(2, 2)[2], 0);
+    CHECK_EQ(pixel(2, 2)[3], 0);
+    fx_tex_env(&ctx, FX_COMBINE_RGB, FX_ADD_SIGNED);      /* 200 + 100 - 128 > 0; 50 + 255 - 128 */
+    fx_tex_env(&ctx, FX_SRC1_RGB, FX_CONSTANT);
+    fx_tex_env_color(&ctx, 0, 0, 0, 0);                    /* 200 - 128, 100 - 128 < 0, 50 - 128 < 0 */
+    fx_draw_window(&ctx, FX_TRIANGLES, v, 3);
+    CHECK_EQ(pixel(2, 2)[0], 255);                         /* 72 * 4 clamped */
+    CHECK_EQ(pixel(2, 2)[1], 0);
+    CHECK_EQ(pixel(2, 2)[2], 0);
+    fx_tex_env(&ctx, FX_RGB_SCALE, 1);
+    fx_tex_env(&ctx, FX_ALPHA_SCALE, 1);
     /* bad enums change nothing */
     fx_tex_env(&ctx, FX_COMBINE_ALPHA, FX_DOT3_RGB);
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
