@@ -65,6 +65,8 @@ extern "C" {
 #define FXP_CMD_MADCTL 0x36
 #define FXP_CMD_COLMOD 0x3A
 #define FXP_CMD_RAMWRC 0x3C    /* write memory continue */
+#define FXP_CMD_TEOFF 0x34     /* tearing effect line off */
+#define FXP_CMD_TEON 0x35      /* tearing effect line on; parameter 0: V-blank only */
 
 #define FXP_MADCTL_MY 0x80
 #define FXP_MADCTL_MX 0x40
@@ -86,6 +88,7 @@ extern "C" {
 #define FXP_ENODEV (-5)     /* no such device, chip or line */
 #define FXP_EBUSY (-6)      /* line or device held by someone else */
 #define FXP_EPERM (-7)      /* permission denied */
+#define FXP_ETIMEDOUT (-8)  /* an awaited edge (TE) did not come */
 
 /* ---- transport --------------------------------------------------------------------- */
 typedef enum fxp_line {
@@ -99,6 +102,7 @@ typedef enum fxp_line {
 #define FXP_DATA_WORDS16 2u /* the buffer holds host-order 16-bit words, each sent MSB first */
 
 #define FXP_CAN_WORDS16 1u  /* transport caps: accepts FXP_DATA_WORDS16 */
+#define FXP_CAN_TE 2u       /* transport caps: wait_te waits for a wired TE line */
 
 typedef struct fxp_transport {
     void *user;
@@ -113,6 +117,17 @@ typedef struct fxp_transport {
     const char *(*error)(void *user);   /* last failure, or NULL */
     uint32_t wired;                     /* bit (1 << fxp_line) per wired line */
     uint32_t caps;                      /* FXP_CAN_* */
+    /* Optional members (NULL: not supported).  The display calls set_mode with the
+     * panel's SPI mode when it opens; wait_te blocks until the next rising edge of the
+     * TE line (0, or FXP_ETIMEDOUT); backlight_level sets a PWM duty in 1/1000;
+     * data_start starts n pixel bytes (flags as data) and returns at once (DMA): the
+     * bytes must stay untouched until data_wait returns, and the display calls
+     * data_wait before any other call that uses the bus. */
+    int (*set_mode)(void *user, unsigned mode);
+    int (*wait_te)(void *user, uint32_t timeout_us);
+    int (*backlight_level)(void *user, uint32_t permille);
+    int (*data_start)(void *user, const void *bytes, size_t n, unsigned flags);
+    int (*data_wait)(void *user);
 } fxp_transport;
 
 /* ---- panel profiles ---------------------------------------------------------------- */
@@ -137,7 +152,16 @@ typedef struct fxp_panel {
     uint16_t power_wait_ms;         /* after the supply is switched on */
     const uint8_t *init;            /* init sequence (see FXP_SEQ_DELAY), may be NULL */
     uint16_t init_len;
+    uint8_t flags;                  /* FXP_PANEL_* */
 } fxp_panel;
+
+/* fxp_panel.flags.  SEQ_COMPLETE: the init sequence is the whole power-up (a
+ * panel-mipi-dbi firmware file): after the reset the display runs it as the kernel does
+ * and sends nothing of its own (no COLMOD, MADCTL, INVON/INVOFF, SLPOUT, NORON, DISPON),
+ * except a MADCTL when MADCTL_SET is also set (the profile has a `madctl` line) or the
+ * rotation is not 0. */
+#define FXP_PANEL_SEQ_COMPLETE 1u
+#define FXP_PANEL_MADCTL_SET 2u
 
 /* The built-in profiles: "ili9341", "st7789-240x240", "st7789-240x320",
  * "st7789-135x240", "st7789-170x320", "st7735r", "ili9488". */
@@ -211,6 +235,8 @@ typedef struct fxp_stats {
     uint64_t windows;           /* RAMWR windows sent */
     uint64_t flushes;
     uint64_t full_flushes;
+    uint64_t te_waits;          /* flushes that waited for a TE edge */
+    uint64_t bands;             /* bands sent (fxp_flush_band) */
 } fxp_stats;
 
 #ifndef FXP_SCRATCH_BYTES
@@ -225,6 +251,9 @@ typedef struct fxp_display {
     uint16_t xoff, yoff;
     uint8_t madctl;
     uint8_t on;                 /* opened */
+    uint8_t te;                 /* TEON sent: flushes wait for the TE edge (fxp_display_te) */
+    uint8_t pending;            /* a data_start transfer may still be running */
+    uint32_t te_timeout_us;
     int32_t win[4];             /* last CASET / RASET values sent, -1: unknown */
     fxp_cost cost;
     fxp_stats stats;
@@ -241,6 +270,13 @@ int fxp_display_set_rotation(fxp_display *d, unsigned rotation);
 void fxp_display_set_clocks(fxp_display *d, uint32_t cmd_hz, uint32_t pixel_hz,
                             uint32_t max_transfer, uint32_t txn_ns);
 int fxp_display_backlight(fxp_display *d, int on);
+/* Brightness in 1/1000 through the transport's PWM (backlight_level); without one, any
+ * level above 0 is on.  0 is off. */
+int fxp_display_brightness(fxp_display *d, uint32_t permille);
+/* Tearing effect: on sends TEON (V-blank only) and makes every flush wait for the TE
+ * line's rising edge first (timeout_us, 0: 50 ms); FXP_ENODEV when the transport has no
+ * TE line (caps FXP_CAN_TE).  Off sends TEOFF. */
+int fxp_display_te(fxp_display *d, int on, uint32_t timeout_us);
 int fxp_display_sleep(fxp_display *d, int sleep);   /* SLPIN / SLPOUT with their waits */
 int fxp_display_close(fxp_display *d);              /* display off, sleep in, backlight off */
 const char *fxp_display_error(const fxp_display *d);
@@ -253,6 +289,33 @@ int fxp_flush_rect(fxp_display *d, const fx_buffer *fb, const fx_rect *r);
 int fxp_flush_damage(fxp_display *d, const fx_buffer *fb, const fxp_damage *damage);
 /* The common case: the context's dirty box since the last flush, then fx_dirty_reset. */
 int fxp_flush_dirty(fxp_display *d, fx_context *ctx, const fx_buffer *fb);
+/* Band streaming: `band` is d->width wide and holds frame rows first_row ..
+ * first_row + rows - 1 in its rows 0 .. rows - 1 (what fx_frame_end hands its callback).
+ * Sends them as one window.  With a transport that has data_start (DMA), the pixels of an
+ * RGB565_BE band whose rows are contiguous go out in the background: the band memory
+ * must not change until the next bus call returns (fxp_display_wait). */
+int fxp_flush_band(fxp_display *d, const fx_buffer *band, uint16_t first_row, uint16_t rows);
+/* Waits for a background transfer (data_wait); 0 when none is running. */
+int fxp_display_wait(fxp_display *d);
+
+/* Double-buffered band memory for fx_frame_end: two band buffers of width x band_rows;
+ * band n renders into one while band n-1 is on the bus from the other.  Attach
+ * fxp_bands_first(s) as FX_COLOR_BACK before fx_frame_begin and pass fxp_bands_done as
+ * the band callback with s as its user pointer; after fx_frame_end, fxp_bands_finish
+ * waits for the last band.  The context must not move while a frame is replayed. */
+typedef struct fxp_bands {
+    fxp_display *d;
+    fx_context *ctx;
+    fx_buffer buf[2];
+    uint8_t cur;                /* the buffer being rendered into */
+    int status;                 /* first failure, or 0 */
+    uint32_t sent;              /* bands sent */
+} fxp_bands;
+int fxp_bands_init(fxp_bands *s, fxp_display *d, fx_context *ctx, fx_format f,
+                   uint16_t band_rows, void *mem0, void *mem1, uint32_t bytes_each);
+const fx_buffer *fxp_bands_first(fxp_bands *s);
+int fxp_bands_done(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows);
+int fxp_bands_finish(fxp_bands *s);
 
 /* ---- optional flush thread with double buffering (port/async.c, POSIX threads) ---- */
 typedef struct fxp_async fxp_async;     /* opaque; fxp_async_bytes() tells its size */
@@ -285,6 +348,12 @@ typedef struct fxp_emu_model {
     uint32_t sleep_ns;              /* reset / SWRESET / SLPIN -> SLPOUT, SLPOUT -> SLPIN */
     uint32_t max_cmd_hz;            /* 0: unchecked */
     uint32_t max_pixel_hz;          /* 0: unchecked */
+    /* Vendor registers whose parameter count the datasheet fixes: pairs (command, count),
+     * ended by a 0 command; a different count is a violation.  NULL: none checked. */
+    const uint8_t *vendor_params;
+    uint8_t no_cs;                  /* the module has no CS pin: SPI mode 3 only */
+    uint32_t frame_ns;              /* refresh period (TE edge to TE edge) */
+    uint16_t vblank_lines;          /* lines of V-blank after the TE edge */
 } fxp_emu_model;
 
 /* Controller + module models keyed by the same names as the profiles. */
@@ -321,21 +390,32 @@ uint32_t fxp_emu_gram(const fxp_emu *e, uint16_t x, uint16_t y);
 void fxp_emu_glass(const fxp_emu *e, uint8_t *rgba);
 void fxp_emu_glass_size(const fxp_emu *e, uint16_t *w, uint16_t *h);
 uint8_t fxp_emu_backlight(const fxp_emu *e);
+uint16_t fxp_emu_brightness(const fxp_emu *e);   /* PWM duty in 1/1000 (backlight_level) */
+/* Tearing: memory writes that ran from RAMWR to their end were checked against the
+ * refresh scan (a scan line every frame_ns / (gram_h + vblank_lines) after V-blank,
+ * memory row 0 first): a write is torn when the scan showed part of it in one refresh and
+ * the rest in a later one.  writes counts the checked ones (at least frame/2 pixels). */
+void fxp_emu_tearing(const fxp_emu *e, uint32_t *writes, uint32_t *torn);
 /* Decoder state for tests: MADCTL, COLMOD, inversion, sleeping, display on. */
 typedef struct fxp_emu_state {
     uint8_t madctl, colmod, inverted, sleeping, display_on, in_reset;
     uint16_t sc, ec, sp, ep;
     uint32_t commands;              /* commands decoded since power-up */
     uint32_t vendor_commands;       /* commands not in the DCS set (accepted as-is) */
+    uint8_t gamma;                  /* bit 0: positive gamma (E0) set, bit 1: negative (E1) */
+    uint8_t te_on;                  /* TEON received */
+    uint8_t spi_mode;               /* mode the transport clocks in */
 } fxp_emu_state;
 void fxp_emu_get_state(const fxp_emu *e, fxp_emu_state *s);
 /* Writes the glass as PNG (port/emu_png.cpp, OpenImageIO); 0 on success. */
 int fxp_emu_write_png(const fxp_emu *e, const char *path);
 
 /* ---- the Linux transport (port/linux.c: spidev + libgpiod v1 or v2) ----------------- */
-/* A GPIO line: a line name (searched on every chip), or a chip ("gpiochip0",
- * "/dev/gpiochip0", "0"; with libgpiod v1 also a label) and an offset.  Neither name nor
- * chip set: the line is not wired, so a zeroed config wires nothing. */
+/* A GPIO line: a line name (searched on every chip: "GPIO25" on a Raspberry Pi, whatever
+ * gpioinfo shows), or a chip ("gpiochip0", "/dev/gpiochip0", "0", or its label such as
+ * "pinctrl-rp1", with libgpiod v1 and v2 alike) and an offset.  Names and labels do not
+ * depend on the order chips were probed in (Pi 5 kernels number them differently).
+ * Neither name nor chip set: the line is not wired, so a zeroed config wires nothing. */
 typedef struct fxp_gpio {
     const char *chip;
     int offset;
@@ -345,13 +425,24 @@ typedef struct fxp_gpio {
 
 typedef struct fxp_linux_config {
     const char *spidev;         /* "/dev/spidev0.0" */
-    uint8_t mode;               /* SPI mode 0 or 3 */
-    uint8_t bits_per_word;      /* pixel transfers: 8 (default) or 16 */
+    uint8_t mode;               /* SPI mode 0 or 3 until the display sets the panel's */
+    uint8_t bits_per_word;      /* pixel transfers: 8 (default) or 16; a controller that
+                                 * takes 8-bit words only (spi-bcm2835) gets 8-bit words
+                                 * with the pixels byte-swapped, as the kernel's mipi_dbi */
     uint8_t no_cs;              /* SPI_NO_CS (panels with CS tied low) */
     uint32_t cmd_hz, pixel_hz;
     uint32_t bufsiz;            /* 0: /sys/module/spidev/parameters/bufsiz, else 4096 */
     fxp_gpio dc, reset, backlight, power;
+    fxp_gpio te;                /* optional TE input: rising edges through edge events */
     const char *consumer;       /* label shown by gpioinfo; NULL: "fixel" */
+    /* The SPI controller's input clock in Hz, to know the real SCK: spi-bcm2835 divides
+     * it by an even number (62.5 MHz asked of a 400 MHz core gives 50 MHz).  0: read from
+     * debugfs when possible (clk/vpu/clk_rate), else unknown. */
+    uint32_t controller_hz;
+    /* PWM backlight through /sys/class/pwm: "pwmchip0:0" (chip and channel), the period
+     * in ns (0: 1000000, 1 kHz).  Replaces the backlight line for brightness. */
+    const char *pwm;
+    uint32_t pwm_period_ns;
 } fxp_linux_config;
 
 typedef struct fxp_linux fxp_linux;  /* opaque, allocated by fxp_linux_open */
@@ -360,6 +451,7 @@ typedef struct fxp_linux fxp_linux;  /* opaque, allocated by fxp_linux_open */
 typedef struct fxp_linux_sys {
     int (*ioctl)(void *user, int fd, unsigned long request, void *arg);
     void *user;
+    const char *sysfs;          /* where /sys is (NULL: "/sys"), for tests */
 } fxp_linux_sys;
 
 /* Opens spidev (mode, word size, speed read back), reads bufsiz and requests the lines,
@@ -370,6 +462,23 @@ fxp_linux *fxp_linux_open_sys(const fxp_linux_config *cfg, const fxp_linux_sys *
                               int spi_fd, char *err, size_t errlen);
 fxp_transport *fxp_linux_transport(fxp_linux *l);
 uint32_t fxp_linux_bufsiz(const fxp_linux *l);
+/* What the bus really gives.  info->controller names the SPI controller driver when
+ * sysfs tells ("spi-bcm2835"); cmd_hz / pixel_hz are the clocks on the wire (the
+ * requested ones when the controller's divider is not known, then exact = 0);
+ * bits_per_word is what pixels go as (8 after a 16-bit refusal). */
+typedef struct fxp_linux_info {
+    char controller[64];
+    uint32_t controller_hz;
+    uint32_t cmd_hz, pixel_hz;
+    uint32_t requested_cmd_hz, requested_pixel_hz;
+    uint8_t exact;
+    uint8_t bits_per_word;
+    uint8_t words16_refused;
+} fxp_linux_info;
+void fxp_linux_get_info(const fxp_linux *l, fxp_linux_info *info);
+/* The SCK spi-bcm2835 makes of `hz` from a controller clock: clk / cdiv, cdiv the even
+ * divider at least clk / hz (2 at most speed). */
+uint32_t fxp_bcm2835_spi_hz(uint32_t controller_hz, uint32_t hz);
 const char *fxp_linux_gpiod_api(void);  /* "libgpiod v1" / "libgpiod v2" */
 void fxp_linux_close(fxp_linux *l);
 

@@ -26,9 +26,22 @@ const char *fxp_display_error(const fxp_display *d)
     return d->msg[0] ? d->msg : "no error";
 }
 
+/* A background transfer (data_start) must end before DC changes or its memory is
+ * reused. */
+int fxp_display_wait(fxp_display *d)
+{
+    int rc = 0;
+    if (d == NULL || d->bus == NULL) return FXP_EINVAL;
+    if (d->pending && d->bus->data_wait) rc = d->bus->data_wait(d->bus->user);
+    d->pending = 0;
+    return rc < 0 ? bus_fail(d, rc, "pixels (background transfer)") : 0;
+}
+
 static int cmd(fxp_display *d, uint8_t c, const uint8_t *params, size_t n)
 {
-    int rc = d->bus->command(d->bus->user, c);
+    int rc = d->pending ? fxp_display_wait(d) : 0;
+    if (rc < 0) return rc;
+    rc = d->bus->command(d->bus->user, c);
     d->stats.commands++;
     d->stats.cmd_bytes++;
     if (rc < 0) return bus_fail(d, rc, "command");
@@ -70,9 +83,11 @@ void fxp_display_set_clocks(fxp_display *d, uint32_t cmd_hz, uint32_t pixel_hz,
     d->cost.txn_ns = txn_ns;
 }
 
-/* Runs a panel-mipi-dbi encoded sequence. */
-static int run_sequence(fxp_display *d, const uint8_t *s, size_t len, int *saw_slpout,
-                        int *saw_dispon)
+/* Runs a panel-mipi-dbi encoded sequence.  complete: exactly as the kernel does
+ * (panel_mipi_dbi_commands_execute), nothing added; otherwise a missing wait after
+ * SWRESET / SLPOUT / SLPIN in a vendor register list is supplied. */
+static int run_sequence(fxp_display *d, const uint8_t *s, size_t len, int complete,
+                        int *saw_slpout, int *saw_dispon)
 {
     size_t i = 0;
     while (i < len) {
@@ -91,7 +106,7 @@ static int run_sequence(fxp_display *d, const uint8_t *s, size_t len, int *saw_s
             if (rc < 0) return rc;
             if (c == FXP_CMD_SLPOUT) *saw_slpout = 1;
             if (c == FXP_CMD_DISPON) *saw_dispon = 1;
-            if (c == FXP_CMD_SWRESET || c == FXP_CMD_SLPOUT || c == FXP_CMD_SLPIN) {
+            if (!complete && (c == FXP_CMD_SWRESET || c == FXP_CMD_SLPOUT || c == FXP_CMD_SLPIN)) {
                 /* the sequence's own delay should follow; make sure of the datasheet 5 ms */
                 if (!(i + 2 + n + 3 <= len && s[i + 2 + n] == 0 && s[i + 3 + n] == 1 &&
                       s[i + 4 + n] >= 5))
@@ -103,7 +118,7 @@ static int run_sequence(fxp_display *d, const uint8_t *s, size_t len, int *saw_s
     return 0;
 }
 
-static int apply_rotation(fxp_display *d, unsigned rotation)
+static int apply_rotation(fxp_display *d, unsigned rotation, int send_madctl)
 {
     const fxp_panel *p = d->panel;
     uint8_t m;
@@ -116,7 +131,7 @@ static int apply_rotation(fxp_display *d, unsigned rotation)
     d->yoff = p->yoff[rotation];
     d->madctl = m;
     d->win[0] = d->win[1] = d->win[2] = d->win[3] = -1;
-    return cmd1(d, FXP_CMD_MADCTL, m);
+    return send_madctl ? cmd1(d, FXP_CMD_MADCTL, m) : 0;
 }
 
 int fxp_display_open(fxp_display *d, const fxp_panel *p, fxp_transport *bus,
@@ -136,7 +151,11 @@ int fxp_display_open(fxp_display *d, const fxp_panel *p, fxp_transport *bus,
     d->panel = p;
     d->bus = bus;
     d->cost.bytes_per_pixel = bytes_per_pixel(p);
+    d->te_timeout_us = 50000;
     fxp_display_set_clocks(d, p->cmd_hz, p->pixel_hz, 4096, 0);
+    /* the panel's SPI mode (3 for modules without CS): every transport that can set it */
+    if (bus->set_mode && (rc = bus->set_mode(bus->user, p->spi_mode)) < 0)
+        return bus_fail(d, rc, "SPI mode");
 
     /* supply, then a hardware reset pulse (or SWRESET), then the datasheet wait */
     if (wired(d, FXP_LINE_BACKLIGHT)) bus->line(bus->user, FXP_LINE_BACKLIGHT, 0);
@@ -157,11 +176,29 @@ int fxp_display_open(fxp_display *d, const fxp_panel *p, fxp_transport *bus,
     }
     delay_ms(d, p->reset_wait_ms ? p->reset_wait_ms : 120);
 
+    if (p->flags & FXP_PANEL_SEQ_COMPLETE) {
+        /* a panel-mipi-dbi firmware: mipi_dbi_poweron_reset_conditional's order (after a
+         * RESET pulse and its 120 ms, SWRESET and 5 ms; without a RESET line the SWRESET
+         * above and its 120 ms), then the file, then nothing of ours but a MADCTL the
+         * user asked for */
+        if (wired(d, FXP_LINE_RESET)) {
+            if ((rc = cmd(d, FXP_CMD_SWRESET, NULL, 0)) < 0) return rc;
+            delay_ms(d, 5);
+        }
+        if (p->init && p->init_len &&
+            (rc = run_sequence(d, p->init, p->init_len, 1, &saw_slpout, &saw_dispon)) < 0)
+            return rc;
+        if ((rc = apply_rotation(d, rotation, rotation != 0 || (p->flags & FXP_PANEL_MADCTL_SET))) < 0)
+            return rc;
+        d->on = 1;
+        d->msg[0] = 0;
+        return 0;
+    }
     if (p->init && p->init_len &&
-        (rc = run_sequence(d, p->init, p->init_len, &saw_slpout, &saw_dispon)) < 0)
+        (rc = run_sequence(d, p->init, p->init_len, 0, &saw_slpout, &saw_dispon)) < 0)
         return rc;
     if ((rc = cmd1(d, FXP_CMD_COLMOD, p->pixfmt == FXP_PIX_RGB666 ? 0x66 : 0x55)) < 0) return rc;
-    if ((rc = apply_rotation(d, rotation)) < 0) return rc;
+    if ((rc = apply_rotation(d, rotation, 1)) < 0) return rc;
     if ((rc = cmd(d, p->invert ? FXP_CMD_INVON : FXP_CMD_INVOFF, NULL, 0)) < 0) return rc;
     if (!saw_slpout) {
         if ((rc = cmd(d, FXP_CMD_SLPOUT, NULL, 0)) < 0) return rc;
@@ -177,16 +214,61 @@ int fxp_display_open(fxp_display *d, const fxp_panel *p, fxp_transport *bus,
 int fxp_display_set_rotation(fxp_display *d, unsigned rotation)
 {
     if (d == NULL || !d->on) return FXP_EINVAL;
-    return apply_rotation(d, rotation);
+    return apply_rotation(d, rotation, 1);
 }
 
 int fxp_display_backlight(fxp_display *d, int on)
 {
     int rc;
     if (d == NULL || d->bus == NULL) return FXP_EINVAL;
+    if (!wired(d, FXP_LINE_BACKLIGHT) && d->bus->backlight_level) {
+        rc = d->bus->backlight_level(d->bus->user, on ? 1000u : 0u);   /* PWM only */
+        return rc < 0 ? bus_fail(d, rc, "backlight") : 0;
+    }
     if (!wired(d, FXP_LINE_BACKLIGHT)) return fail(d, FXP_ENODEV, "backlight: line not wired");
     rc = d->bus->line(d->bus->user, FXP_LINE_BACKLIGHT, on != 0);
     return rc < 0 ? bus_fail(d, rc, "backlight") : 0;
+}
+
+int fxp_display_brightness(fxp_display *d, uint32_t permille)
+{
+    int rc;
+    if (d == NULL || d->bus == NULL) return FXP_EINVAL;
+    if (permille > 1000) permille = 1000;
+    if (d->bus->backlight_level) {
+        rc = d->bus->backlight_level(d->bus->user, permille);
+        return rc < 0 ? bus_fail(d, rc, "backlight brightness") : 0;
+    }
+    return fxp_display_backlight(d, permille > 0);
+}
+
+
+int fxp_display_te(fxp_display *d, int on, uint32_t timeout_us)
+{
+    int rc;
+    if (d == NULL || !d->on) return FXP_EINVAL;
+    if (on && (d->bus->wait_te == NULL || !(d->bus->caps & FXP_CAN_TE)))
+        return fail(d, FXP_ENODEV, "tearing effect: the transport has no TE line");
+    rc = on ? cmd1(d, FXP_CMD_TEON, 0x00) : cmd(d, FXP_CMD_TEOFF, NULL, 0);
+    if (rc < 0) return rc;
+    d->te = (uint8_t)(on != 0);
+    d->te_timeout_us = timeout_us ? timeout_us : 50000;
+    return 0;
+}
+
+/* Before a frame's first window: the next TE edge (the controller's V-blank), so the
+ * write starts behind the scan. */
+static int te_sync(fxp_display *d)
+{
+    int rc;
+    if (!d->te) return 0;
+    if ((rc = fxp_display_wait(d)) < 0) return rc;
+    rc = d->bus->wait_te(d->bus->user, d->te_timeout_us);
+    d->stats.te_waits++;
+    if (rc == FXP_ETIMEDOUT)
+        return fail(d, rc, "tearing effect: no TE edge within %u us (TEON sent; is TE wired?)",
+                    d->te_timeout_us);
+    return rc < 0 ? bus_fail(d, rc, "TE wait") : 0;
 }
 
 int fxp_display_sleep(fxp_display *d, int sleep)
@@ -235,15 +317,24 @@ static uint64_t rect_cost(const fxp_cost *c, const fx_rect *r)
     return fxp_cost_window_ns(c, (uint32_t)r->w, (uint32_t)r->h);
 }
 
+/* Rectangle arithmetic in 64 bits: x + w of any two int32 values cannot overflow there,
+ * and a box wider than INT32_MAX is held at INT32_MAX (it is clipped to the frame
+ * before anything is sent). */
+static int32_t sat32(int64_t v)
+{
+    return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (int32_t)v;
+}
+
 static fx_rect bbox(const fx_rect *a, const fx_rect *b)
 {
     fx_rect r;
-    int32_t x1 = a->x + a->w > b->x + b->w ? a->x + a->w : b->x + b->w;
-    int32_t y1 = a->y + a->h > b->y + b->h ? a->y + a->h : b->y + b->h;
-    r.x = a->x < b->x ? a->x : b->x;
-    r.y = a->y < b->y ? a->y : b->y;
-    r.w = x1 - r.x;
-    r.h = y1 - r.y;
+    int64_t ax1 = (int64_t)a->x + a->w, bx1 = (int64_t)b->x + b->w;
+    int64_t ay1 = (int64_t)a->y + a->h, by1 = (int64_t)b->y + b->h;
+    int64_t x0 = a->x < b->x ? a->x : b->x, y0 = a->y < b->y ? a->y : b->y;
+    r.x = (int32_t)x0;
+    r.y = (int32_t)y0;
+    r.w = sat32((ax1 > bx1 ? ax1 : bx1) - x0);
+    r.h = sat32((ay1 > by1 ? ay1 : by1) - y0);
     return r;
 }
 
@@ -291,15 +382,15 @@ void fxp_damage_add(fxp_damage *d, const fx_rect *r, const fxp_cost *c)
 
 static int clip(fx_rect *r, uint16_t w, uint16_t h)
 {
-    int32_t x0 = r->x < 0 ? 0 : r->x, y0 = r->y < 0 ? 0 : r->y;
-    int32_t x1 = r->x + r->w, y1 = r->y + r->h;
+    int64_t x0 = r->x < 0 ? 0 : r->x, y0 = r->y < 0 ? 0 : r->y;
+    int64_t x1 = (int64_t)r->x + r->w, y1 = (int64_t)r->y + r->h;
     if (x1 > w) x1 = w;
     if (y1 > h) y1 = h;
     if (x1 <= x0 || y1 <= y0) return 0;
-    r->x = x0;
-    r->y = y0;
-    r->w = x1 - x0;
-    r->h = y1 - y0;
+    r->x = (int32_t)x0;
+    r->y = (int32_t)y0;
+    r->w = (int32_t)(x1 - x0);
+    r->h = (int32_t)(y1 - y0);
     return 1;
 }
 
@@ -437,7 +528,9 @@ static int set_window(fxp_display *d, const fx_rect *r)
 
 static int send_pixels(fxp_display *d, const void *p, size_t n, unsigned flags)
 {
-    int rc = d->bus->data(d->bus->user, p, n, FXP_DATA_PIXELS | flags);
+    int rc = d->pending ? fxp_display_wait(d) : 0;
+    if (rc < 0) return rc;
+    rc = d->bus->data(d->bus->user, p, n, FXP_DATA_PIXELS | flags);
     d->stats.pixel_bytes += n;
     d->stats.data_writes++;
     return rc < 0 ? bus_fail(d, rc, "pixels") : 0;
@@ -485,12 +578,15 @@ static size_t convert(uint8_t *out, const uint8_t *in, uint32_t count, fx_format
     return (size_t)(o - out);
 }
 
-static int send_rect(fxp_display *d, const fx_buffer *fb, const fx_rect *r)
+/* Sends rectangle r (frame coordinates) whose first row is row src_y of fb; background
+ * (data_start) when allowed and the pixels go out as they are, in one piece. */
+static int send_rect_from(fxp_display *d, const fx_buffer *fb, const fx_rect *r, int32_t src_y,
+                          int background)
 {
     fx_format f = (fx_format)fb->format;
     uint32_t bpp = format_bpp(f);
     int p18 = d->panel->pixfmt == FXP_PIX_RGB666;
-    const uint8_t *base = (const uint8_t *)fb->data + (size_t)r->y * fb->stride +
+    const uint8_t *base = (const uint8_t *)fb->data + (size_t)src_y * fb->stride +
                           (size_t)r->x * bpp;
     size_t row = (size_t)r->w * bpp;
     int32_t y;
@@ -502,8 +598,18 @@ static int send_rect(fxp_display *d, const fx_buffer *fb, const fx_rect *r)
     d->stats.windows++;
     if (direct) {
         unsigned flags = direct == 2 ? FXP_DATA_WORDS16 : 0;
-        if (fb->stride == row) /* contiguous rows: one write, split by the transport */
+        if (fb->stride == row) { /* contiguous rows: one write, split by the transport */
+            if (background && d->bus->data_start && d->bus->data_wait) {
+                d->stats.pixel_bytes += row * (size_t)r->h;
+                d->stats.data_writes++;
+                rc = d->bus->data_start(d->bus->user, base, row * (size_t)r->h,
+                                        FXP_DATA_PIXELS | flags);
+                if (rc < 0) return bus_fail(d, rc, "pixels (background transfer)");
+                d->pending = 1;
+                return 0;
+            }
             return send_pixels(d, base, row * (size_t)r->h, flags);
+        }
         if (row >= FXP_SCRATCH_BYTES / 2) {
             for (y = 0; y < r->h; y++)
                 if ((rc = send_pixels(d, base + (size_t)y * fb->stride, row, flags)) < 0)
@@ -547,6 +653,11 @@ static int send_rect(fxp_display *d, const fx_buffer *fb, const fx_rect *r)
     }
 }
 
+static int send_rect(fxp_display *d, const fx_buffer *fb, const fx_rect *r)
+{
+    return send_rect_from(d, fb, r, r->y, 0);
+}
+
 static int check_fb(fxp_display *d, const fx_buffer *fb)
 {
     if (d == NULL) return FXP_EINVAL;
@@ -575,6 +686,7 @@ int fxp_flush_rect(fxp_display *d, const fx_buffer *fb, const fx_rect *r)
     d->stats.flushes++;
     if (!clip(&c, fb->width, fb->height)) return 0;
     if (c.w == fb->width && c.h == fb->height) d->stats.full_flushes++;
+    if ((rc = te_sync(d)) < 0) return rc;
     return send_rect(d, fb, &c);
 }
 
@@ -598,6 +710,7 @@ int fxp_flush_damage(fxp_display *d, const fx_buffer *fb, const fxp_damage *dama
     d->stats.flushes++;
     if (plan.count == 1 && plan.rect[0].w == fb->width && plan.rect[0].h == fb->height)
         d->stats.full_flushes++;
+    if (plan.count && (rc = te_sync(d)) < 0) return rc;
     for (i = 0; i < plan.count; i++)
         if ((rc = send_rect(d, fb, &plan.rect[i])) < 0) return rc;
     return 0;
@@ -632,4 +745,83 @@ void fxp_copy_rect(const fx_buffer *dst, const fx_buffer *src, const fx_rect *r)
         memcpy((uint8_t *)dst->data + (size_t)y * dst->stride + (size_t)c.x * bpp,
                (const uint8_t *)src->data + (size_t)y * src->stride + (size_t)c.x * bpp,
                (size_t)c.w * bpp);
+}
+
+/* ---- band streaming ------------------------------------------------------------------- */
+int fxp_flush_band(fxp_display *d, const fx_buffer *band, uint16_t first_row, uint16_t rows)
+{
+    fx_rect r;
+    uint32_t bpp;
+    int rc;
+    if (d == NULL) return FXP_EINVAL;
+    if (!d->on) return fail(d, FXP_EINVAL, "band: display not open");
+    if (band == NULL || band->data == NULL) return fail(d, FXP_EINVAL, "band: NULL buffer");
+    bpp = format_bpp((fx_format)band->format);
+    if (bpp == 0)
+        return fail(d, FXP_EFORMAT, "band: format %d is not a colour format", (int)band->format);
+    if (band->width != d->width || rows == 0 || rows > band->height ||
+        (uint32_t)first_row + rows > d->height || band->stride < band->width * bpp)
+        return fail(d, FXP_EINVAL, "band: rows %u..%u of a %ux%u buffer do not fit panel %s at "
+                    "rotation %u (%ux%u)", first_row, first_row + rows - 1u, band->width,
+                    band->height, d->panel->name, d->rotation * 90u, d->width, d->height);
+    if (first_row == 0 && (rc = te_sync(d)) < 0) return rc;
+    r.x = 0;
+    r.y = first_row;
+    r.w = d->width;
+    r.h = rows;
+    d->stats.bands++;
+    return send_rect_from(d, band, &r, 0, 1);
+}
+
+int fxp_bands_init(fxp_bands *s, fxp_display *d, fx_context *ctx, fx_format f,
+                   uint16_t band_rows, void *mem0, void *mem1, uint32_t bytes_each)
+{
+    uint32_t need;
+    if (s == NULL || d == NULL || ctx == NULL || mem0 == NULL || mem1 == NULL || band_rows == 0)
+        return FXP_EINVAL;
+    memset(s, 0, sizeof *s);
+    need = fx_buffer_bytes(f, d->width, band_rows);
+    if (need == 0 || bytes_each < need)
+        return fail(d, FXP_EINVAL, "bands: %u bytes a buffer, a %ux%u band needs %u", bytes_each,
+                    d->width, band_rows, need);
+    s->d = d;
+    s->ctx = ctx;
+    fx_buffer_init(&s->buf[0], f, d->width, band_rows, mem0, bytes_each);
+    fx_buffer_init(&s->buf[1], f, d->width, band_rows, mem1, bytes_each);
+    return 0;
+}
+
+const fx_buffer *fxp_bands_first(fxp_bands *s)
+{
+    s->cur = 0;
+    s->status = 0;
+    return &s->buf[0];
+}
+
+/* fx_frame_end's callback: band n is in buf[cur].  The transfer of band n-1 (from the
+ * other buffer) ends first, band n starts (in the background when the transport has
+ * DMA), and band n+1 renders into the buffer band n-1 came from. */
+int fxp_bands_done(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows)
+{
+    fxp_bands *s = (fxp_bands *)user;
+    int rc;
+    (void)ctx;
+    if ((rc = fxp_display_wait(s->d)) < 0 ||
+        (rc = fxp_flush_band(s->d, &s->buf[s->cur], first_row, rows)) < 0) {
+        if (s->status == 0) s->status = rc;
+        return 1;
+    }
+    s->sent++;
+    s->cur ^= 1u;
+    /* the same size, format and stride: only the memory the next band lands in changes */
+    s->ctx->color[0].data = s->buf[s->cur].data;
+    return 0;
+}
+
+int fxp_bands_finish(fxp_bands *s)
+{
+    int rc = fxp_display_wait(s->d);
+    s->ctx->color[0].data = s->buf[0].data;
+    s->cur = 0;
+    return s->status ? s->status : rc;
 }

@@ -20,22 +20,36 @@
  * SLPOUT and SLPIN, serial write cycle 100 ns for commands).  Where the glass sits and
  * how it is mounted is a property of the module, written down here independently of the
  * profiles' offsets and MADCTL tables, which the tests check against it. */
+/* Vendor registers with the parameter counts of the datasheets (ILI9341 V1.11 ch. 8.3,
+ * ST7789V V1.6 ch. 9.2, ST7735R V2.1 ch. 10.2): (command, count) pairs, 0-terminated. */
+static const uint8_t ili9341_params[] = {
+    0xB1, 2, 0xB6, 4, 0xB7, 1, 0xC0, 1, 0xC1, 1, 0xC5, 2, 0xC7, 1, 0xCB, 5, 0xCF, 3,
+    0xE0, 15, 0xE1, 15, 0xE8, 3, 0xEA, 2, 0xED, 4, 0xF2, 1, 0xF7, 1, 0x26, 1, 0};
+static const uint8_t st7789_params[] = {
+    0xB2, 5, 0xB7, 1, 0xBB, 1, 0xC0, 1, 0xC2, 2, 0xC3, 1, 0xC4, 1, 0xC5, 1, 0xC6, 1,
+    0xD0, 2, 0xE0, 14, 0xE1, 14, 0};
+static const uint8_t st7735r_params[] = {
+    0xB1, 3, 0xB2, 3, 0xB3, 6, 0xB4, 1, 0xC0, 3, 0xC1, 1, 0xC2, 2, 0xC3, 2, 0xC4, 2,
+    0xC5, 1, 0xE0, 16, 0xE1, 16, 0};
+
+#define F60 16666667u   /* 60 Hz refresh */
 static const fxp_emu_model models[] = {
     {"ili9341", 240, 320, 0, 0, 240, 320, 1, 0, 1, 0, 3, 0x66, 10 * US, 5 * MS, 120 * MS,
-     10000000, 0},
+     10000000, 0, ili9341_params, 0, F60, 8},
+    /* the 1.3"/1.54" modules without a CS pin: mode 3 only */
     {"st7789-240x240", 240, 320, 0, 0, 240, 240, 0, 0, 0, 1, 3, 0x66, 10 * US, 5 * MS,
-     120 * MS, 10000000, 0},
+     120 * MS, 10000000, 0, st7789_params, 1, F60, 8},
     {"st7789-240x320", 240, 320, 0, 0, 240, 320, 0, 0, 0, 1, 3, 0x66, 10 * US, 5 * MS,
-     120 * MS, 10000000, 0},
+     120 * MS, 10000000, 0, st7789_params, 0, F60, 8},
     {"st7789-135x240", 240, 320, 52, 40, 135, 240, 0, 0, 0, 1, 3, 0x66, 10 * US, 5 * MS,
-     120 * MS, 10000000, 0},
+     120 * MS, 10000000, 0, st7789_params, 0, F60, 8},
     {"st7789-170x320", 240, 320, 35, 0, 170, 320, 0, 0, 0, 1, 3, 0x66, 10 * US, 5 * MS,
-     120 * MS, 10000000, 0},
+     120 * MS, 10000000, 0, st7789_params, 0, F60, 8},
     {"st7735r", 132, 162, 2, 1, 128, 160, 1, 1, 1, 0, 3, 0x66, 10 * US, 5 * MS, 120 * MS,
-     10000000, 0},
+     10000000, 0, st7735r_params, 0, F60, 8},
     /* ILI9488 over SPI: 3-bit and 18-bit pixels only */
     {"ili9488", 320, 480, 0, 0, 320, 480, 1, 0, 1, 0, 2, 0x66, 10 * US, 5 * MS, 120 * MS,
-     10000000, 0},
+     10000000, 0, NULL, 0, F60, 8},
 };
 
 const fxp_emu_model *fxp_emu_model_find(const char *name)
@@ -69,6 +83,18 @@ struct fxp_emu {
     uint8_t acc[3];
     unsigned nacc;
     uint8_t backlight;
+    uint16_t brightness;
+    /* tearing: the refresh index in which each pixel of the current write became
+     * visible, lowest and highest */
+    int tear_track;
+    int64_t tear_min, tear_max;
+    uint32_t tear_pixels, tear_writes, torn;
+    uint64_t px_time;           /* when the pixel being stored left the wire */
+    /* background transfer (data_start) */
+    const uint8_t *dma_p;
+    size_t dma_n;
+    unsigned dma_flags;
+    uint64_t dma_start;
     unsigned errors;
     char first[256];
     fxp_bus_stats stats;
@@ -90,8 +116,13 @@ static double ms_of(uint64_t ns)
     return (double)ns / 1e6;
 }
 
-static void controller_reset(fxp_emu *e)
+/* hardware: RESX released (or power-on); otherwise SWRESET.  The datasheets: 5 ms before
+ * the next command either way; SLPOUT not within 120 ms of a RESX release, nor of a
+ * SWRESET sent in Sleep Out mode (in Sleep In mode SWRESET adds no such wait), nor of
+ * SLPIN. */
+static void controller_reset(fxp_emu *e, int hardware)
 {
+    int was_awake = !e->st.sleeping;
     e->st.madctl = 0;
     e->st.colmod = e->m.reset_colmod;
     e->st.inverted = 0;
@@ -105,8 +136,12 @@ static void controller_reset(fxp_emu *e)
     e->writing = 0;
     e->nacc = 0;
     e->col = e->page = 0;
+    e->st.te_on = 0;
     e->ready_at = e->now + e->m.ready_ns;
-    e->slpout_ok_at = e->now + e->m.sleep_ns;
+    if (hardware || was_awake) {
+        uint64_t t = e->now + e->m.sleep_ns;
+        if (t > e->slpout_ok_at) e->slpout_ok_at = t;
+    }
 }
 
 static uint64_t clock_ns(uint64_t bytes, uint32_t hz)
@@ -133,7 +168,6 @@ static int expected_params(int c)
     case FXP_CMD_RASET: return 4;
     case FXP_CMD_MADCTL:
     case FXP_CMD_COLMOD: return 1;
-    case FXP_CMD_NOP:
     case FXP_CMD_SWRESET:
     case FXP_CMD_SLPIN:
     case FXP_CMD_SLPOUT:
@@ -142,8 +176,20 @@ static int expected_params(int c)
     case FXP_CMD_INVON:
     case FXP_CMD_DISPOFF:
     case FXP_CMD_DISPON: return 0;
-    default: return -1;   /* pixel data or vendor: any count */
+    case FXP_CMD_TEON: return 1;
+    case FXP_CMD_TEOFF: return 0;
+    default: return -1;   /* NOP (data after it is ignored), pixel data, vendor: any count */
     }
+}
+
+/* The datasheet count of a vendor register the model knows, or -1. */
+static int vendor_count(const fxp_emu *e, int c)
+{
+    const uint8_t *v = e->m.vendor_params;
+    if (v == NULL) return -1;
+    for (; v[0]; v += 2)
+        if (v[0] == c) return v[1];
+    return -1;
 }
 
 static void end_command(fxp_emu *e)
@@ -157,15 +203,40 @@ static void end_command(fxp_emu *e)
     if (want > 0 && e->nparam < (unsigned)want)
         violation(e, "t=%.3f ms: command 0x%02X got %u of its %d parameters", ms_of(e->now),
                   e->cur, e->nparam, want);
+    want = vendor_count(e, e->cur);
+    if (want >= 0 && e->nparam != (unsigned)want)
+        violation(e, "t=%.3f ms: %s register 0x%02X got %u parameter(s), the datasheet has %d",
+                  ms_of(e->now), e->m.name, e->cur, e->nparam, want);
+    if (want >= 0 && e->nparam == (unsigned)want && e->cur == 0xE0) e->st.gamma |= 1u;
+    if (want >= 0 && e->nparam == (unsigned)want && e->cur == 0xE1) e->st.gamma |= 2u;
+    if (e->tear_track) {
+        /* a write of at least half a frame, checked against the refresh scan */
+        if (e->tear_pixels >= (uint32_t)e->m.glass_w * e->m.glass_h / 2u) {
+            e->tear_writes++;
+            if (e->tear_max != e->tear_min) e->torn++;
+        }
+        e->tear_track = 0;
+    }
     e->cur = -1;
     e->writing = 0;
     e->nacc = 0;
+}
+
+static void mode_check(fxp_emu *e)
+{
+    if (e->m.no_cs && e->st.spi_mode != 3)
+        violation(e, "t=%.3f ms: SPI mode %u: %s has no CS pin and samples in mode 3 only",
+                  ms_of(e->now), e->st.spi_mode, e->m.name);
 }
 
 static int emu_command(void *user, uint8_t c)
 {
     fxp_emu *e = (fxp_emu *)user;
     uint64_t t = e->now;
+    if (e->dma_p)
+        violation(e, "t=%.3f ms: command 0x%02X while a background transfer is running",
+                  ms_of(e->now), c);
+    mode_check(e);
     end_command(e);
     e->stats.cmd_bytes++;
     if (e->cmd_hz && e->m.max_cmd_hz && e->cmd_hz > e->m.max_cmd_hz)
@@ -187,9 +258,11 @@ static int emu_command(void *user, uint8_t c)
     e->nparam = 0;
     switch (c) {
     case FXP_CMD_SWRESET:
-        controller_reset(e);
+        controller_reset(e, 0);
         e->cur = -1;
         break;
+    case FXP_CMD_TEON: e->st.te_on = 1; break;
+    case FXP_CMD_TEOFF: e->st.te_on = 0; break;
     case FXP_CMD_SLPOUT:
         if (t < e->slpout_ok_at)
             violation(e, "t=%.3f ms: SLPOUT %.3f ms after reset/SLPIN (needs %.3f ms)",
@@ -225,6 +298,8 @@ static int emu_command(void *user, uint8_t c)
         e->writing = 1;
         e->col = e->st.sc;
         e->page = e->st.sp;
+        e->tear_track = 1;
+        e->tear_pixels = 0;
         break;
     case FXP_CMD_RAMWRC:
         e->writing = 1;   /* from where the last write stopped */
@@ -289,6 +364,17 @@ static void param_done(fxp_emu *e)
     }
 }
 
+/* The refresh whose scan of memory row y was the last at or before time t (scan of row
+ * y in refresh k: k * frame + (vblank + y) * line). */
+static int64_t last_scan(const fxp_emu *e, uint32_t y, uint64_t t)
+{
+    uint64_t lines = (uint64_t)e->m.gram_h + e->m.vblank_lines;
+    uint64_t at = (uint64_t)(e->m.vblank_lines + y) * e->m.frame_ns / lines;
+    if (e->m.frame_ns == 0) return 0;
+    if (t < at) return -1;
+    return (int64_t)((t - at) / e->m.frame_ns);
+}
+
 static void store_pixel(fxp_emu *e, uint32_t v)
 {
     uint32_t x = e->col, y = e->page;
@@ -300,6 +386,12 @@ static void store_pixel(fxp_emu *e, uint32_t v)
     if (e->st.madctl & FXP_MADCTL_MX) x = e->m.gram_w - 1u - x;
     if (e->st.madctl & FXP_MADCTL_MY) y = e->m.gram_h - 1u - y;
     if (x < e->m.gram_w && y < e->m.gram_h) e->gram[y * e->m.gram_w + x] = v;
+    if (e->tear_track && y < e->m.gram_h) {
+        int64_t k = last_scan(e, y, e->px_time);
+        if (e->tear_pixels == 0 || k < e->tear_min) e->tear_min = k;
+        if (e->tear_pixels == 0 || k > e->tear_max) e->tear_max = k;
+        e->tear_pixels++;
+    }
     /* column first, then page, both wrapping inside the window */
     if (e->col >= e->st.ec) {
         e->col = e->st.sc;
@@ -332,6 +424,11 @@ static int emu_data(void *user, const void *bytes, size_t n, unsigned flags)
 {
     fxp_emu *e = (fxp_emu *)user;
     const uint8_t *p = (const uint8_t *)bytes;
+    if (e->dma_p) {
+        violation(e, "t=%.3f ms: data while a background transfer is running", ms_of(e->now));
+        return FXP_EINVAL;
+    }
+    mode_check(e);
     uint32_t hz = (flags & FXP_DATA_PIXELS) ? e->pixel_hz : e->cmd_hz;
     size_t i;
     if (flags & FXP_DATA_PIXELS) {
@@ -349,7 +446,11 @@ static int emu_data(void *user, const void *bytes, size_t n, unsigned flags)
         violation(e, "16-bit word transfer of an odd %zu bytes", n);
         return FXP_EINVAL;
     }
-    charge(e, n, hz);
+    {
+        uint64_t t0 = e->now;
+        charge(e, n, hz);
+        e->px_time = t0;   /* advanced per byte below */
+    }
     if (e->st.in_reset) {
         violation(e, "data while RESET is held");
         return 0;
@@ -366,8 +467,11 @@ static int emu_data(void *user, const void *bytes, size_t n, unsigned flags)
             memcpy(&w, p + (i & ~(size_t)1), 2);
             b = (i & 1u) ? (uint8_t)w : (uint8_t)(w >> 8);
         }
+        if (hz) e->px_time += 8000000000ull / hz;
         if (e->writing) {
             pixel_byte(e, b);
+        } else if (e->cur == FXP_CMD_NOP) {
+            continue;   /* the controller ignores data after NOP */
         } else {
             int want = expected_params(e->cur);
             if (want >= 0 && e->nparam >= (unsigned)want) {
@@ -400,13 +504,79 @@ static int emu_line(void *user, fxp_line line, int active)
                 violation(e, "t=%.3f ms: RESET pulse %.1f us (needs %.1f us): not taken",
                           ms_of(e->now), (double)pulse / 1e3, (double)e->m.reset_pulse_ns / 1e3);
             } else {
-                controller_reset(e);
+                controller_reset(e, 1);
             }
         }
         break;
     case FXP_LINE_BACKLIGHT: e->backlight = (uint8_t)(active != 0); break;
     default: break;
     }
+    return 0;
+}
+
+/* Background transfers: the bytes leave the wire from now on while the caller goes on;
+ * they are read from memory when the transfer is waited for (as DMA reads them while it
+ * runs), so a buffer changed before data_wait shows up as wrong pixels. */
+static int emu_data_start(void *user, const void *bytes, size_t n, unsigned flags)
+{
+    fxp_emu *e = (fxp_emu *)user;
+    if (e->dma_p) {
+        violation(e, "t=%.3f ms: a second background transfer before the first ended",
+                  ms_of(e->now));
+        return FXP_EINVAL;
+    }
+    e->dma_p = (const uint8_t *)bytes;
+    e->dma_n = n;
+    e->dma_flags = flags;
+    e->dma_start = e->now;
+    return 0;
+}
+
+static int emu_data_wait(void *user)
+{
+    fxp_emu *e = (fxp_emu *)user;
+    uint64_t cpu = e->now;
+    const uint8_t *p = e->dma_p;
+    int rc;
+    if (p == NULL) return 0;
+    e->dma_p = NULL;
+    e->now = e->dma_start;
+    rc = emu_data(e, p, e->dma_n, e->dma_flags);
+    if (e->now < cpu) e->now = cpu;   /* the CPU went on meanwhile */
+    return rc;
+}
+
+static int emu_set_mode(void *user, unsigned mode)
+{
+    fxp_emu *e = (fxp_emu *)user;
+    e->st.spi_mode = (uint8_t)mode;
+    return 0;
+}
+
+/* TE rises at the start of every refresh while TEON is on; without it the line stays low
+ * and the wait times out. */
+static int emu_wait_te(void *user, uint32_t timeout_us)
+{
+    fxp_emu *e = (fxp_emu *)user;
+    uint64_t next;
+    if (!e->st.te_on || e->m.frame_ns == 0 || e->st.sleeping || e->st.in_reset) {
+        e->now += (uint64_t)timeout_us * US;
+        return FXP_ETIMEDOUT;
+    }
+    next = (e->now / e->m.frame_ns + 1u) * e->m.frame_ns;
+    if (next - e->now > (uint64_t)timeout_us * US) {
+        e->now += (uint64_t)timeout_us * US;
+        return FXP_ETIMEDOUT;
+    }
+    e->now = next;
+    return 0;
+}
+
+static int emu_backlight_level(void *user, uint32_t permille)
+{
+    fxp_emu *e = (fxp_emu *)user;
+    e->brightness = (uint16_t)(permille > 1000 ? 1000 : permille);
+    e->backlight = (uint8_t)(e->brightness > 0);
     return 0;
 }
 
@@ -443,15 +613,20 @@ fxp_emu *fxp_emu_new(const fxp_emu_model *m)
         e->gram[i] = UNWRITTEN | (seed >> 14);
     }
     e->cur = -1;
-    controller_reset(e);   /* power-on reset at t = 0 */
+    controller_reset(e, 1);   /* power-on reset at t = 0 */
     e->t.user = e;
     e->t.command = emu_command;
     e->t.data = emu_data;
     e->t.line = emu_line;
     e->t.delay_us = emu_delay;
     e->t.error = emu_error;
+    e->t.set_mode = emu_set_mode;
+    e->t.wait_te = emu_wait_te;
+    e->t.backlight_level = emu_backlight_level;
+    e->t.data_start = emu_data_start;
+    e->t.data_wait = emu_data_wait;
     e->t.wired = 1u << FXP_LINE_DC | 1u << FXP_LINE_RESET | 1u << FXP_LINE_BACKLIGHT;
-    e->t.caps = FXP_CAN_WORDS16;
+    e->t.caps = FXP_CAN_WORDS16 | FXP_CAN_TE;
     e->max_transfer = 4096;
     return e;
 }
@@ -490,6 +665,13 @@ void fxp_emu_glass_size(const fxp_emu *e, uint16_t *w, uint16_t *h)
     *h = e->m.glass_h;
 }
 uint8_t fxp_emu_backlight(const fxp_emu *e) { return e->backlight; }
+uint16_t fxp_emu_brightness(const fxp_emu *e) { return e->brightness; }
+void fxp_emu_tearing(const fxp_emu *e, uint32_t *writes, uint32_t *torn)
+{
+    int open_write = e->tear_track && e->tear_pixels >= (uint32_t)e->m.glass_w * e->m.glass_h / 2u;
+    *writes = e->tear_writes + (open_write ? 1u : 0u);   /* the write still open counts */
+    *torn = e->torn + (open_write && e->tear_max != e->tear_min ? 1u : 0u);
+}
 void fxp_emu_get_state(const fxp_emu *e, fxp_emu_state *s) { *s = e->st; }
 
 uint32_t fxp_emu_gram(const fxp_emu *e, uint16_t x, uint16_t y)

@@ -26,7 +26,10 @@
 #define FXP_GPIOD_V2 0
 #endif
 
-static const char *const line_names[4] = {"DC", "RESET", "backlight", "power"};
+/* lines[0..3] are the fxp_line outputs, lines[LINE_TE] the TE input */
+#define LINE_TE 4
+#define NLINES 5
+static const char *const line_names[NLINES] = {"DC", "RESET", "backlight", "power", "TE"};
 
 typedef struct fxp_gpio_req {
     int wired;
@@ -35,6 +38,7 @@ typedef struct fxp_gpio_req {
 #if FXP_GPIOD_V2
     struct gpiod_line_request *req;
     unsigned int offset;
+    struct gpiod_edge_event_buffer *events;
 #else
     struct gpiod_chip *chip;
     struct gpiod_line *line;
@@ -49,7 +53,13 @@ struct fxp_linux {
     uint8_t mode, bpw;
     uint32_t cmd_hz, pixel_hz, bufsiz;
     int dc_level;
-    fxp_gpio_req lines[4];
+    fxp_gpio_req lines[NLINES];
+    char sysfs[256];
+    fxp_linux_info info;
+    uint8_t no_cs;
+    /* PWM backlight: the channel's directory and period */
+    char pwm_dir[360];
+    uint32_t pwm_period;
     char err[256];
 };
 
@@ -100,15 +110,42 @@ static int sys_ioctl(fxp_linux *l, unsigned long req, void *arg)
 
 /* ---- GPIO ---------------------------------------------------------------------------- */
 #if FXP_GPIOD_V2
+/* A chip by path, number, device name or label (v2 has no lookup by label of its own:
+ * every /dev/gpiochip* is asked for its label). */
 static struct gpiod_chip *open_chip_v2(const char *chip, char *path, size_t plen)
 {
+    struct gpiod_chip *c;
+    DIR *dir;
+    struct dirent *ent;
     if (chip[0] == '/')
         snprintf(path, plen, "%s", chip);
     else if (chip[0] >= '0' && chip[0] <= '9')
         snprintf(path, plen, "/dev/gpiochip%s", chip);
     else
         snprintf(path, plen, "/dev/%s", chip);
-    return gpiod_chip_open(path);
+    c = gpiod_chip_open(path);
+    if (c || chip[0] == '/' || errno != ENOENT) return c;
+    dir = opendir("/dev");
+    if (dir == NULL) return NULL;
+    while (c == NULL && (ent = readdir(dir)) != NULL) {
+        struct gpiod_chip_info *info;
+        if (strncmp(ent->d_name, "gpiochip", 8) != 0) continue;
+        snprintf(path, plen, "/dev/%s", ent->d_name);
+        c = gpiod_chip_open(path);
+        if (c == NULL) continue;
+        info = gpiod_chip_get_info(c);
+        if (info == NULL || strcmp(gpiod_chip_info_get_label(info), chip) != 0) {
+            gpiod_chip_close(c);
+            c = NULL;
+        }
+        if (info) gpiod_chip_info_free(info);
+    }
+    closedir(dir);
+    if (c == NULL) {
+        snprintf(path, plen, "%s (no chip of that name or label)", chip);
+        errno = ENOENT;
+    }
+    return c;
 }
 
 /* Searches every /dev/gpiochip* for a line name. */
@@ -144,11 +181,11 @@ static int gpio_wired(const fxp_gpio *g)
     return (g->chip && g->chip[0]) || (g->name && g->name[0]);
 }
 
-static int request_line(fxp_linux *l, fxp_line which, const fxp_gpio *g, const char *consumer,
+static int request_line(fxp_linux *l, unsigned which, const fxp_gpio *g, const char *consumer,
                         int initial_active, char *err, size_t errlen)
 {
     fxp_gpio_req *r = &l->lines[which];
-    int value;
+    int value, input = which == LINE_TE;
     r->invert = (which == FXP_LINE_RESET) ^ (g->active_low != 0);
     value = initial_active ^ r->invert;
     if (g->name && g->name[0])
@@ -207,9 +244,15 @@ static int request_line(fxp_linux *l, fxp_line which, const fxp_gpio *g, const c
         r->offset = (unsigned int)off;
         r->req = NULL;
         if (s && lc && rc) {
-            gpiod_line_settings_set_direction(s, GPIOD_LINE_DIRECTION_OUTPUT);
-            gpiod_line_settings_set_output_value(s, value ? GPIOD_LINE_VALUE_ACTIVE
-                                                          : GPIOD_LINE_VALUE_INACTIVE);
+            if (input) {
+                gpiod_line_settings_set_direction(s, GPIOD_LINE_DIRECTION_INPUT);
+                gpiod_line_settings_set_edge_detection(s, GPIOD_LINE_EDGE_RISING);
+                gpiod_line_settings_set_active_low(s, g->active_low != 0);
+            } else {
+                gpiod_line_settings_set_direction(s, GPIOD_LINE_DIRECTION_OUTPUT);
+                gpiod_line_settings_set_output_value(s, value ? GPIOD_LINE_VALUE_ACTIVE
+                                                              : GPIOD_LINE_VALUE_INACTIVE);
+            }
             gpiod_request_config_set_consumer(rc, consumer);
             if (gpiod_line_config_add_line_settings(lc, &r->offset, 1, s) == 0)
                 r->req = gpiod_chip_request_lines(chip, rc, lc);
@@ -223,6 +266,12 @@ static int request_line(fxp_linux *l, fxp_line which, const fxp_gpio *g, const c
             setf(err, errlen, "%s (%s offset %d): request failed: %s%s", r->desc, path, off,
                  strerror(e), errno_hint(e));
             return errno_code(e);
+        }
+        if (input && (r->events = gpiod_edge_event_buffer_new(16)) == NULL) {
+            gpiod_line_request_release(r->req);
+            r->req = NULL;
+            setf(err, errlen, "%s: out of memory", r->desc);
+            return FXP_EIO;
         }
     }
 #else
@@ -275,7 +324,9 @@ static int request_line(fxp_linux *l, fxp_line which, const fxp_gpio *g, const c
             r->line = NULL;
             return FXP_EBUSY;
         }
-        if (gpiod_line_request_output(r->line, consumer, value) < 0) {
+        if ((input ? (g->active_low ? gpiod_line_request_falling_edge_events(r->line, consumer)
+                                    : gpiod_line_request_rising_edge_events(r->line, consumer))
+                   : gpiod_line_request_output(r->line, consumer, value)) < 0) {
             e = errno;
             setf(err, errlen, "%s (%s offset %u): request failed: %s%s", r->desc,
                  gpiod_chip_name(r->chip), gpiod_line_offset(r->line), strerror(e),
@@ -289,7 +340,7 @@ static int request_line(fxp_linux *l, fxp_line which, const fxp_gpio *g, const c
     }
 #endif
     r->wired = 1;
-    l->t.wired |= 1u << which;
+    if (which < LINE_TE) l->t.wired |= 1u << which;
     return 0;
 }
 
@@ -299,6 +350,8 @@ static void release_line(fxp_gpio_req *r)
 #if FXP_GPIOD_V2
     gpiod_line_request_release(r->req);
     r->req = NULL;
+    if (r->events) gpiod_edge_event_buffer_free(r->events);
+    r->events = NULL;
 #else
     gpiod_line_release(r->line);
     if (r->from_find) gpiod_line_close_chip(r->line);
@@ -410,6 +463,191 @@ static int lx_line(void *user, fxp_line line, int active)
     return set_line(l, line, active);
 }
 
+/* The next rising edge of TE: events already queued are stale (an edge before the
+ * call), so they are read first; then up to timeout_us for a new one. */
+static int lx_wait_te(void *user, uint32_t timeout_us)
+{
+    fxp_linux *l = (fxp_linux *)user;
+    fxp_gpio_req *r = &l->lines[LINE_TE];
+    int64_t ns = (int64_t)timeout_us * 1000;
+    int got;
+    if (!r->wired) return FXP_ENODEV;
+#if FXP_GPIOD_V2
+    while (gpiod_line_request_wait_edge_events(r->req, 0) > 0)
+        if (gpiod_line_request_read_edge_events(r->req, r->events, 16) < 0) break;
+    got = gpiod_line_request_wait_edge_events(r->req, ns);
+    if (got > 0 && gpiod_line_request_read_edge_events(r->req, r->events, 16) < 0) got = -1;
+#else
+    {
+        struct timespec zero = {0, 0}, ts;
+        struct gpiod_line_event ev;
+        while (gpiod_line_event_wait(r->line, &zero) > 0)
+            if (gpiod_line_event_read(r->line, &ev) < 0) break;
+        ts.tv_sec = (time_t)(ns / 1000000000);
+        ts.tv_nsec = (long)(ns % 1000000000);
+        got = gpiod_line_event_wait(r->line, &ts);
+        if (got > 0 && gpiod_line_event_read(r->line, &ev) < 0) got = -1;
+    }
+#endif
+    if (got < 0) {
+        int e = errno;
+        setf(l->err, sizeof l->err, "%s: waiting for an edge: %s", r->desc, strerror(e));
+        return errno_code(e);
+    }
+    return got > 0 ? 0 : FXP_ETIMEDOUT;
+}
+
+static int lx_set_mode(void *user, unsigned mode)
+{
+    fxp_linux *l = (fxp_linux *)user;
+    uint8_t m, rm = 0;
+    if (mode > 3) return FXP_EINVAL;
+    if (mode == l->mode) return 0;
+    m = (uint8_t)(mode | (l->no_cs ? SPI_NO_CS : 0));
+    if (sys_ioctl(l, SPI_IOC_WR_MODE, &m) < 0 || sys_ioctl(l, SPI_IOC_RD_MODE, &rm) < 0 ||
+        rm != m) {
+        setf(l->err, sizeof l->err, "spidev: cannot set SPI mode %u (the panel's)", mode);
+        return FXP_EIO;
+    }
+    l->mode = (uint8_t)mode;
+    return 0;
+}
+
+/* ---- PWM backlight (/sys/class/pwm) ----------------------------------------------------- */
+static int write_sysfs(const char *dir, const char *file, unsigned long v, char *err, size_t errlen)
+{
+    char path[480];
+    FILE *f;
+    int ok;
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    f = fopen(path, "w");
+    if (f == NULL) {
+        int e = errno;
+        setf(err, errlen, "PWM backlight: %s: %s%s", path, strerror(e), errno_hint(e));
+        return errno_code(e);
+    }
+    ok = fprintf(f, "%lu\n", v) > 0;
+    ok = (fclose(f) == 0) && ok;
+    if (!ok) {
+        int e = errno;
+        setf(err, errlen, "PWM backlight: writing %lu to %s: %s", v, path, strerror(e));
+        return errno_code(e);
+    }
+    return 0;
+}
+
+static int lx_backlight_level(void *user, uint32_t permille)
+{
+    fxp_linux *l = (fxp_linux *)user;
+    unsigned long duty;
+    if (l->pwm_dir[0] == 0) return FXP_ENODEV;
+    if (permille > 1000) permille = 1000;
+    duty = (unsigned long)((uint64_t)l->pwm_period * permille / 1000u);
+    return write_sysfs(l->pwm_dir, "duty_cycle", duty, l->err, sizeof l->err);
+}
+
+static int open_pwm(fxp_linux *l, const char *spec, uint32_t period, char *err, size_t errlen)
+{
+    char chip[64], dir[340];
+    const char *colon = strrchr(spec, ':');
+    char *end;
+    long ch;
+    DIR *dd;
+    int rc;
+    if (colon == NULL || colon == spec || (size_t)(colon - spec) >= sizeof chip) {
+        setf(err, errlen, "PWM backlight '%s': give chip and channel, pwmchip0:0", spec);
+        return FXP_EINVAL;
+    }
+    ch = strtol(colon + 1, &end, 10);
+    if (*end || end == colon + 1 || ch < 0 || ch > 255) {
+        setf(err, errlen, "PWM backlight '%s': channel is a number", spec);
+        return FXP_EINVAL;
+    }
+    memcpy(chip, spec, (size_t)(colon - spec));
+    chip[colon - spec] = 0;
+    snprintf(dir, sizeof dir, "%s/class/pwm/%s", l->sysfs, chip);
+    snprintf(l->pwm_dir, sizeof l->pwm_dir, "%s/pwm%ld", dir, ch);
+    if ((dd = opendir(l->pwm_dir)) == NULL) {
+        /* not exported yet: export it (the kernel creates pwmN) */
+        if ((rc = write_sysfs(dir, "export", (unsigned long)ch, err, errlen)) < 0) goto fail;
+        if ((dd = opendir(l->pwm_dir)) == NULL) {
+            setf(err, errlen, "PWM backlight: %s did not appear after export", l->pwm_dir);
+            rc = FXP_ENODEV;
+            goto fail;
+        }
+    }
+    closedir(dd);
+    l->pwm_period = period ? period : 1000000u;
+    /* duty first: a period shorter than the old duty is refused */
+    if ((rc = write_sysfs(l->pwm_dir, "duty_cycle", 0, err, errlen)) < 0 ||
+        (rc = write_sysfs(l->pwm_dir, "period", l->pwm_period, err, errlen)) < 0 ||
+        (rc = write_sysfs(l->pwm_dir, "enable", 1, err, errlen)) < 0)
+        goto fail;
+    l->t.backlight_level = lx_backlight_level;
+    return 0;
+fail:
+    l->pwm_dir[0] = 0;
+    return rc;
+}
+
+/* ---- the real clock --------------------------------------------------------------------- */
+uint32_t fxp_bcm2835_spi_hz(uint32_t clk, uint32_t hz)
+{
+    uint32_t cdiv;
+    if (clk == 0 || hz == 0) return 0;
+    if (hz >= clk / 2) return clk / 2;
+    cdiv = (uint32_t)(((uint64_t)clk + hz - 1) / hz);
+    cdiv += cdiv & 1u;
+    if (cdiv >= 65536) return clk / 65536;
+    return clk / cdiv;
+}
+
+static int read_text(const char *path, char *buf, size_t cap)
+{
+    FILE *f = fopen(path, "rb");
+    size_t n;
+    if (f == NULL) return -1;
+    n = fread(buf, 1, cap - 1, f);
+    fclose(f);
+    buf[n] = 0;
+    return (int)n;
+}
+
+/* Which controller drives the spidev: its of_node's compatible (or driver link) some
+ * levels above /sys/class/spidev/spidevB.C/device. */
+static void detect_controller(fxp_linux *l, const char *spidev, uint32_t controller_hz)
+{
+    const char *base = strrchr(spidev, '/');
+    char path[512], buf[256];
+    const char *up[3] = {"/..", "/../..", "/../../.."};
+    int i;
+    base = base ? base + 1 : spidev;
+    for (i = 0; i < 3 && l->info.controller[0] == 0; i++) {
+        int n, k;
+        snprintf(path, sizeof path, "%s/class/spidev/%s/device%s/of_node/compatible", l->sysfs,
+                 base, up[i]);
+        n = read_text(path, buf, sizeof buf);
+        for (k = 0; n > 0 && k < n; k += (int)strlen(buf + k) + 1)
+            if (strcmp(buf + k, "brcm,bcm2835-spi") == 0)
+                snprintf(l->info.controller, sizeof l->info.controller, "spi-bcm2835");
+        snprintf(path, sizeof path, "%s/class/spidev/%s/device%s/driver", l->sysfs, base, up[i]);
+        n = (int)readlink(path, buf, sizeof buf - 1);
+        if (n > 0) {
+            const char *b;
+            buf[n] = 0;
+            b = strrchr(buf, '/');
+            b = b ? b + 1 : buf;
+            if (strcmp(b, "spi-bcm2835") == 0) snprintf(l->info.controller, sizeof l->info.controller, "%.63s", b);
+        }
+    }
+    l->info.controller_hz = controller_hz;
+    if (l->info.controller_hz == 0 && strcmp(l->info.controller, "spi-bcm2835") == 0) {
+        /* the VPU (core) clock feeds the SPI block; debugfs shows its rate to root */
+        snprintf(path, sizeof path, "%s/kernel/debug/clk/vpu/clk_rate", l->sysfs);
+        if (read_text(path, buf, sizeof buf) > 0) l->info.controller_hz = (uint32_t)strtoul(buf, NULL, 10);
+    }
+}
+
 static void lx_delay(void *user, uint32_t us)
 {
     struct timespec ts, rem;
@@ -425,9 +663,12 @@ static const char *lx_error(void *user)
     return l->err[0] ? l->err : NULL;
 }
 
-static uint32_t read_bufsiz(void)
+static uint32_t read_bufsiz(const char *sysfs)
 {
-    FILE *f = fopen("/sys/module/spidev/parameters/bufsiz", "r");
+    char path[300];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/module/spidev/parameters/bufsiz", sysfs);
+    f = fopen(path, "r");
     unsigned long v = 0;
     if (f) {
         if (fscanf(f, "%lu", &v) != 1) v = 0;
@@ -466,19 +707,22 @@ fxp_linux *fxp_linux_open_sys(const fxp_linux_config *cfg, const fxp_linux_sys *
         return NULL;
     }
     if (sys) l->sys = *sys;
+    snprintf(l->sysfs, sizeof l->sysfs, "%s", sys && sys->sysfs ? sys->sysfs : "/sys");
     l->fd = -1;
     l->dc_level = -1;
     l->mode = cfg->mode;
+    l->no_cs = cfg->no_cs;
     l->bpw = cfg->bits_per_word ? cfg->bits_per_word : 8;
     l->pixel_hz = cfg->pixel_hz;
     l->cmd_hz = cfg->cmd_hz ? cfg->cmd_hz : cfg->pixel_hz;
-    l->bufsiz = cfg->bufsiz ? cfg->bufsiz : read_bufsiz();
+    l->bufsiz = cfg->bufsiz ? cfg->bufsiz : read_bufsiz(l->sysfs);
     l->t.user = l;
     l->t.command = lx_command;
     l->t.data = lx_data;
     l->t.line = lx_line;
     l->t.delay_us = lx_delay;
     l->t.error = lx_error;
+    l->t.set_mode = lx_set_mode;
     l->t.caps = l->bpw == 16 ? FXP_CAN_WORDS16 : 0;
 
     if (spi_fd >= 0) {
@@ -514,6 +758,13 @@ fxp_linux *fxp_linux_open_sys(const fxp_linux_config *cfg, const fxp_linux_sys *
     if (gpio_wired(&cfg->power) &&
         request_line(l, FXP_LINE_POWER, &cfg->power, consumer, 0, err, errlen) < 0)
         goto fail;
+    if (gpio_wired(&cfg->te)) {
+        if (request_line(l, LINE_TE, &cfg->te, consumer, 0, err, errlen) < 0) goto fail;
+        l->t.wait_te = lx_wait_te;
+        l->t.caps |= FXP_CAN_TE;
+    }
+    if (cfg->pwm && cfg->pwm[0] && open_pwm(l, cfg->pwm, cfg->pwm_period_ns, err, errlen) < 0)
+        goto fail;
     mode = (uint8_t)(cfg->mode | (cfg->no_cs ? SPI_NO_CS : 0));
     max_hz = l->pixel_hz > l->cmd_hz ? l->pixel_hz : l->cmd_hz;
     if (sys_ioctl(l, SPI_IOC_WR_MODE, &mode) < 0 || sys_ioctl(l, SPI_IOC_RD_MODE, &rmode) < 0 ||
@@ -524,6 +775,16 @@ fxp_linux *fxp_linux_open_sys(const fxp_linux_config *cfg, const fxp_linux_sys *
              rmode != mode && e == 0 ? "read back differs" : strerror(e));
         goto fail;
     }
+    if (l->bpw == 16) {
+        /* spi_setup refuses a word size the controller lacks (spi-bcm2835: 8 only): then
+         * 8-bit words and byte-swapped pixels, as mipi_dbi does (swap_bytes) */
+        uint8_t bpw16 = 16;
+        if (sys_ioctl(l, SPI_IOC_WR_BITS_PER_WORD, &bpw16) < 0) {
+            l->bpw = 8;
+            l->t.caps &= ~FXP_CAN_WORDS16;
+            l->info.words16_refused = 1;
+        }
+    }
     if (sys_ioctl(l, SPI_IOC_WR_BITS_PER_WORD, &bpw8) < 0) {
         setf(err, errlen, "spidev: cannot set 8 bits per word: %s", strerror(errno));
         goto fail;
@@ -533,6 +794,21 @@ fxp_linux *fxp_linux_open_sys(const fxp_linux_config *cfg, const fxp_linux_sys *
         setf(err, errlen, "spidev: cannot set %u Hz: %s", max_hz, strerror(errno));
         goto fail;
     }
+    /* the clocks on the wire */
+    l->info.requested_cmd_hz = l->cmd_hz;
+    l->info.requested_pixel_hz = l->pixel_hz;
+    l->info.bits_per_word = l->bpw;
+    detect_controller(l, cfg->spidev ? cfg->spidev : "/dev/spidev0.0", cfg->controller_hz);
+    if (strcmp(l->info.controller, "spi-bcm2835") == 0 && l->info.controller_hz) {
+        l->info.cmd_hz = fxp_bcm2835_spi_hz(l->info.controller_hz, l->cmd_hz);
+        l->info.pixel_hz = fxp_bcm2835_spi_hz(l->info.controller_hz, l->pixel_hz);
+        l->info.exact = 1;
+    } else {
+        l->info.cmd_hz = l->cmd_hz;
+        l->info.pixel_hz = l->pixel_hz;
+    }
+    if (rhz && rhz < l->info.pixel_hz) l->info.pixel_hz = rhz;   /* the device's limit */
+    if (rhz && rhz < l->info.cmd_hz) l->info.cmd_hz = rhz;
     return l;
 fail:
     fxp_linux_close(l);
@@ -554,11 +830,16 @@ uint32_t fxp_linux_bufsiz(const fxp_linux *l)
     return l ? l->bufsiz : 0;
 }
 
+void fxp_linux_get_info(const fxp_linux *l, fxp_linux_info *info)
+{
+    if (l && info) *info = l->info;
+}
+
 void fxp_linux_close(fxp_linux *l)
 {
     int i;
     if (l == NULL) return;
-    for (i = 0; i < 4; i++) release_line(&l->lines[i]);
+    for (i = 0; i < NLINES; i++) release_line(&l->lines[i]);
     if (l->own_fd && l->fd >= 0) close(l->fd);
     free(l);
 }

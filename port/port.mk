@@ -15,7 +15,8 @@
 PORT_OUT      := $(OUT)/port
 PORT_LIB      := $(OUT)/libfixel_port.a
 PORT_CFLAGS    = -std=c99 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -Iinclude
-PORT_SRC      := port/profiles.c port/display.c port/profile_file.c port/async.c port/emu.c
+PORT_SRC      := port/profiles.c port/display.c port/profile_file.c port/async.c port/emu.c \
+                 port/png.c
 PORT_OBJ      := $(patsubst port/%.c,$(PORT_OUT)/%.o,$(PORT_SRC))
 PORT_HDR      := include/fixel_port.h include/fixel.h
 PORT_MULTIARCH := $(shell $(CC) -print-multiarch 2>/dev/null)
@@ -41,7 +42,7 @@ $(PORT_LIB): $(PORT_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(PORT_OUT)/emu_png.o: port/emu_png.cpp tools/image_io.h
+$(PORT_OUT)/png_read.o: tests/port/png_read.cpp tools/image_io.h
 	@mkdir -p $(dir $@)
 	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
 
@@ -80,24 +81,25 @@ $(PORT_OUT)/test_linux-v2: $(PORT_OUT)/linux-v2.o $(PORT_TEST_LINUX_DEPS)
 
 # ---- emulator tests ----------------------------------------------------------------------
 $(PORT_OUT)/test_port: tests/port/test_port.c tests/port/port_test.h $(PORT_LIB) $(LIB) \
-                       $(PORT_OUT)/emu_png.o $(PORT_OUT)/image_io.o
+                       $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o
 	$(CC) $(PORT_CFLAGS) -Itests/port -c tests/port/test_port.c -o $(PORT_OUT)/test_port.o
-	$(CXX) $(PORT_OUT)/test_port.o $(PORT_OUT)/emu_png.o $(PORT_OUT)/image_io.o $(PORT_LIB) $(LIB) \
+	$(CXX) $(PORT_OUT)/test_port.o $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o $(PORT_LIB) $(LIB) \
 	  $(OIIO_LIBS) -lpthread -o $@
 
-# The same tests with the port and the core under ASan + UBSan (PNG writing stubbed).
+# The same tests with the port and the core under ASan + UBSan (no PNG read-back).
 $(PORT_OUT)/test_port-san: tests/port/test_port.c tests/port/port_test.h $(PORT_SRC) $(PORT_HDR) \
-                           tests/port/png_stub.c $(wildcard src/*.c src/*.h)
+                           $(wildcard src/*.c src/*.h)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc -Itests/port $(SAN) tests/port/test_port.c \
-	  $(PORT_SRC) tests/port/png_stub.c $(wildcard src/*.c) -lpthread -o $@
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc -Itests/port $(SAN) -DTEST_NO_PNG_READ \
+	  tests/port/test_port.c $(PORT_SRC) $(wildcard src/*.c) -lpthread -o $@
 
-# The example program, against the system's libgpiod (whichever API pkg-config reports).
-$(OUT)/fixel-panel: tools/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR) \
-                    $(PORT_OUT)/emu_png.o $(PORT_OUT)/image_io.o
+# The example program, against the system's libgpiod (whichever API pkg-config reports):
+# C only, libgpiod and libc (its --png is port/png.c), so a board needs libgpiod-dev and a
+# compiler, nothing of the host tools (docs/port.md, "Packages").
+$(OUT)/fixel-panel: tools/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR)
 	$(CC) $(PORT_CFLAGS) -c tools/fixel-panel.c -o $(PORT_OUT)/fixel-panel.o
-	$(CXX) $(PORT_OUT)/fixel-panel.o $(PORT_OUT)/linux-sys.o $(PORT_OUT)/emu_png.o $(PORT_OUT)/image_io.o \
-	  $(PORT_LIB) $(LIB) $$(pkg-config --libs libgpiod) $(OIIO_LIBS) -lpthread -o $@
+	$(CC) $(PORT_OUT)/fixel-panel.o $(PORT_OUT)/linux-sys.o \
+	  $(PORT_LIB) $(LIB) $$(pkg-config --libs libgpiod) -lpthread -o $@
 
 port-test: $(PORT_OUT)/test_port $(PORT_OUT)/test_port-san $(PORT_OUT)/test_linux-v1 \
            $(PORT_OUT)/test_linux-v2 $(OUT)/fixel-panel

@@ -25,6 +25,10 @@ static int perr(char *err, size_t errlen, int code, const char *fmt, ...)
 int fxp_mipi_dbi_parse(const uint8_t *file, size_t size, uint8_t *out, size_t cap,
                        size_t *len, char *err, size_t errlen)
 {
+    /* The checks panel-mipi-dbi makes (panel_mipi_dbi_check_commands), no more: at
+     * least one command after the 16-byte header, every parameter count inside the file,
+     * nothing left over.  A NOP with one parameter is a delay; a NOP with any other count
+     * is sent as a command like any other, as the kernel does. */
     size_t i = sizeof mipi_dbi_magic + 1, n = 0;
     if (file == NULL || out == NULL || len == NULL) return FXP_EINVAL;
     if (size < sizeof mipi_dbi_magic + 1 || memcmp(file, mipi_dbi_magic, sizeof mipi_dbi_magic))
@@ -32,27 +36,26 @@ int fxp_mipi_dbi_parse(const uint8_t *file, size_t size, uint8_t *out, size_t ca
     if (file[15] != 1)
         return perr(err, errlen, FXP_EPARSE, "panel-mipi-dbi file version %u (only 1 is defined)",
                     file[15]);
-    if (size == i) return perr(err, errlen, FXP_EPARSE, "panel-mipi-dbi file has no commands");
-    while (i < size) {
+    if (size < sizeof mipi_dbi_magic + 1 + 2)
+        return perr(err, errlen, FXP_EPARSE, "panel-mipi-dbi file of %zu bytes has no command",
+                    size);
+    while (i + 1 < size) {
         uint8_t c, k;
-        if (i + 2 > size)
-            return perr(err, errlen, FXP_EPARSE, "firmware truncated at byte %zu", i);
         c = file[i];
         k = file[i + 1];
         if (i + 2 + k > size)
             return perr(err, errlen, FXP_EPARSE,
                         "firmware command 0x%02X at byte %zu wants %u parameters, %zu left", c,
                         i, k, size - i - 2);
-        if (c == FXP_CMD_NOP && k > 1)
-            return perr(err, errlen, FXP_EPARSE,
-                        "firmware byte %zu: a delay (command 0x00) takes one parameter, not %u",
-                        i, k);
         if (n + 2u + k > cap)
             return perr(err, errlen, FXP_EPARSE, "firmware sequence longer than %zu bytes", cap);
         memcpy(out + n, file + i, 2u + k);
         n += 2u + k;
         i += 2u + k;
     }
+    if (i != size)
+        return perr(err, errlen, FXP_EPARSE, "firmware malformed: %zu stray byte(s) at byte %zu",
+                    size - i, i);
     *len = n;
     return 0;
 }
@@ -126,10 +129,47 @@ static int pair(const char *s, char sep, long *a, long *b)
     return number(tmp, 0, 65535, a) && number(p + 1, 0, 65535, b);
 }
 
-#define MAX_TOK 40
+/* A line holds at most LINE_MAX_BYTES characters and MAX_TOK values (a command and its
+ * 255 parameters fit): longer lines and more values are errors, never cut. */
+#define LINE_MAX_BYTES 4095
+#define MAX_TOK 260
 
-int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err,
-                    size_t errlen)
+/* The rest of a line after its key, without surrounding blanks: firmware paths and
+ * names keep their commas (panel-mipi-dbi firmware is `<compatible>.bin`, and every
+ * compatible has one: adafruit,st7789-pitft.bin). */
+static char *rest_of_line(char *s)
+{
+    char *e;
+    while (*s == ' ' || *s == '\t') s++;
+    while (*s && *s != ' ' && *s != '\t' && *s != '\r') s++;   /* the key */
+    while (*s == ' ' || *s == '\t' || *s == '=') s++;
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) *--e = 0;
+    return s;
+}
+
+/* Reads a firmware file named in a profile: as given, else next to the profile. */
+static int read_firmware(const char *path, const char *dir, uint8_t **data, size_t *size,
+                         char *err, size_t errlen)
+{
+    char alt[1024];
+    if (path[0] != '/' && dir && dir[0]) {
+        FILE *f = fopen(path, "rb");
+        if (f) {
+            fclose(f);
+        } else if ((size_t)snprintf(alt, sizeof alt, "%s/%s", dir, path) < sizeof alt) {
+            f = fopen(alt, "rb");
+            if (f) {
+                fclose(f);
+                path = alt;
+            }
+        }
+    }
+    return read_file(path, data, size, err, errlen);
+}
+
+static int parse_profile(fxp_panel_store *st, const char *text, size_t len, const char *dir,
+                         char *err, size_t errlen)
 {
     size_t pos = 0;
     unsigned lineno = 0;
@@ -148,7 +188,7 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
     p->power_wait_ms = 10;
     strcpy(st->name, "custom");
     while (pos < len) {
-        char line[1024];
+        char line[LINE_MAX_BYTES + 1], whole[LINE_MAX_BYTES + 1];
         char *tok[MAX_TOK];
         int nt = 0;
         size_t l = 0;
@@ -156,14 +196,25 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
         long v, a, b;
         lineno++;
         while (pos < len && text[pos] != '\n') {
-            if (l + 1 < sizeof line) line[l++] = text[pos];
+            if (l == LINE_MAX_BYTES)
+                return perr(err, errlen, FXP_EPARSE, "line %u: longer than %d bytes", lineno,
+                            LINE_MAX_BYTES);
+            if (text[pos] == 0)
+                return perr(err, errlen, FXP_EPARSE, "line %u: a NUL byte (not a text file?)",
+                            lineno);
+            line[l++] = text[pos];
             pos++;
         }
         pos++;
         line[l] = 0;
         if ((s = strchr(line, '#')) != NULL) *s = 0;
-        for (s = strtok(line, " \t\r,="); s && nt < MAX_TOK; s = strtok(NULL, " \t\r,="))
+        memcpy(whole, line, strlen(line) + 1);
+        for (s = strtok(line, " \t\r,="); s; s = strtok(NULL, " \t\r,=")) {
+            if (nt == MAX_TOK)
+                return perr(err, errlen, FXP_EPARSE, "line %u: more than %d values", lineno,
+                            MAX_TOK - 1);
             tok[nt++] = s;
+        }
         if (nt == 0) continue;
 #define BAD(...) return perr(err, errlen, FXP_EPARSE, __VA_ARGS__)
 #define NEED(k)                                                                           \
@@ -181,8 +232,11 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
             memcpy(st->init, base->init, base->init_len);
             n = base->init_len;
         } else if (strcmp(tok[0], "name") == 0) {
-            NEED(1);
-            snprintf(st->name, sizeof st->name, "%s", tok[1]);
+            const char *nm = rest_of_line(whole);
+            if (nm[0] == 0) BAD("line %u: name takes a value", lineno);
+            if (strlen(nm) >= sizeof st->name)
+                BAD("line %u: name longer than %zu bytes", lineno, sizeof st->name - 1);
+            snprintf(st->name, sizeof st->name, "%s", nm);
         } else if (strcmp(tok[0], "size") == 0 || strcmp(tok[0], "gram") == 0) {
             NEED(1);
             if (!pair(tok[1], 'x', &a, &b) || a == 0 || b == 0 || a > FX_MAX_SIZE ||
@@ -207,6 +261,7 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
                 if (!number(tok[1 + r], 0, 255, &v)) BAD("line %u: madctl value '%s'", lineno, tok[1 + r]);
                 p->madctl[r] = (uint8_t)(v & ~FXP_MADCTL_BGR);
             }
+            p->flags |= FXP_PANEL_MADCTL_SET;
         } else if (strcmp(tok[0], "offsets") == 0) {
             int r;
             NEED(8);
@@ -263,7 +318,9 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
                 continue;
             }
             if (nt < 2) BAD("line %u: init wants a command and its parameters", lineno);
-            if (n + (size_t)nt + 1 > FXP_INIT_MAX) BAD("line %u: init sequence too long", lineno);
+            if (nt - 2 > 255) BAD("line %u: init takes at most 255 parameters, not %d", lineno, nt - 2);
+            if (n + (size_t)nt > FXP_INIT_MAX)
+                BAD("line %u: init sequence longer than %d bytes", lineno, FXP_INIT_MAX);
             if (!number(tok[1], 0, 255, &v)) BAD("line %u: command '%s'", lineno, tok[1]);
             st->init[n++] = (uint8_t)v;
             st->init[n++] = (uint8_t)(nt - 2);
@@ -273,15 +330,24 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
             }
         } else if (strcmp(tok[0], "firmware") == 0) {
             uint8_t *data;
-            size_t size, got;
+            size_t size, got, k;
             int rc;
-            NEED(1);
-            if ((rc = read_file(tok[1], &data, &size, err, errlen)) < 0) return rc;
-            rc = fxp_mipi_dbi_parse(data, size, st->init, FXP_INIT_MAX, &got, err, errlen);
+            char why[256];
+            const char *path = rest_of_line(whole);
+            if (path[0] == 0) BAD("line %u: firmware takes a path", lineno);
+            if (read_firmware(path, dir, &data, &size, why, sizeof why) < 0)
+                BAD("line %u: firmware %s", lineno, why);
+            rc = fxp_mipi_dbi_parse(data, size, st->init, FXP_INIT_MAX, &got, why, sizeof why);
             free(data);
-            if (rc < 0) return rc;
+            if (rc < 0) BAD("line %u: firmware %s: %s", lineno, path, why);
             n = got;
             have_init = 1;
+            /* the file is the whole power-up sequence, as panel-mipi-dbi runs it; its
+             * COLMOD says the pixel format */
+            p->flags |= FXP_PANEL_SEQ_COMPLETE;
+            for (k = 0; k + 1 < n; k += 2u + st->init[k + 1])
+                if (st->init[k] == FXP_CMD_COLMOD && st->init[k + 1] >= 1 && k + 2 < n)
+                    p->pixfmt = (st->init[k + 2] & 7u) == 6 ? FXP_PIX_RGB666 : FXP_PIX_RGB565;
         } else {
             BAD("line %u: unknown key '%s'", lineno, tok[0]);
         }
@@ -306,13 +372,32 @@ int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err
     return 0;
 }
 
+int fxp_panel_parse(fxp_panel_store *st, const char *text, size_t len, char *err,
+                    size_t errlen)
+{
+    return parse_profile(st, text, len, NULL, err, errlen);
+}
+
+/* Errors name the file: "my.panel: line 2: unknown key 'bogus'". */
 int fxp_panel_load(fxp_panel_store *st, const char *path, char *err, size_t errlen)
 {
     uint8_t *data;
     size_t size;
-    int rc = read_file(path, &data, &size, err, errlen);
+    char why[512], dir[1024];
+    const char *slash;
+    int rc;
+    if (st == NULL || path == NULL) return FXP_EINVAL;
+    rc = read_file(path, &data, &size, err, errlen);   /* names the path itself */
     if (rc < 0) return rc;
-    rc = fxp_panel_parse(st, (const char *)data, size, err, errlen);
+    slash = strrchr(path, '/');
+    if (slash && (size_t)(slash - path) < sizeof dir) {
+        memcpy(dir, path, (size_t)(slash - path));
+        dir[slash - path] = 0;
+    } else {
+        dir[0] = 0;
+    }
+    rc = parse_profile(st, (const char *)data, size, dir, why, sizeof why);
     free(data);
+    if (rc < 0) perr(err, errlen, rc, "%s: %s", path, why);
     return rc;
 }

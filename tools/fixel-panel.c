@@ -31,9 +31,17 @@ static void usage(void)
            "  --bits 8|16         pixel word size (16: little-endian RGB565 sent as words)\n"
            "  --bufsiz N          spidev transfer size (default: /sys/module/spidev/parameters/bufsiz)\n"
            "  --dc LINE --reset LINE --backlight LINE --power LINE\n"
-           "                      LINE is CHIP:OFFSET (gpiochip0:25) or a line name\n"
+           "                      LINE is CHIP:OFFSET (gpiochip0:25, or the chip's label:\n"
+           "                      pinctrl-rp1:25) or a line name (GPIO25)\n"
+           "  --te LINE           the panel's TE output: TEON, each frame waits for its edge\n"
+           "  --pwm CHIP:CH       PWM backlight (/sys/class/pwm, e.g. pwmchip0:0)\n"
+           "  --brightness N      backlight 0..1000 (with --pwm; default 1000)\n"
+           "  --spi-clock-mhz F   the SPI controller's input clock (spi-bcm2835: the core\n"
+           "                      clock, e.g. 400), to report the real SCK\n"
+           "  --write-firmware P  write the profile's init sequence as a panel-mipi-dbi\n"
+           "                      firmware file and exit\n"
            "  --scene cube|tris|bounce   what to animate (default cube; bounce: partial updates)\n"
-           "  --frames N          frames to show (default 300; 0: until interrupted)\n"
+           "  --frames N          frames to show (default 300, 1..10000000)\n"
            "  --async             flush on a second thread, double buffered\n"
            "  --emulate           the bus-level emulator instead of hardware (virtual clock)\n"
            "  --png PATH          with --emulate: the glass after the last frame\n"
@@ -62,6 +70,35 @@ static int parse_line(const char *s, fxp_gpio *g)
     g->name = s;
     g->offset = 0;
     return 0;
+}
+
+/* Whole-argument numbers: "x", "3abc", "-3" where a count is wanted are errors. */
+static int arg_long(const char *opt, const char *v, long lo, long hi, long *out)
+{
+    char *end;
+    long n;
+    errno = 0;
+    n = strtol(v, &end, 10);
+    if (errno || end == v || *end || n < lo || n > hi) {
+        fprintf(stderr, "fixel-panel: %s '%s': a whole number %ld..%ld\n", opt, v, lo, hi);
+        return 0;
+    }
+    *out = n;
+    return 1;
+}
+
+static int arg_mhz(const char *opt, const char *v, double lo, double hi, double *out)
+{
+    char *end;
+    double f;
+    errno = 0;
+    f = strtod(v, &end);
+    if (errno || end == v || *end || !(f >= lo && f <= hi)) {
+        fprintf(stderr, "fixel-panel: %s '%s': MHz, %g..%g\n", opt, v, lo, hi);
+        return 0;
+    }
+    *out = f;
+    return 1;
 }
 
 static double now_s(void)
@@ -175,7 +212,12 @@ int main(int argc, char **argv)
     fxp_async *async = NULL;
     void *async_mem = NULL;
     int rotation = 0, frames = 300, emulate = 0, use_async = 0, quiet = 0, mode = -1, i, frame;
-    double clock_mhz = 0, cmd_mhz = 0;
+    long n;
+    long brightness = 1000;
+    const char *write_fw = NULL;
+    double clock_mhz = 0, cmd_mhz = 0, spi_clk_mhz = 0;
+    fxp_linux_info info;
+    uint32_t wire_hz;
     char err[256];
     fx_context *ctx;
     fx_buffer fb[2], depth;
@@ -192,20 +234,50 @@ int main(int argc, char **argv)
 #define ARG(name) (strcmp(a, name) == 0 && v && (i++, 1))
         if (ARG("--panel")) panel_name = v;
         else if (ARG("--panel-file")) panel_file = v;
-        else if (ARG("--rotation")) rotation = atoi(v);
-        else if (ARG("--clock")) clock_mhz = atof(v);
-        else if (ARG("--cmd-clock")) cmd_mhz = atof(v);
-        else if (ARG("--device")) cfg.spidev = v;
-        else if (ARG("--mode")) mode = atoi(v);
-        else if (ARG("--bits")) cfg.bits_per_word = (uint8_t)atoi(v);
-        else if (ARG("--bufsiz")) cfg.bufsiz = (uint32_t)atol(v);
-        else if (ARG("--dc")) parse_line(v, &cfg.dc);
+        else if (ARG("--rotation")) {
+            if (!arg_long(a, v, 0, 3, &n)) return 2;
+            rotation = (int)n;
+        } else if (ARG("--clock")) {
+            if (!arg_mhz(a, v, 0.001, 200, &clock_mhz)) return 2;
+        } else if (ARG("--cmd-clock")) {
+            if (!arg_mhz(a, v, 0.001, 200, &cmd_mhz)) return 2;
+        } else if (ARG("--spi-clock-mhz")) {
+            if (!arg_mhz(a, v, 1, 4000, &spi_clk_mhz)) return 2;
+        } else if (ARG("--device")) cfg.spidev = v;
+        else if (ARG("--mode")) {
+            if (!arg_long(a, v, 0, 3, &n) || (n != 0 && n != 3)) {
+                if (n == 1 || n == 2) fprintf(stderr, "fixel-panel: --mode 0 or 3\n");
+                return 2;
+            }
+            mode = (int)n;
+        } else if (ARG("--bits")) {
+            if (!arg_long(a, v, 8, 16, &n) || (n != 8 && n != 16)) {
+                if (n > 8 && n < 16) fprintf(stderr, "fixel-panel: --bits 8 or 16\n");
+                return 2;
+            }
+            cfg.bits_per_word = (uint8_t)n;
+        } else if (ARG("--bufsiz")) {
+            if (!arg_long(a, v, 16, 16777216, &n)) return 2;
+            cfg.bufsiz = (uint32_t)n;
+        } else if (ARG("--dc")) parse_line(v, &cfg.dc);
         else if (ARG("--reset")) parse_line(v, &cfg.reset);
         else if (ARG("--backlight")) parse_line(v, &cfg.backlight);
         else if (ARG("--power")) parse_line(v, &cfg.power);
-        else if (ARG("--scene")) scene = v;
-        else if (ARG("--frames")) frames = atoi(v);
-        else if (ARG("--png")) png = v;
+        else if (ARG("--te")) parse_line(v, &cfg.te);
+        else if (ARG("--pwm")) cfg.pwm = v;
+        else if (ARG("--brightness")) {
+            if (!arg_long(a, v, 0, 1000, &brightness)) return 2;
+        } else if (ARG("--write-firmware")) write_fw = v;
+        else if (ARG("--scene")) {
+            if (strcmp(v, "cube") && strcmp(v, "tris") && strcmp(v, "bounce")) {
+                fprintf(stderr, "fixel-panel: --scene cube, tris or bounce, not '%s'\n", v);
+                return 2;
+            }
+            scene = v;
+        } else if (ARG("--frames")) {
+            if (!arg_long(a, v, 1, 10000000, &n)) return 2;
+            frames = (int)n;
+        } else if (ARG("--png")) png = v;
         else if (strcmp(a, "--async") == 0) use_async = 1;
         else if (strcmp(a, "--emulate") == 0) emulate = 1;
         else if (strcmp(a, "--quiet-frames") == 0) quiet = 1;
@@ -232,9 +304,22 @@ int main(int argc, char **argv)
     if (clock_mhz > 0) custom.pixel_hz = (uint32_t)(clock_mhz * 1e6 + 0.5);
     if (cmd_mhz > 0) custom.cmd_hz = (uint32_t)(cmd_mhz * 1e6 + 0.5);
     if (mode >= 0) custom.spi_mode = (uint8_t)mode;
-    if (rotation < 0 || rotation > 3) {
-        fprintf(stderr, "fixel-panel: --rotation 0..3\n");
+    if (png && !emulate) {
+        fprintf(stderr, "fixel-panel: --png needs --emulate (it is the emulator's glass)\n");
         return 2;
+    }
+    if (write_fw) {
+        if (panel->init == NULL || panel->init_len == 0) {
+            fprintf(stderr, "fixel-panel: %s has no init sequence to write\n", panel->name);
+            return 1;
+        }
+        if (fxp_mipi_dbi_write(write_fw, panel->init, panel->init_len) != 0) {
+            fprintf(stderr, "fixel-panel: cannot write %s: %s\n", write_fw, strerror(errno));
+            return 1;
+        }
+        printf("%s: panel-mipi-dbi firmware, %u bytes of commands (%s)\n", write_fw,
+               (unsigned)panel->init_len, panel->name);
+        return 0;
     }
 
     if (emulate) {
@@ -250,6 +335,7 @@ int main(int argc, char **argv)
         cfg.mode = custom.spi_mode;
         cfg.cmd_hz = custom.cmd_hz;
         cfg.pixel_hz = custom.pixel_hz;
+        cfg.controller_hz = (uint32_t)(spi_clk_mhz * 1e6 + 0.5);
         lx = fxp_linux_open(&cfg, err, sizeof err);
         if (lx == NULL) {
             fprintf(stderr, "fixel-panel: %s\n", err);
@@ -263,17 +349,49 @@ int main(int argc, char **argv)
         fprintf(stderr, "fixel-panel: %s\n", fxp_display_error(d));
         return 1;
     }
-    if (lx) fxp_display_set_clocks(d, custom.cmd_hz, custom.pixel_hz, fxp_linux_bufsiz(lx), 20000);
-    else fxp_display_set_clocks(d, custom.cmd_hz, custom.pixel_hz, cfg.bufsiz ? cfg.bufsiz : 4096, 0);
-    if (bus->wired & (1u << FXP_LINE_BACKLIGHT)) fxp_display_backlight(d, 1);
+    /* the cost model and the bus-use figure run on the clock the wire really has */
+    memset(&info, 0, sizeof info);
+    wire_hz = custom.pixel_hz;
+    if (lx) {
+        fxp_linux_get_info(lx, &info);
+        wire_hz = info.pixel_hz;
+        fxp_display_set_clocks(d, info.cmd_hz, info.pixel_hz, fxp_linux_bufsiz(lx), 20000);
+        printf("SPI: pixel clock %.3f MHz asked, %.3f MHz %s; commands %.3f MHz%s\n",
+               info.requested_pixel_hz / 1e6, info.pixel_hz / 1e6,
+               info.exact ? "on the wire" : "assumed (controller divider unknown)",
+               info.cmd_hz / 1e6, info.controller[0] ? "" : "");
+        if (info.exact)
+            printf("SPI: %s, controller clock %.1f MHz\n", info.controller,
+                   info.controller_hz / 1e6);
+        else if (info.controller[0])
+            printf("SPI: %s: give --spi-clock-mhz (its core clock) for the real SCK\n",
+                   info.controller);
+        if (info.words16_refused)
+            printf("SPI: the controller takes no 16-bit words: 8-bit words, pixels byte-swapped\n");
+    } else {
+        fxp_display_set_clocks(d, custom.cmd_hz, custom.pixel_hz, cfg.bufsiz ? cfg.bufsiz : 4096, 0);
+    }
+    /* with --emulate, --te (any value) uses the emulator's TE line */
+    if ((cfg.te.chip || cfg.te.name) && fxp_display_te(d, 1, 100000) < 0) {
+        fprintf(stderr, "fixel-panel: %s\n", fxp_display_error(d));
+        return 1;
+    }
+    if (cfg.pwm) {
+        if (fxp_display_brightness(d, (uint32_t)brightness) < 0) {
+            fprintf(stderr, "fixel-panel: %s\n", fxp_display_error(d));
+            return 1;
+        }
+    } else if (bus->wired & (1u << FXP_LINE_BACKLIGHT)) {
+        fxp_display_backlight(d, brightness > 0);
+    }
 
     {
         fx_format f = cfg.bits_per_word == 16 ? FX_RGB565 : FX_RGB565_BE;
-        uint32_t n = fx_buffer_bytes(f, d->width, d->height);
+        uint32_t nb = fx_buffer_bytes(f, d->width, d->height);
         uint32_t zn = fx_buffer_bytes(FX_DEPTH16, d->width, d->height);
         for (i = 0; i < 2; i++) {
-            mem[i] = calloc(1, n);
-            fx_buffer_init(&fb[i], f, d->width, d->height, mem[i], n);
+            mem[i] = calloc(1, nb);
+            fx_buffer_init(&fb[i], f, d->width, d->height, mem[i], nb);
         }
         zmem = calloc(1, zn);
         fx_buffer_init(&depth, FX_DEPTH16, d->width, d->height, zmem, zn);
@@ -352,10 +470,15 @@ int main(int argc, char **argv)
                t_render * 1e3 / frames);
         if (emu) {
             double bus_ms = (double)virt_frames_ns / 1e6 / frames;
-            printf(", bus %.3f ms/frame -> %.1f fps bus-bound\n", bus_ms, 1e3 / bus_ms);
+            uint32_t writes, torn;
+            fxp_emu_tearing(emu, &writes, &torn);
+            printf(", bus %.3f ms/frame -> %.1f fps bus-bound", bus_ms, 1e3 / bus_ms);
+            if (writes) printf(", %u of %u frame writes torn%s", torn, writes, d->te ? " (TE sync)" : "");
+            printf("\n");
         } else {
-            double ceiling = per * 8 / custom.pixel_hz;
-            printf(", %.1f fps, bus use %.0f%%\n", frames / wall, 100.0 * ceiling * frames / wall);
+            double ceiling = per * 8 / wire_hz;
+            printf(", %.1f fps, bus use %.0f%% of %.3f MHz\n", frames / wall,
+                   100.0 * ceiling * frames / wall, wire_hz / 1e6);
         }
         (void)bus_ns0;
     }
@@ -366,7 +489,7 @@ int main(int argc, char **argv)
     }
     if (emu && png) {
         if (fxp_emu_write_png(emu, png) != 0) {
-            fprintf(stderr, "fixel-panel: cannot write %s\n", png);
+            fprintf(stderr, "fixel-panel: cannot write %s: %s\n", png, strerror(errno));
             return 1;
         }
     }

@@ -382,7 +382,10 @@ static void test_violations(void)
     t->command(t->user, FXP_CMD_NOP);
     CHECK_MSG(has(fxp_emu_first_error(e), "2 of its 4"), "%s", fxp_emu_first_error(e));
     fxp_emu_clear_errors(e);
-    t->data(t->user, b4, 1, 0);   /* NOP takes no parameters */
+    t->data(t->user, b4, 1, 0);   /* data after NOP is ignored, as the controllers do */
+    CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+    t->command(t->user, FXP_CMD_NORON);
+    t->data(t->user, b4, 1, 0);   /* NORON takes no parameters */
     CHECK_MSG(has(fxp_emu_first_error(e), "more than 0"), "%s", fxp_emu_first_error(e));
     fxp_emu_clear_errors(e);
     t->command(t->user, FXP_CMD_SWRESET);
@@ -825,18 +828,21 @@ static void test_profile_files(const char *tmpdir)
         CHECK_MSG(fxp_panel_parse(&st, text, strlen(text), err, sizeof err) == 0, "%s", err);
         CHECK_EQ(st.panel.init_len, sizeof seq);
         run_profile(&st.panel, "st7789-240x240", "firmware profile");
-        /* a firmware file whose sleep-out wait is too short fails on the emulator */
+        /* a firmware file that resets in Sleep Out mode and leaves sleep 10 ms later
+         * breaks the 120 ms rule (SWRESET in Sleep In mode would need only 5 ms) */
         {
-            uint8_t quick[sizeof seq];
+            static const uint8_t quick[] = {FXP_CMD_SLPOUT, 0, FXP_SEQ_DELAY(120),
+                                            FXP_CMD_SWRESET, 0, FXP_SEQ_DELAY(10),
+                                            FXP_CMD_SLPOUT, 0, FXP_SEQ_DELAY(120),
+                                            FXP_CMD_DISPON, 0};
             fxp_emu *e;
             fxp_transport *t;
             fxp_display d;
-            memcpy(quick, seq, sizeof seq);
-            quick[4] = 10;   /* SWRESET, 10 ms, SLPOUT: needs 120 ms */
             st.panel.init = quick;
+            st.panel.init_len = sizeof quick;
             e = fresh("st7789-240x240", &t);
             fxp_display_open(&d, &st.panel, t, 0);
-            CHECK(fxp_emu_errors(e) > 0);
+            CHECK_MSG(has(fxp_emu_first_error(e), "SLPOUT"), "%s", fxp_emu_first_error(e));
             fxp_emu_free(e);
         }
     }
@@ -913,6 +919,12 @@ static void g_delay(void *u, uint32_t us)
     g->inner.delay_us(g->inner.user, us);
 }
 
+static int g_set_mode(void *u, unsigned mode)
+{
+    gate *g = (gate *)u;
+    return g->inner.set_mode(g->inner.user, mode);
+}
+
 static void test_async(void)
 {
     const fxp_panel *p = fxp_panel_find("st7789-240x240");
@@ -934,6 +946,12 @@ static void test_async(void)
     g.outer.line = g_line;
     g.outer.delay_us = g_delay;
     g.outer.error = NULL;
+    /* the hooks below take the emulator as user: not through the gate */
+    g.outer.set_mode = g_set_mode;
+    g.outer.wait_te = NULL;
+    g.outer.backlight_level = NULL;
+    g.outer.data_start = NULL;
+    g.outer.data_wait = NULL;
     pthread_mutex_init(&g.mu, NULL);
     pthread_cond_init(&g.cv, NULL);
     CHECK_EQ(fxp_display_open(&d, p, &g.outer, 3), 0);
