@@ -5,9 +5,14 @@
 
 struct fx_context;
 
+/* Window x and y of a vertex carry FX_VTX_FRAC fraction bits (S15.16 pixels): the
+ * attributes are set up from them; coverage snaps them to 1/256 pixel (FX_SUBPIXEL_BITS). */
+#define FX_VTX_FRAC 16
+#define FX_SUBPIXEL_BITS 8
+
 /* A vertex after clipping and the viewport transform: what the rasterizer consumes.
- * x, y in 1/256 pixel (GL window coordinates, y up), within +-FX_MAX_WINDOW_COORD
- * (plus the guard band margin the clipper documents) so setup products fit in int64;
+ * x, y in 1/2^FX_VTX_FRAC pixel (GL window coordinates, y up), within the guard band
+ * (+-FX_GUARD_PIXELS, below 2^30 in these units) so setup products fit in int64;
  * z in [0, FX_Z_MAX]; w the clip-space w (S15.16, > 0) the attributes are interpolated
  * against; rgba in [0, FX_C_MAX]; tex the s, t, r, q of each unit after its texture
  * matrix (S15.16); fog the fog coordinate (eye distance, S15.16). */
@@ -140,27 +145,46 @@ typedef struct fx_edge {
     fx_walk walk;
 } fx_edge;
 
-/* Everything the knots need. */
+/* Attribute planes of a triangle (fx_tri.plane): depth in the buffer's units, the four
+ * colours, the barycentric weights of vertices 1 and 2 (0.30, for triangles whose values
+ * are not linear in window space), and the texel coordinates u, v of each unit (linear
+ * triangles). */
+#define FX_PL_Z 0
+#define FX_PL_C 1
+#define FX_PL_L1 5
+#define FX_PL_L2 6
+#define FX_PL_U 7           /* 2 per unit: u then v */
+#define FX_PL_COUNT (FX_PL_U + 2 * FX_TEXTURE_UNITS)
+/* Fraction bits a plane keeps below its attribute's own units. */
+#define FX_PLANE_FRAC 16
+
+/* A plane on the current row: the value at pixel i is row + gx (i - ri) (FX_PLANE_FRAC
+ * extra fraction bits); row steps by gy.  Every value is an exact integer function of
+ * the triangle and the pixel, so cutting spans into runs or frames into bands changes
+ * nothing. */
+typedef struct fx_plane {
+    int64_t row, gx, gy;
+} fx_plane;
+
+/* Everything span emission needs of a triangle. */
 typedef struct fx_tri {
     fx_edge e[3];      /* e[k] is the edge opposite vertex k */
     const fx_vtx *v[3];
     const struct fx_raster *r;
     const int32_t *rgba[3];  /* per vertex, or all the provoking vertex's (flat) */
-    int64_t area2;     /* twice the area, 1/256^2 pixel units, > 0 */
-    int64_t recip;     /* floor(2^62 / (area2 >> shift)) */
-    uint8_t shift;
+    fx_plane plane[FX_PL_COUNT];
+    int32_t ri;        /* the planes' reference column */
+    uint32_t planes;   /* bit k: plane k is set up */
+    int32_t lod[FX_TEXTURE_UNITS];   /* linear triangles: constant level of detail */
     uint8_t affine;    /* all w equal: no perspective correction */
     uint8_t nonlinear; /* some value needs the chord test (fx_tri_nonlinear) */
     uint8_t back;      /* faces backwards after the front-face winding */
     int32_t q[3];      /* w_min / w_k, 0.30 */
-    int64_t z0, dz1, dz2;   /* offset vertices stay in [-Z_MAX/2, 3 Z_MAX/2]: |dz| < 2^31 */
-    int32_t dzdx;      /* depth step per pixel in the buffer's units (FX_Z_FRAC bits) */
 } fx_tri;
 
 /* Attribute values at a knot.  u, v are texel coordinates of level 0 (FX_UV_FRAC bits),
  * kept in 64 bits until a run takes them. */
 typedef struct fx_knot {
-    int32_t z;
     int32_t c[4];
     int64_t u[FX_TEXTURE_UNITS], v[FX_TEXTURE_UNITS];
     int32_t lod[FX_TEXTURE_UNITS];

@@ -133,10 +133,11 @@ int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value)
 static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
 {
     fx_rec_header h;
-    int32_t lo = v[0]->y, hi = v[0]->y, k;
+    int32_t lo = fx_vtx_snap(v[0]->y), hi = lo, k;
     for (k = 1; k < 3; k++) {
-        if (v[k]->y < lo) lo = v[k]->y;
-        if (v[k]->y > hi) hi = v[k]->y;
+        int32_t y = fx_vtx_snap(v[k]->y);
+        if (y < lo) lo = y;
+        if (y > hi) hi = y;
     }
     memcpy(&h, payload - sizeof h, sizeof h);
     h.row_hi = (int16_t)(((hi - 128 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));

@@ -154,19 +154,13 @@ uint32_t fx_depth_clear_value(uint8_t bits, uint32_t z24);
  * still with FX_Z_FRAC fraction bits: z * (2^bits - 1) / (2^24 - 1). */
 int32_t fx_depth_units(uint8_t bits, int32_t z);
 
-/* GL comparison 0..7 = NEVER LESS EQUAL LEQUAL GREATER NOTEQUAL GEQUAL ALWAYS of a to b. */
+/* GL comparison 0..7 = NEVER LESS EQUAL LEQUAL GREATER NOTEQUAL GEQUAL ALWAYS of a to b.
+ * GL's encoding is a set of outcomes: bit 0 passes a < b, bit 1 a == b, bit 2 a > b, so
+ * the test is one shift of the function by the outcome, with no branch on the function. */
 static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 {
-    switch (func) {
-    case 0: return 0;
-    case 1: return a < b;
-    case 2: return a == b;
-    case 3: return a <= b;
-    case 4: return a > b;
-    case 5: return a != b;
-    case 6: return a >= b;
-    default: return 1;
-    }
+    uint32_t outcome = (uint32_t)(a >= b) + (uint32_t)(a > b);
+    return (int)((func >> outcome) & 1u);
 }
 
 /* Span templates are specialised by inlining them with constant arguments; GCC and
@@ -253,6 +247,14 @@ void fx_plane_transform(const fx_fixed p[4], const fx_fixed m[16], fx_fixed out[
 void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
                         const fx_fixed object[4], const fx_fixed eye[4], int32_t out[4]);
 
+
+/* A window coordinate (FX_VTX_FRAC bits) snapped to the coverage grid (1/256 pixel),
+ * rounded to nearest. */
+static inline int32_t fx_vtx_snap(int32_t v)
+{
+    const unsigned shift = FX_VTX_FRAC - FX_SUBPIXEL_BITS;
+    return fx_shr32(v + (1 << (shift - 1)), shift);
+}
 
 /* Window x, y the clipper can produce, in pixels: the guard band.  fx_draw_window stays
  * within FX_MAX_WINDOW_COORD, which is smaller. */

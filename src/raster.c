@@ -81,14 +81,19 @@ static int fx_edge_admits_row(const fx_edge *e)
     return e->b > 0 || (e->b == 0 && e->db > 0);
 }
 
-static int32_t fx_bit_length64(int64_t v) /* v >= 0 */
+/* The number of significant bits of v >= 0. */
+static int32_t fx_bit_length64(int64_t v)
 {
+#if defined(__GNUC__)
+    return v == 0 ? 0 : 64 - __builtin_clzll((unsigned long long)v);
+#else
     int32_t n = 0;
     while (v > 0) {
         v >>= 1;
         n++;
     }
     return n;
+#endif
 }
 
 /* Polygon offset may push the plane out of [0, 1]: fragments clamp, as GL says.
@@ -118,66 +123,229 @@ static int fx_tri_nonlinear(const fx_tri *t)
     return 0;
 }
 
-/* dz/dx per pixel: the weights' x gradients are 256 a_k / area2 (a_k = E_k's step per
- * subpixel).  |dz a| < 2^55, so the sum is exact; the quotient is taken in two parts to
- * keep the 256 inside 64 bits.  Converted to the buffer's units. */
-static int32_t fx_dzdx(const fx_tri *t)
+/* ---- attribute planes ---------------------------------------------------------------
+ * Every attribute is set up as a plane through its three vertex values at the vertices'
+ * full-precision positions (FX_VTX_FRAC bits; coverage uses the 1/256 grid).  The
+ * gradients are N / area with N and area exact 64-bit products of position deltas
+ * (normalised below 2^23) and one 32-bit reciprocal of the area per triangle: relative
+ * error below 2^-30, so a value inside the triangle is off by less than 2^-30 of the
+ * attribute's range times the triangle's aspect ratio, plus 2^-16 of its unit. */
+
+/* Gradients are held to 2^46 (2^30 units per pixel): only slivers thinner than 2^-14
+ * pixel reach it, and their values stay in int64 however far the row reaches. */
+#define FX_GRAD_MAX ((int64_t)1 << 46)
+#define FX_DELTA_BITS 23
+
+typedef struct fx_plane_geom {
+    int64_t dx1, dy1, dx2, dy2;   /* vertices 1, 2 minus vertex 0, below 2^23 */
+    uint32_t recip;               /* floor((2^63 - 1) / (area >> e)), area >> e in [2^31, 2^32) */
+    int32_t sh;                   /* N * recip >> sh is N / area per pixel, FX_PLANE_FRAC bits */
+    int32_t ox, oy;               /* the reference pixel's centre minus vertex 0 */
+    int32_t rj;                   /* the reference row */
+} fx_plane_geom;
+
+/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^57, r < 2^32). */
+static int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
 {
-    int64_t num = t->dz1 * t->e[1].a + t->dz2 * t->e[2].a;
-    int64_t mag = num < 0 ? -num : num;
-    int64_t q = (mag / t->area2) * 256 + ((mag % t->area2) * 256) / t->area2;
-    int32_t d = fx_depth_units(t->r->depth_bits, fx_clamp64(q, 0, INT32_MAX));
-    return num < 0 ? -d : d;
+    uint64_t m = n < 0 ? (uint64_t)-n : (uint64_t)n, q;
+    uint64_t hi = (m >> 32) * r, lo = (m & 0xFFFFFFFFu) * r;   /* m r = hi 2^32 + lo */
+    if (sh >= 32) {
+        uint64_t top = hi + (lo >> 32);
+        q = sh - 32 >= 63 ? 0u : top >> (sh - 32);
+    } else if ((hi >> (14 + sh)) != 0) {
+        q = (uint64_t)FX_GRAD_MAX;
+    } else {
+        uint64_t low = lo >> sh;
+        q = (hi << (32 - sh)) + (low > (uint64_t)FX_GRAD_MAX ? (uint64_t)FX_GRAD_MAX + 1u : low);
+    }
+    if (q > (uint64_t)FX_GRAD_MAX) q = (uint64_t)FX_GRAD_MAX;
+    return n < 0 ? -(int64_t)q : (int64_t)q;
 }
 
-/* provoking: the vertex whose colour a flat triangle takes, or NULL when smooth. */
-static void fx_tri_attributes(fx_tri *t, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2,
-                              int64_t zoff, const fx_vtx *provoking)
+static int64_t fx_abs64(int64_t v)
 {
-    int32_t wmin = v0->w;
-    int32_t nbits = fx_bit_length64(t->area2);
-    t->shift = (uint8_t)(nbits > 31 ? nbits - 31 : 0);
-    t->recip = ((int64_t)1 << 62) / (t->area2 >> t->shift);
-    t->affine = v0->w == v1->w && v0->w == v2->w;
-    if (v1->w < wmin) wmin = v1->w;
-    if (v2->w < wmin) wmin = v2->w;
-    t->q[0] = (int32_t)(((int64_t)wmin << 30) / v0->w);
-    t->q[1] = (int32_t)(((int64_t)wmin << 30) / v1->w);
-    t->q[2] = (int32_t)(((int64_t)wmin << 30) / v2->w);
-    t->z0 = fx_offset_z(v0->z, zoff);
-    t->dz1 = fx_offset_z(v1->z, zoff) - t->z0;
-    t->dz2 = fx_offset_z(v2->z, zoff) - t->z0;
-    t->dzdx = fx_dzdx(t);
-    t->v[0] = v0;
-    t->v[1] = v1;
-    t->v[2] = v2;
-    t->rgba[0] = provoking ? provoking->rgba : v0->rgba;
-    t->rgba[1] = provoking ? provoking->rgba : v1->rgba;
-    t->rgba[2] = provoking ? provoking->rgba : v2->rgba;
+    return v < 0 ? -v : v;
+}
+
+/* The plane geometry of a counter-clockwise triangle from positions px, py (FX_VTX_FRAC
+ * bits); 0 when its area there is not positive (the snapped triangle's is). */
+static int fx_geom_init(fx_plane_geom *g, const int64_t px[3], const int64_t py[3], int32_t row0)
+{
+    int64_t m, area;
+    int32_t s, e, bits;
+    uint64_t mant;
+    int64_t ri;
+    g->dx1 = px[1] - px[0];
+    g->dy1 = py[1] - py[0];
+    g->dx2 = px[2] - px[0];
+    g->dy2 = py[2] - py[0];
+    m = fx_abs64(g->dx1) | fx_abs64(g->dy1) | fx_abs64(g->dx2) | fx_abs64(g->dy2);
+    bits = fx_bit_length64(m);
+    s = bits > FX_DELTA_BITS ? bits - FX_DELTA_BITS : 0;
+    g->dx1 = fx_shr64(g->dx1, (unsigned)s);
+    g->dy1 = fx_shr64(g->dy1, (unsigned)s);
+    g->dx2 = fx_shr64(g->dx2, (unsigned)s);
+    g->dy2 = fx_shr64(g->dy2, (unsigned)s);
+    area = g->dx1 * g->dy2 - g->dx2 * g->dy1;
+    if (area <= 0)
+        return 0;
+    e = fx_bit_length64(area) - 32;
+    mant = e >= 0 ? (uint64_t)area >> e : (uint64_t)area << -e;
+    g->recip = (uint32_t)((((uint64_t)1 << 63) - 1u) / mant);
+    g->sh = 47 + e + s - FX_PLANE_FRAC;
+    ri = fx_shr64(px[0], FX_VTX_FRAC);
+    g->rj = (int32_t)fx_shr64(py[0], FX_VTX_FRAC);
+    g->ox = (int32_t)((ri << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - px[0]);
+    g->oy = (int32_t)(((int64_t)g->rj << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - py[0]);
+    (void)row0;
+    return 1;
+}
+
+/* Plane k through a0, a1, a2 (|a1 - a0|, |a2 - a0| < 2^32, |a| < 2^46), on row row0. */
+static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0, int64_t a1,
+                          int64_t a2, int32_t row0)
+{
+    fx_plane *p = &t->plane[k];
+    int64_t da1 = a1 - a0, da2 = a2 - a0;
+    int64_t at_ref;
+    p->gx = fx_grad(da1 * g->dy2 - da2 * g->dy1, g->recip, g->sh);
+    p->gy = fx_grad(da2 * g->dx1 - da1 * g->dx2, g->recip, g->sh);
+    /* |g o| < 2^61 each */
+    at_ref = a0 * ((int64_t)1 << FX_PLANE_FRAC) + fx_shr64(p->gx * g->ox + p->gy * g->oy, FX_VTX_FRAC);
+    p->row = at_ref + p->gy * (row0 - g->rj);
+    t->planes |= 1u << k;
+}
+
+/* v (FX_PLANE_FRAC extra bits) in the attribute's units, rounded to nearest: values the
+ * vertices give exactly come out exactly, whichever way the reciprocal erred. */
+static int64_t fx_plane_round(int64_t v)
+{
+    return fx_shr64(v + ((int64_t)1 << (FX_PLANE_FRAC - 1)), FX_PLANE_FRAC);
+}
+
+/* Plane k's value at pixel i of the current row, in the attribute's units. */
+static int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
+{
+    const fx_plane *p = &t->plane[k];
+    return fx_plane_round(p->row + p->gx * (int64_t)(i - t->ri));
+}
+
+/* Plane k's step per pixel in the attribute's units, held to +-2^26. */
+static int32_t fx_plane_step(const fx_tri *t, uint32_t k)
+{
+    return fx_clamp64(fx_plane_round(t->plane[k].gx), -((int32_t)1 << 26), (int32_t)1 << 26);
+}
+
+/* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
+static int64_t fx_vertex_texel(const fx_vtx *v, uint32_t u, uint32_t axis, uint16_t size)
+{
+    int64_t s = (int64_t)v->tex[u][axis] * size;
+    int32_t q = v->tex[u][3];
+    if (q == FX_ONE) return s;
+    return q == 0 ? 0 : s * ((int64_t)1 << FX_UV_FRAC) / q;
+}
+
+/* Texel coordinate planes of a linear triangle; 0 (nothing set) if some difference
+ * between vertices reaches 2^31, which the knots handle in 64 bits. */
+static int fx_texel_planes(fx_tri *t, const fx_plane_geom *g, int32_t row0)
+{
+    const fx_raster *r = t->r;
+    int64_t val[FX_TEXTURE_UNITS][2][3];
+    uint32_t u, axis, k;
+    const int64_t lim = ((int64_t)1 << 31) - 1;
+    for (u = 0; u < FX_TEXTURE_UNITS; u++) {
+        const fx_texture *tex = &r->st->unit[u].tex;
+        if (!(r->texturing & (1u << u)))
+            continue;
+        for (axis = 0; axis < 2; axis++)
+            for (k = 0; k < 3; k++) {
+                val[u][axis][k] = fx_vertex_texel(t->v[k], u, axis, axis ? tex->height : tex->width);
+                if (fx_abs64(val[u][axis][k] - val[u][axis][0]) > lim ||
+                    fx_abs64(val[u][axis][k]) >= ((int64_t)1 << 45))
+                    return 0;
+            }
+    }
+    for (u = 0; u < FX_TEXTURE_UNITS; u++)
+        if (r->texturing & (1u << u))
+            for (axis = 0; axis < 2; axis++)
+                fx_plane_init(t, g, FX_PL_U + 2 * u + axis, val[u][axis][0], val[u][axis][1],
+                              val[u][axis][2], row0);
+    return 1;
+}
+
+static int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy);
+
+/* A linear triangle's level of detail is one value: its texel gradients. */
+static void fx_linear_lod(fx_tri *t)
+{
+    uint32_t u;
+    for (u = 0; u < FX_TEXTURE_UNITS; u++) {
+        const fx_plane *pu = &t->plane[FX_PL_U + 2 * u], *pv = pu + 1;
+        t->lod[u] = 0;
+        if (t->r->tex_lod & (1u << u))
+            t->lod[u] = fx_lod(0, 0, fx_plane_round(pu->gx), fx_plane_round(pv->gx),
+                               fx_plane_round(pu->gy), fx_plane_round(pv->gy));
+    }
+}
+
+/* provoking: the vertex whose colour a flat triangle takes, or NULL when smooth.  X, Y:
+ * the snapped positions (1/256 pixel), the fallback when the full-precision triangle
+ * degenerates. */
+static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], const int32_t Y[3],
+                         int64_t zoff, const fx_vtx *provoking, int32_t row0)
+{
+    const fx_raster *r = t->r;
+    fx_plane_geom g;
+    int64_t px[3], py[3];
+    int32_t wmin = v[0]->w;
+    uint32_t k;
+    for (k = 0; k < 3; k++) {
+        t->v[k] = v[k];
+        t->rgba[k] = provoking ? provoking->rgba : v[k]->rgba;
+        px[k] = v[k]->x;
+        py[k] = v[k]->y;
+        if (v[k]->w < wmin) wmin = v[k]->w;
+    }
+    if (!fx_geom_init(&g, px, py, row0)) {
+        for (k = 0; k < 3; k++) {
+            px[k] = (int64_t)X[k] << (FX_VTX_FRAC - FX_SUBPIXEL_BITS);
+            py[k] = (int64_t)Y[k] << (FX_VTX_FRAC - FX_SUBPIXEL_BITS);
+        }
+        (void)fx_geom_init(&g, px, py, row0);   /* the snapped area is positive */
+    }
+    t->ri = (int32_t)fx_shr64(px[0], FX_VTX_FRAC);
+    t->planes = 0;
+    t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
+    for (k = 0; k < 3; k++)
+        t->q[k] = (int32_t)(((int64_t)wmin << 30) / v[k]->w);
+    if (r->depth_test) {
+        int64_t z[3];
+        for (k = 0; k < 3; k++)
+            z[k] = fx_depth_units(r->depth_bits, (int32_t)fx_offset_z(v[k]->z, zoff));
+        fx_plane_init(t, &g, FX_PL_Z, z[0], z[1], z[2], row0);
+    }
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
+    if (!t->nonlinear && r->texturing && !fx_texel_planes(t, &g, row0))
+        t->nonlinear = 1;
+    if (t->nonlinear) {
+        fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0, row0);
+        fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30, row0);
+        return;
+    }
+    if (r->smooth)
+        for (k = 0; k < 4; k++)
+            fx_plane_init(t, &g, FX_PL_C + k, t->rgba[0][k], t->rgba[1][k], t->rgba[2][k], row0);
+    if (r->texturing)
+        fx_linear_lod(t);
 }
 
+/* ---- knots: exact values where some attribute is not linear ------------------------ */
 
-/* Interpolation weights of vertices 1 and 2 at a point (vertex 0 has the rest): l
- * linear in window space (depth), m corrected for perspective (everything else). */
+/* Interpolation weights of vertices 1 and 2 at a point (vertex 0 has the rest),
+ * corrected for perspective. */
 typedef struct fx_weights {
-    int64_t l1, l2, m1, m2;
+    int64_t m1, m2;
 } fx_weights;
-
-static int64_t fx_edge_at(const fx_edge *e, int32_t x)
-{
-    return (int64_t)e->a * x + e->b;
-}
-
-/* Weight of a vertex, 0.30, from its edge function value.  Covered centres have
- * 0 <= E <= area2 exactly; points off the triangle (the neighbours a level of detail
- * looks at) are held to [-area2 / 2, 3 area2 / 2], so |E >> shift| * recip < 2^63. */
-static int64_t fx_lambda(const fx_tri *t, int64_t e)
-{
-    if (e < -t->area2 / 2) e = -t->area2 / 2;
-    if (e > t->area2 + t->area2 / 2) e = t->area2 + t->area2 / 2;
-    return fx_shr64(fx_shr64(e, t->shift) * t->recip, 32);
-}
 
 /* Perspective weights off the triangle may grow without bound: held within +-(2^30 - 1)
  * so that d1 w1 + d2 w2 < 2^63 for |d| < 2^32 (inside, w1 + w2 <= 2^30 anyway). */
@@ -198,13 +366,17 @@ static FX_NOINLINE int64_t fx_persp_weight(int64_t b, int64_t sum, int64_t r)
     return fx_weight_clamp(fx_shr64(b * r, 30));
 }
 
-/* Weights at the point whose edge functions are e1, e2 (opposite vertices 1 and 2). */
-static void fx_weights_at(const fx_tri *t, int64_t e1, int64_t e2, fx_weights *w)
+/* Weights from the linear barycentric weights l1, l2 (0.30) of a point.  Points off the
+ * triangle (the neighbours a level of detail looks at) are held to [-2^29, 1.5 2^30]. */
+static void fx_weights_at(const fx_tri *t, int64_t l1, int64_t l2, fx_weights *w)
 {
-    int64_t l1 = fx_lambda(t, e1), l2 = fx_lambda(t, e2);
-    int64_t l0 = ((int64_t)1 << 30) - l1 - l2;
-    w->l1 = w->m1 = l1;
-    w->l2 = w->m2 = l2;
+    const int64_t lo = -((int64_t)1 << 29), hi = (int64_t)3 << 29;
+    int64_t l0;
+    l1 = l1 < lo ? lo : (l1 > hi ? hi : l1);
+    l2 = l2 < lo ? lo : (l2 > hi ? hi : l2);
+    l0 = ((int64_t)1 << 30) - l1 - l2;
+    w->m1 = l1;
+    w->m2 = l2;
     if (!t->affine) {
         /* perspective: weights l_k q_k renormalised to sum to 1 */
         int64_t b0 = fx_shr64(l0 * t->q[0], 30);
@@ -220,9 +392,9 @@ static void fx_weights_at(const fx_tri *t, int64_t e1, int64_t e2, fx_weights *w
 }
 
 /* base + (d1 w1 + d2 w2) / 2^30, floored, for |d| < 2^32 and weights from
- * fx_weights_at (within [-2^29, 1.5 * 2^30] off the triangle): each product is below
- * 1.5 * 2^62 but their sum may not be, so the two are shifted apart and their low 30
- * bits added separately (exactly the floor of the whole sum). */
+ * fx_weights_at (within [-2^29, 1.5 * 2^30]): each product is below 1.5 * 2^62 but
+ * their sum may not be, so the two are shifted apart and their low 30 bits added
+ * separately (exactly the floor of the whole sum). */
 static int64_t fx_lerp2(int64_t base, int64_t d1, int64_t d2, int64_t w1, int64_t w2)
 {
     const int64_t low = ((int64_t)1 << 30) - 1;
@@ -267,20 +439,18 @@ static const uint16_t fx_log2_table[33] = {
 
 static int32_t fx_log2_u64(uint64_t v)
 {
-    int32_t p = 63;
+    int32_t p = fx_bit_length64((int64_t)(v >> 1)), m32;
     uint32_t m, k, f;
-    while (p > 0 && !(v >> p))
-        p--;
     /* 10 mantissa bits below the top one */
     m = p >= 10 ? (uint32_t)(v >> (p - 10)) & 1023u : (uint32_t)(v << (10 - p)) & 1023u;
     k = m >> 5;
     f = m & 31u;
-    return p * (1 << FX_LOD_FRAC) +
-           (int32_t)((fx_log2_table[k] * (32u - f) + fx_log2_table[k + 1u] * f + 16u) >> 5);
+    m32 = (int32_t)((fx_log2_table[k] * (32u - f) + fx_log2_table[k + 1u] * f + 16u) >> 5);
+    return p * (1 << FX_LOD_FRAC) + m32;
 }
 
 /* GL 3.8.8: lambda = log2(rho), rho = max(|d(u,v)/dx|, |d(u,v)/dy|), from the texel
- * coordinates one pixel right of and one pixel above the knot. */
+ * coordinates one pixel right of and one pixel above the point. */
 static int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy)
 {
     const int64_t cap = (int64_t)1 << 30;   /* 2^14 texels per pixel is the top level */
@@ -299,30 +469,48 @@ static int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, 
     return (fx_log2_u64(rho2) - (2 * FX_UV_FRAC << FX_LOD_FRAC)) / 2;
 }
 
-static void fx_knot_eval(const fx_tri *t, int32_t x, fx_knot *k)
+/* Weights one pixel away along a gradient (g1, g2 of the linear weights), for the level
+ * of detail: forward, or backward where forward leaves the triangle.  Beyond an edge
+ * that runs towards the vanishing line the perspective weights grow without bound, and
+ * a difference taken there is meaningless; the drivers' 2x2 quads also take the pixel
+ * on the inner side. */
+static void fx_neighbour_weights(const fx_tri *t, int64_t l1, int64_t l2, int64_t g1, int64_t g2,
+                                 fx_weights *w)
+{
+    int64_t n1 = l1 + g1, n2 = l2 + g2;
+    if (n1 < 0 || n2 < 0 || n1 + n2 > ((int64_t)1 << 30)) {
+        n1 = l1 - g1;
+        n2 = l2 - g2;
+    }
+    fx_weights_at(t, n1, n2, w);
+}
+
+/* The knot at pixel i of the current row: colours, texel coordinates, levels of detail
+ * and the fog factor through the perspective-corrected weights. */
+static void fx_knot_eval(const fx_tri *t, int32_t i, fx_knot *k)
 {
     const fx_raster *r = t->r;
-    int64_t e1 = fx_edge_at(&t->e[1], x), e2 = fx_edge_at(&t->e[2], x);
+    int64_t l1 = fx_plane_at(t, FX_PL_L1, i), l2 = fx_plane_at(t, FX_PL_L2, i);
     fx_weights w;
-    uint32_t i;
-    fx_weights_at(t, e1, e2, &w);
-    k->z = fx_depth_units(r->depth_bits, (int32_t)fx_lerp2(t->z0, t->dz1, t->dz2, w.l1, w.l2));
-    for (i = 0; i < 4; i++)
-        k->c[i] = fx_clamp64(fx_attr(&w, t->rgba[0][i], t->rgba[1][i], t->rgba[2][i]), 0,
+    uint32_t c;
+    fx_weights_at(t, l1, l2, &w);
+    for (c = 0; c < 4; c++)
+        k->c[c] = fx_clamp64(fx_attr(&w, t->rgba[0][c], t->rgba[1][c], t->rgba[2][c]), 0,
                              FX_C_MAX);
-    for (i = 0; i < FX_TEXTURE_UNITS; i++) {
-        if (!(r->texturing & (1u << i)))
+    for (c = 0; c < FX_TEXTURE_UNITS; c++) {
+        if (!(r->texturing & (1u << c)))
             continue;
-        fx_texcoord_at(t, &w, i, &k->u[i], &k->v[i]);
-        k->lod[i] = 0;
-        if (r->tex_lod & (1u << i)) {
+        fx_texcoord_at(t, &w, c, &k->u[c], &k->v[c]);
+        k->lod[c] = 0;
+        if (r->tex_lod & (1u << c)) {
+            const fx_plane *p1 = &t->plane[FX_PL_L1], *p2 = &t->plane[FX_PL_L2];
             fx_weights wx, wy;
             int64_t ux, vx, uy, vy;
-            fx_weights_at(t, e1 + 256 * (int64_t)t->e[1].a, e2 + 256 * (int64_t)t->e[2].a, &wx);
-            fx_weights_at(t, e1 + t->e[1].db, e2 + t->e[2].db, &wy);
-            fx_texcoord_at(t, &wx, i, &ux, &vx);
-            fx_texcoord_at(t, &wy, i, &uy, &vy);
-            k->lod[i] = fx_lod(k->u[i], k->v[i], ux, vx, uy, vy);
+            fx_neighbour_weights(t, l1, l2, fx_plane_round(p1->gx), fx_plane_round(p2->gx), &wx);
+            fx_neighbour_weights(t, l1, l2, fx_plane_round(p1->gy), fx_plane_round(p2->gy), &wy);
+            fx_texcoord_at(t, &wx, c, &ux, &vx);
+            fx_texcoord_at(t, &wy, c, &uy, &vy);
+            k->lod[c] = fx_lod(k->u[c], k->v[c], ux, vx, uy, vy);
         }
     }
 #if FX_CFG_FOG
@@ -334,9 +522,9 @@ static void fx_knot_eval(const fx_tri *t, int32_t x, fx_knot *k)
 
 /* A run may step linearly when the exact values at its midpoint m (k of n pixels from
  * a) lie near the chord from a to b: colours and the fog factor within FX_CHORD_ERROR
- * (1/64 of an 8-bit step; the 0.16 fog factor within 4), texel coordinates within 1/1024 texel (a magnified
- * high-contrast texture turns 1/64 texel into several LSB, and NEAREST flips texels
- * within that distance of an edge).  The chord error of a
+ * (1/64 of an 8-bit step; the 0.16 fog factor within 4), texel coordinates within 1/1024
+ * texel (a magnified high-contrast texture turns 1/64 texel into several LSB, and
+ * NEAREST flips texels within that distance of an edge).  The chord error of a
  * perspective-correct value peaks near the midpoint. */
 #define FX_CHORD_ERROR ((int64_t)1 << (FX_C_FRAC - 6))
 
@@ -367,20 +555,20 @@ static const uint32_t fx_recip16[FX_RUN + 1] = {
     7282, 6554, 5958, 5461, 5041, 4681, 4369, 4096,
 };
 
-/* (to - from) / n for a run of n steps; the ends meet their knots within a step's
- * rounding, and the next run starts from its knot again.  Held to +-2^26. */
+/* (to - from) / n for a run of n <= FX_RUN steps; the ends meet their knots within a
+ * step's rounding, and the next run starts from its knot again.  Held to +-2^26. */
 static int32_t fx_step_of(int64_t from, int64_t to, int32_t n)
 {
     int64_t d = to - from;
     if (d > ((int64_t)1 << 30)) d = (int64_t)1 << 30;
     if (d < -((int64_t)1 << 30)) d = -((int64_t)1 << 30);
-    d = n <= FX_RUN ? fx_shr64(d * fx_recip16[n], 16) : d / n;
+    d = fx_shr64(d * fx_recip16[n], 16);
     return fx_clamp64(d, -((int32_t)1 << 26), (int32_t)1 << 26);
 }
 
 /* Texel coordinate at a run's start, brought near 0 by whole periods of the wrap (the
  * texture size for REPEAT, twice it for MIRRORED_REPEAT) or held to +-2^29 for
- * CLAMP_TO_EDGE, so the run's steps (at most 2^26 each, 16 of them) stay in 32 bits. */
+ * CLAMP_TO_EDGE, so the run's steps stay in 32 bits. */
 static int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size)
 {
     int64_t period = ((int64_t)size << FX_UV_FRAC) * (wrap == 2 ? 2 : 1);
@@ -390,29 +578,30 @@ static int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size)
     return (int32_t)(u < 0 ? u + period : u);
 }
 
-/* The run [x, x + n) from knot a to knot b, e - x pixels apart.  Depth does not follow
- * the knots: it starts from the span's first pixel (x0, z0) and steps by the triangle's
- * dz/dx, so a pixel's depth depends on the coverage only, never on how the span was cut
- * (fragment state changes the cuts), which keeps multi-pass depth invariant. */
-static void fx_fill_run(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
-                        const fx_knot *a, const fx_knot *b, int32_t x, int32_t n,
-                        int32_t steps, int32_t x0, int32_t z0)
+/* The span's depth: from its first pixel x0, stepped by the plane's dz/dx, so a pixel's
+ * depth depends on the coverage only, never on how the span is cut into runs (fragment
+ * state changes the cuts), which keeps multi-pass depth invariant. */
+static void fx_run_depth(fx_frag_run *run, int32_t x0, int32_t z0, int32_t dz)
+{
+    run->z = (int32_t)((uint32_t)z0 + (uint32_t)(run->x - x0) * (uint32_t)dz);
+    run->dz = dz;
+}
+
+/* The run [x, x + n) from knot a to knot b, `steps` pixels apart. */
+static void fx_knot_run(const fx_raster *r, fx_frag_run *run, const fx_knot *a, const fx_knot *b,
+                        int32_t x, int32_t n, int32_t steps)
 {
     uint32_t i;
     run->x = x;
     run->n = n;
-    run->z = (int32_t)((uint32_t)z0 + (uint32_t)(x - x0) * (uint32_t)t->dzdx);
-    run->dz = t->dzdx;
     for (i = 0; i < 4; i++) {
         run->c[i] = a->c[i];
         run->dc[i] = fx_step_of(a->c[i], b->c[i], steps);
     }
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
         const fx_texture *tex = &r->st->unit[i].tex;
-        if (!(r->texturing & (1u << i))) {
-            run->u[i] = run->du[i] = run->v[i] = run->dv[i] = run->lod[i] = run->dlod[i] = 0;
+        if (!(r->texturing & (1u << i)))
             continue;
-        }
         run->u[i] = fx_run_texcoord(a->u[i], tex->wrap_s, tex->width);
         run->v[i] = fx_run_texcoord(a->v[i], tex->wrap_t, tex->height);
         run->du[i] = fx_step_of(a->u[i], b->u[i], steps);
@@ -424,40 +613,29 @@ static void fx_fill_run(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     run->dfog = r->fog ? fx_step_of(a->fog, b->fog, steps) : 0;
 }
 
-/* Hands the span [x0, x1) of window row y to the span function: in one piece when no
- * attribute varies along it, else in runs with exact knots at both ends, short enough
- * that linear steps stay near the perspective-correct values (fx_chord_fits). */
-static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t x0, int32_t x1)
+/* A nonlinear span: runs of at most FX_RUN pixels with exact knots at both ends, short
+ * enough that linear steps stay near the perspective-correct values (fx_chord_fits). */
+static void fx_emit_knots(const fx_raster *r, const fx_tri *t, fx_frag_run *run, int32_t x0,
+                          int32_t x1, int32_t z0, int32_t dz)
 {
-    /* the run and the knots live in the context's scratch: a and b are the run's ends,
-     * m its midpoint; the three swap roles instead of being copied */
-    fx_frag_run *run = &r->work->run;
+    /* the knots live in the context's scratch: a and b are the run's ends, m its
+     * midpoint; the three swap roles instead of being copied */
     fx_knot *a = &r->work->knot[0], *b = &r->work->knot[1], *m = &r->work->knot[2], *k;
-    int32_t x = x0, z0;
-    fx_knot_eval(t, 256 * x + 128, a);
-    z0 = a->z;
-    run->y = y;
-    run->back = t->back;
-    if (!r->needs_knots) {
-        fx_fill_run(r, t, run, a, a, x0, x1 - x0, 0, x0, a->z);
-        fx_span(r, run);
-        return;
-    }
+    int32_t x = x0;
+    fx_knot_eval(t, x0, a);
     while (x < x1) {
-        /* the run is [x, e) with its end knot at e, or [x, x1) ending on the last pixel;
-         * values linear in window space need no knots between the span's ends */
-        int32_t len = t->nonlinear ? FX_RUN : x1 - x;
-        int32_t e = x + len < x1 ? x + len : x1 - 1;
-        int final = x + len >= x1;
+        /* the run is [x, e) with its end knot at e, or [x, x1) ending on the last pixel */
+        int32_t e = x + FX_RUN < x1 ? x + FX_RUN : x1 - 1;
+        int final = x + FX_RUN >= x1;
         int32_t n;
         if (e != x)
-            fx_knot_eval(t, 256 * e + 128, b);
+            fx_knot_eval(t, e, b);
         else
             *b = *a;
-        /* halve the run until its midpoint sits on the chord (perspective, fog) */
-        while (t->nonlinear && e - x >= 2) {
+        /* halve the run until its midpoint sits on the chord */
+        while (e - x >= 2) {
             int32_t mid = x + (e - x) / 2;
-            fx_knot_eval(t, 256 * mid + 128, m);
+            fx_knot_eval(t, mid, m);
             if (fx_chord_fits(r, a, b, m, mid - x, e - x))
                 break;
             e = mid;
@@ -467,13 +645,79 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
             final = 0;
         }
         n = final ? e - x + 1 : e - x;
-        fx_fill_run(r, t, run, a, b, x, n, e - x, x0, z0);
+        fx_knot_run(r, run, a, b, x, n, e - x);
+        fx_run_depth(run, x0, z0, dz);
         fx_span(r, run);
         x += n;
         k = a;
         a = b;
         b = k;
     }
+}
+
+/* Colour c of a linear span [x0, x0 + n): the plane's value and step, or, where an end
+ * lies outside [0, 1] (centres the snapped edges admit beyond the exact ones), the chord
+ * between the clamped ends. */
+static void fx_linear_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n)
+{
+    int64_t s = fx_plane_at(t, FX_PL_C + c, x0);
+    int64_t e = n > 1 ? fx_plane_at(t, FX_PL_C + c, x0 + n - 1) : s;
+    int32_t cs = fx_clamp64(s, 0, FX_C_MAX), ce = fx_clamp64(e, 0, FX_C_MAX);
+    run->c[c] = cs;
+    if (cs == s && ce == e)
+        run->dc[c] = fx_plane_step(t, FX_PL_C + c);
+    else
+        run->dc[c] = n > 1 ? (ce - cs) / (n - 1) : 0;
+}
+
+/* A linear span: one run straight from the planes. */
+static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run, int32_t x0,
+                           int32_t x1)
+{
+    uint32_t i;
+    int32_t n = x1 - x0;
+    run->x = x0;
+    run->n = n;
+    for (i = 0; i < 4; i++) {
+        if (r->smooth) {
+            fx_linear_colour(t, run, i, x0, n);
+        } else {
+            run->c[i] = t->rgba[0][i];
+            run->dc[i] = 0;
+        }
+    }
+    for (i = 0; i < FX_TEXTURE_UNITS; i++) {
+        const fx_texture *tex = &r->st->unit[i].tex;
+        if (!(r->texturing & (1u << i)))
+            continue;
+        run->u[i] = fx_run_texcoord(fx_plane_at(t, FX_PL_U + 2 * i, x0), tex->wrap_s, tex->width);
+        run->v[i] = fx_run_texcoord(fx_plane_at(t, FX_PL_U + 2 * i + 1, x0), tex->wrap_t,
+                                    tex->height);
+        run->du[i] = fx_plane_step(t, FX_PL_U + 2 * i);
+        run->dv[i] = fx_plane_step(t, FX_PL_U + 2 * i + 1);
+        run->lod[i] = t->lod[i];
+        run->dlod[i] = 0;
+    }
+    fx_span(r, run);
+}
+
+/* Hands the span [x0, x1) of window row y to the span function. */
+static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t x0, int32_t x1)
+{
+    fx_frag_run *run = &r->work->run;
+    int32_t z0 = 0, dz = 0;
+    run->y = y;
+    run->back = t->back;
+    if (t->planes & (1u << FX_PL_Z)) {
+        z0 = (int32_t)fx_plane_at(t, FX_PL_Z, x0);
+        dz = fx_plane_step(t, FX_PL_Z);
+    }
+    run->z = z0;
+    run->dz = dz;
+    if (t->nonlinear)
+        fx_emit_knots(r, t, run, x0, x1, z0, dz);
+    else
+        fx_emit_linear(r, t, run, x0, x1);
 }
 
 static void fx_scan(const fx_raster *r, fx_tri *t, int32_t row0, int32_t row1)
@@ -500,6 +744,9 @@ static void fx_scan(const fx_raster *r, fx_tri *t, int32_t row0, int32_t row1)
             if (e->kind != 0)
                 fx_walk_step(&e->walk);
         }
+        for (k = 0; k < FX_PL_COUNT; k++)
+            if (t->planes & (1u << k))
+                t->plane[k].row += t->plane[k].gy;
     }
 }
 
@@ -516,16 +763,17 @@ static int32_t fx_max3(int32_t a, int32_t b, int32_t c)
 }
 
 /* Polygon offset (GL 1.5 3.5.5): factor * max|dz/dx|,|dz/dy| + units * r, in FX_Z units,
- * where r is one LSB of the attached depth buffer.  The slope of a sliver reaches 2^61;
- * held to 2^47 it still saturates the depth (fx_offset_z) for any factor but 0: a factor
- * of one LSB gives 2^31, units add at most 2^29 (2^14 * 2^31 >> 16).  The product is
- * taken in two parts: (slope >> 16) * factor < 2^62, the low part and units < 2^48. */
-static int64_t fx_offset(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
-                         const fx_vtx *v2, int64_t area2)
+ * where r is one LSB of the attached depth buffer, from the snapped positions X, Y.  The
+ * slope of a sliver reaches 2^61; held to 2^47 it still saturates the depth
+ * (fx_offset_z) for any factor but 0: a factor of one LSB gives 2^31, units add at most
+ * 2^29 (2^14 * 2^31 >> 16).  The product is taken in two parts: (slope >> 16) * factor
+ * < 2^62, the low part and units < 2^48. */
+static int64_t fx_offset(const fx_raster *r, const fx_vtx *v[3], const int32_t X[3],
+                         const int32_t Y[3], int64_t area2)
 {
-    int64_t dz1 = (int64_t)v1->z - v0->z, dz2 = (int64_t)v2->z - v0->z;
-    int64_t dx1 = (int64_t)v1->x - v0->x, dx2 = (int64_t)v2->x - v0->x;
-    int64_t dy1 = (int64_t)v1->y - v0->y, dy2 = (int64_t)v2->y - v0->y;
+    int64_t dz1 = (int64_t)v[1]->z - v[0]->z, dz2 = (int64_t)v[2]->z - v[0]->z;
+    int64_t dx1 = (int64_t)X[1] - X[0], dx2 = (int64_t)X[2] - X[0];
+    int64_t dy1 = (int64_t)Y[1] - Y[0], dy2 = (int64_t)Y[2] - Y[0];
     int64_t nx = dz1 * dy2 - dz2 * dy1;  /* dz/dx = nx * 256 / area2 per pixel */
     int64_t ny = dx1 * dz2 - dx2 * dz1;
     int64_t m, slope, lsb;
@@ -540,11 +788,10 @@ static int64_t fx_offset(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
 }
 
 /* The triangle's pixel bounds inside the clip rectangle, in memory coordinates. */
-static void fx_dirty_triangle(const fx_raster *r, const fx_vtx *a, const fx_vtx *b,
-                              const fx_vtx *c, int32_t row0, int32_t row1)
+static void fx_dirty_triangle(const fx_raster *r, const int32_t X[3], int32_t row0, int32_t row1)
 {
-    int32_t x0 = (int32_t)fx_floor_div64((int64_t)fx_min3(a->x, b->x, c->x), 256);
-    int32_t x1 = (int32_t)fx_floor_div64((int64_t)fx_max3(a->x, b->x, c->x), 256) + 1;
+    int32_t x0 = fx_shr32(fx_min3(X[0], X[1], X[2]), FX_SUBPIXEL_BITS);
+    int32_t x1 = fx_shr32(fx_max3(X[0], X[1], X[2]), FX_SUBPIXEL_BITS) + 1;
     if (x0 < r->clip_x0) x0 = r->clip_x0;
     if (x1 > r->clip_x1) x1 = r->clip_x1;
     if (r->color_mask != 0)
@@ -555,7 +802,8 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
                         const fx_vtx *v2)
 {
     fx_tri *t = &r->work->tri;
-    const fx_vtx *a = v0, *b = v1, *c = v2;
+    const fx_vtx *v[3];
+    int32_t X[3], Y[3], k;
     int64_t area2;
     int ccw;
     int32_t row0, row1, yc;
@@ -563,36 +811,47 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
         fx_record_triangle(r, v0, v1, v2);
         return;
     }
-    area2 = ((int64_t)b->x - a->x) * ((int64_t)c->y - a->y) -
-            ((int64_t)c->x - a->x) * ((int64_t)b->y - a->y);
+    v[0] = v0;
+    v[1] = v1;
+    v[2] = v2;
+    for (k = 0; k < 3; k++) {
+        X[k] = fx_vtx_snap(v[k]->x);
+        Y[k] = fx_vtx_snap(v[k]->y);
+    }
+    area2 = ((int64_t)X[1] - X[0]) * ((int64_t)Y[2] - Y[0]) -
+            ((int64_t)X[2] - X[0]) * ((int64_t)Y[1] - Y[0]);
     ccw = area2 > 0;
     if (area2 == 0)
         return;
     if (r->cull && (r->cull_face == 2 || ((ccw == r->front_ccw) == (r->cull_face == 0))))
         return;
     if (!ccw) {
-        /* rasterize counter-clockwise; the provoking vertex (c) keeps its colour */
-        const fx_vtx *s = b;
-        b = c;
-        c = s;
+        /* rasterize counter-clockwise; the provoking vertex (v2) keeps its colour */
+        const fx_vtx *s = v[1];
+        int32_t sx = X[1], sy = Y[1];
+        v[1] = v[2];
+        v[2] = s;
+        X[1] = X[2];
+        Y[1] = Y[2];
+        X[2] = sx;
+        Y[2] = sy;
         area2 = -area2;
     }
     /* rows whose centres lie in the triangle's y extent, within the clip rectangle */
-    row0 = (int32_t)fx_ceil_div64((int64_t)fx_min3(a->y, b->y, c->y) - 128, 256);
-    row1 = (int32_t)fx_floor_div64((int64_t)fx_max3(a->y, b->y, c->y) - 128, 256) + 1;
+    row0 = fx_shr32(fx_min3(Y[0], Y[1], Y[2]) - 128 + 255, FX_SUBPIXEL_BITS);
+    row1 = fx_shr32(fx_max3(Y[0], Y[1], Y[2]) - 128, FX_SUBPIXEL_BITS) + 1;
     if (row0 < r->clip_y0) row0 = r->clip_y0;
     if (row1 > r->clip_y1) row1 = r->clip_y1;
     if (row0 >= row1)
         return;
-    fx_dirty_triangle(r, a, b, c, row0, row1);
+    fx_dirty_triangle(r, X, row0, row1);
     yc = 256 * row0 + 128;
-    fx_edge_init(&t->e[0], b->x, b->y, c->x, c->y, yc);
-    fx_edge_init(&t->e[1], c->x, c->y, a->x, a->y, yc);
-    fx_edge_init(&t->e[2], a->x, a->y, b->x, b->y, yc);
-    t->area2 = area2;
+    fx_edge_init(&t->e[0], X[1], Y[1], X[2], Y[2], yc);
+    fx_edge_init(&t->e[1], X[2], Y[2], X[0], Y[0], yc);
+    fx_edge_init(&t->e[2], X[0], Y[0], X[1], Y[1], yc);
     t->back = (uint8_t)(ccw != r->front_ccw);
     t->r = r;
-    fx_tri_attributes(t, a, b, c, r->offset ? fx_offset(r, a, b, c, area2) : 0,
-                      r->smooth ? NULL : (ccw ? c : b));
+    fx_tri_setup(t, v, X, Y, r->offset ? fx_offset(r, v, X, Y, area2) : 0,
+                 r->smooth ? NULL : v2, row0);
     fx_scan(r, t, row0, row1);
 }

@@ -15,12 +15,13 @@ static uint8_t cover_mem[W * H * 4];
 static uint8_t stencil_mem[8 * ((W + 7) / 8) * H + 16];
 static uint8_t model[W * H];
 
+/* A window vertex at x, y in 1/256 pixel (the coverage grid). */
 static fx_vtx vtx(int32_t x, int32_t y)
 {
     fx_vtx v;
     memset(&v, 0, sizeof v);
-    v.x = x;
-    v.y = y;
+    v.x = x * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
+    v.y = y * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
     v.z = FX_Z_MAX / 2;
     v.w = FX_ONE;
     v.rgba[0] = v.rgba[1] = v.rgba[2] = v.rgba[3] = 255 << 16;

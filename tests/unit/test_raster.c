@@ -25,12 +25,13 @@ static void setup(fx_context *ctx, fx_format cf)
     CHECK_EQ(fx_get_error(ctx), FX_NO_ERROR);
 }
 
+/* A window vertex at x, y in 1/256 pixel (the coverage grid). */
 static fx_vtx vtx(int32_t x, int32_t y, uint8_t r, uint8_t g, uint8_t b)
 {
     fx_vtx v;
     memset(&v, 0, sizeof v);
-    v.x = x;
-    v.y = y;
+    v.x = x * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
+    v.y = y * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
     v.z = FX_Z_MAX / 2;
     v.w = FX_ONE;
     v.rgba[0] = (int32_t)r << 16;
@@ -43,16 +44,19 @@ static fx_vtx vtx(int32_t x, int32_t y, uint8_t r, uint8_t g, uint8_t b)
 /* GL's rule, evaluated directly at a pixel centre in 64-bit integers. */
 static int covers(const fx_vtx *a, const fx_vtx *b, const fx_vtx *c, int px, int py)
 {
-    const fx_vtx *v[3] = { a, b, c };
-    long long area = (long long)(b->x - a->x) * (c->y - a->y) - (long long)(c->x - a->x) * (b->y - a->y);
-    long long X = 256LL * px + 128, Y = 256LL * py + 128;
-    int k;
+    const int sub = 1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS);
+    long long vx[3], vy[3], area, X = 256LL * px + 128, Y = 256LL * py + 128;
+    int k, o[3] = { 0, 1, 2 };
+    vx[0] = a->x / sub; vy[0] = a->y / sub;
+    vx[1] = b->x / sub; vy[1] = b->y / sub;
+    vx[2] = c->x / sub; vy[2] = c->y / sub;
+    area = (vx[1] - vx[0]) * (vy[2] - vy[0]) - (vx[2] - vx[0]) * (vy[1] - vy[0]);
     if (area == 0) return 0;
-    if (area < 0) { v[1] = c; v[2] = b; }
+    if (area < 0) { o[1] = 2; o[2] = 1; }
     for (k = 0; k < 3; k++) {
-        const fx_vtx *p = v[k], *q = v[(k + 1) % 3];
-        long long dx = q->x - p->x, dy = q->y - p->y;
-        long long e = dx * (Y - p->y) - dy * (X - p->x);
+        int p = o[k], q = o[(k + 1) % 3];
+        long long dx = vx[q] - vx[p], dy = vy[q] - vy[p];
+        long long e = dx * (Y - vy[p]) - dy * (X - vx[p]);
         int inclusive = dy < 0 || (dy == 0 && dx > 0);
         if (e < 0 || (e == 0 && !inclusive)) return 0;
     }
@@ -80,7 +84,7 @@ static void test_fill_rule_random(void)
         c = vtx(rand() % span - span / 8, rand() % span - span / 8, 255, 255, 255);
         if (t % 3 == 0) { b.y = a.y; }         /* horizontal edges */
         if (t % 5 == 0) { c.x = b.x; }         /* vertical edges */
-        if (t % 7 == 0) { a.x &= ~255; a.y = (a.y & ~255) + 128; } /* on centres */
+        if (t % 7 == 0) { a.x &= ~0xFFFF; a.y = (a.y & ~0xFFFF) + 0x8000; } /* on centres */
         CHECK(fx_raster_begin(&ctx, &r, 1));
         fx_raster_triangle(&r, &a, &b, &c);
         for (py = 0; py < H; py++)
