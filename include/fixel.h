@@ -291,13 +291,19 @@ typedef struct fx_array {
     uint8_t type;           /* 0 none, 1 fixed, 2 short, 3 unsigned byte */
 } fx_array;
 
+/* Matrices keep more precision than S15.16: column j of matrix i is the int32 mantissas
+ * m[i][4 j .. 4 j + 3] times 2^-(16 + shift[i][j]), shift in [0, 40], so a column of
+ * small entries (2 / 320 of a panel's ortho) keeps 31 significant bits.  shift 0 is
+ * S15.16.  fx_get_matrix rounds to S15.16 (docs/raster.md, matrix precision). */
 typedef struct fx_matrix_stack {
     fx_fixed m[FX_MATRIX_STACK_DEPTH][16];   /* column-major, as GL */
+    int8_t shift[FX_MATRIX_STACK_DEPTH][4];
     uint8_t top;
 } fx_matrix_stack;
 
 typedef struct fx_matrix_stack_short {
     fx_fixed m[FX_SHORT_STACK_DEPTH][16];
+    int8_t shift[FX_SHORT_STACK_DEPTH][4];
     uint8_t top;
 } fx_matrix_stack_short;
 

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "fx_internal.h"
+#include "fx_xform.h"
 
 /* Plane distance d = w_scale * w + sign * p[coord] - bias; a point is inside if d >= 0.
  * User planes (attr != 0) take d from that attribute: the eye-space distance, which is
@@ -195,77 +196,126 @@ void fx_viewmap_init(fx_viewmap *map, const fx_state *state)
     map->depth_far = fx_clamp32(state->depth_far, 0, FX_ONE);
 }
 
-/* Window coordinate o + (c / w + 1) * size / 2 in 1/256 pixel (o the viewport origin),
- * rounded: |c + w| < 2^32 and size <= 2^12 keep the numerator below 2^51.  The result
- * is held to the guard band, which only vertices moved off it by the rounding of an
- * intersection can leave. */
-static int32_t map_axis(int32_t o, int32_t c, int32_t w, int32_t size)
+/* Window coordinate o + (n / w) * size / 2 in 1/2^FX_VTX_FRAC pixel, n = c + w, o the
+ * viewport origin in 1/256 pixel, w below 2^28 (fx_window_xyz): n * size is held to
+ * +-2^46 (guard-band vertices need 2^44), so times 2^15 it stays below 2^62.  The
+ * result is held to the guard band, which only vertices moved off it by the rounding
+ * of an intersection can leave. */
+static int32_t map_axis(int32_t o, int64_t n, int64_t w, int32_t size)
 {
-    const int64_t lim = (int64_t)FX_GUARD_PIXELS * 256;
-    int64_t q = o + fx_div_round64(((int64_t)c + w) * size * 128, w);
+    const int64_t lim = (int64_t)FX_GUARD_PIXELS << FX_VTX_FRAC;
+    const int64_t big = (int64_t)1 << 46;
+    int64_t q, p = n * size;
+    p = p < -big ? -big : (p > big ? big : p);
+    q = (int64_t)o * (1 << (FX_VTX_FRAC - 8)) +
+        fx_div_round64(p * (1 << (FX_VTX_FRAC - 1)), w);
     return (int32_t)(q < -lim ? -lim : (q > lim ? lim : q));
 }
 
-/* Window depth n + (z / w + 1) / 2 * (f - n) in FX_Z units.  First as a fraction of 2^32:
- * |z + w| < 2^32, |f - n| <= 2^16, times 2^15 stays below 2^63; clamped to [0, 1], then
- * scaled by FX_Z_MAX < 2^31, again below 2^63. */
-static int32_t map_depth(const fx_viewmap *m, int32_t z, int32_t w)
+/* Window depth n + (z / w + 1) / 2 * (f - n) in FX_Z units.  First as a fraction of
+ * 2^32: z + w held to +-2^31 (inside the near and far planes it is below 2 w), times
+ * |f - n| <= 2^16 and 2^15 stays below 2^63; clamped to [0, 1], then scaled by
+ * FX_Z_MAX < 2^31, again below 2^63. */
+static int32_t map_depth(const fx_viewmap *m, int64_t zw, int64_t w)
 {
     const int64_t one = (int64_t)1 << 32;
-    int64_t span = ((int64_t)z + w) * (m->depth_far - m->depth_near) * 32768;
-    int64_t frac = ((int64_t)m->depth_near << 16) + fx_div_round64(span, w);
+    int64_t span, frac;
+    zw = zw < -one / 2 ? -one / 2 : (zw > one / 2 ? one / 2 : zw);
+    span = zw * (m->depth_far - m->depth_near) * 32768;
+    frac = ((int64_t)m->depth_near << 16) + fx_div_round64(span, w);
     if (frac < 0) frac = 0;
     if (frac > one) frac = one;
     return (int32_t)(((uint64_t)frac * (uint64_t)FX_Z_MAX + ((uint64_t)1 << 31)) >> 32);
 }
 
-/* Clip-space vertex v to window coordinates, colour taken from `colour`.  w below
- * FX_CLIP_W_MIN (rounding of a cut on that plane) is raised to it. */
+/* The homogeneous position is scale-free: all four are shifted down (floor) until w is
+ * below 2^28, which keeps 27 significant bits of w, and x, y, z held far beyond the
+ * guard band so no product overflows. */
+void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3])
+{
+    int64_t v[4];
+    unsigned k = 0, j;
+    const int64_t big = (int64_t)1 << 44;
+    if (c[3] <= 0) {
+        out[0] = out[1] = out[2] = 0;
+        return;
+    }
+    while ((c[3] >> k) >= ((int64_t)1 << 28)) k++;
+    for (j = 0; j < 4; j++) {
+        v[j] = fx_shr64(c[j], k);
+        if (j < 3) v[j] = v[j] < -big ? -big : (v[j] > big ? big : v[j]);
+    }
+    out[0] = map_axis(map->x0, v[0] + v[3], v[3], map->w);
+    out[1] = map_axis(map->y0, v[1] + v[3], v[3], map->h);
+    out[2] = map_depth(map, v[2] + v[3], v[3]);
+}
+
+/* Clip-space vertex v to window coordinates, colour taken from `colour`; x, y, z from
+ * win when given.  w below FX_CLIP_W_MIN (rounding of a cut on that plane) is raised to
+ * it. */
 static void map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
-                       const fx_clip_vertex *colour, fx_vtx *out)
+                       const fx_clip_vertex *colour, const int32_t *win, fx_vtx *out)
 {
     const int32_t *p = &v->a[FX_ATTR_POS];
     int32_t w = p[3] < FX_CLIP_W_MIN ? FX_CLIP_W_MIN : p[3];
+    int32_t xyz[3];
     uint8_t k;
-    out->x = map_axis(m->x0, p[0], w, m->w);
-    out->y = map_axis(m->y0, p[1], w, m->h);
-    out->z = map_depth(m, p[2], w);
+    if (win == NULL) {
+        const int64_t c[4] = { p[0], p[1], p[2], w };
+        fx_window_xyz(m, c, xyz);
+        win = xyz;
+    }
+    out->x = win[0];
+    out->y = win[1];
+    out->z = win[2];
     out->w = w;
     for (k = 0; k < 4; k++) out->rgba[k] = fx_clamp32(colour->a[FX_ATTR_RGBA + k], 0, FX_C_MAX);
     memcpy(out->tex, &v->a[FX_ATTR_TEX], sizeof out->tex);
     out->fog = v->a[FX_ATTR_FOG];
 }
 
+/* Polygon vertex b of tri to window coordinates; an original vertex (weight one) takes
+ * its x, y, z from win when given. */
+static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
+                           const fx_bary *b, int flat, const int32_t (*win)[3], fx_vtx *out)
+{
+    fx_clip_vertex v;
+    const int32_t *xyz = NULL;
+    uint8_t k;
+    for (k = 0; k < 3 && win != NULL; k++)
+        if (b->b[k] == FX_BARY_ONE) xyz = win[k];
+    bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
+    map_vertex(map, &v, flat ? &tri[2] : &v, xyz, out);
+}
+
 void fx_clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3], const fx_bary *b,
                        int flat, fx_vtx *out)
 {
-    fx_clip_vertex v;
-    bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
-    map_vertex(map, &v, flat ? &tri[2] : &v, out);
+    clip_to_window(map, tri, b, flat, NULL, out);
 }
 
 /* ---- to the rasterizer ------------------------------------------------------------- */
 
 static void raster_unclipped(const fx_raster *r, const fx_viewmap *m,
-                             const fx_clip_vertex tri[3], fx_vtx v[3])
+                             const fx_clip_vertex tri[3], const int32_t (*win)[3],
+                             fx_vtx v[3])
 {
-    map_vertex(m, &tri[0], &tri[0], &v[0]);
-    map_vertex(m, &tri[1], &tri[1], &v[1]);
-    map_vertex(m, &tri[2], &tri[2], &v[2]);
+    uint8_t k;
+    for (k = 0; k < 3; k++) map_vertex(m, &tri[k], &tri[k], win ? win[k] : NULL, &v[k]);
     fx_raster_triangle(r, &v[0], &v[1], &v[2]);
 }
 
 /* The polygon as a fan from its first vertex, in its winding, through window vertices
  * v[3].  Slots 1 and 2 alternate as the fan's previous and current vertex. */
 static void raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_vertex tri[3],
-                       const fx_bary *poly, uint8_t n, fx_vtx v[3])
+                       const fx_bary *poly, uint8_t n, const int32_t (*win)[3], fx_vtx v[3])
 {
     int flat = !r->smooth;
     uint8_t k, prev = 1, cur = 2;
-    fx_clip_to_window(m, tri, &poly[0], flat, &v[0]);
-    fx_clip_to_window(m, tri, &poly[1], flat, &v[1]);
+    clip_to_window(m, tri, &poly[0], flat, win, &v[0]);
+    clip_to_window(m, tri, &poly[1], flat, win, &v[1]);
     for (k = 2; k < n; k++) {
-        fx_clip_to_window(m, tri, &poly[k], flat, &v[cur]);
+        clip_to_window(m, tri, &poly[k], flat, win, &v[cur]);
         fx_raster_triangle(r, &v[0], &v[prev], &v[cur]);
         prev = cur;
         cur = (uint8_t)(3u - cur);
@@ -275,7 +325,8 @@ static void raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_ve
 /* The polygons live in the context's scratch (fx_work); the window vertices handed to
  * the rasterizer share memory with the clipper's second polygon, dead once clipping is
  * done. */
-void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex tri[3])
+void fx_clip_triangle_at(const fx_raster *r, const fx_viewmap *map,
+                         const fx_clip_vertex tri[3], const int32_t win[3][3])
 {
     fx_bary *poly = r->work->poly;
     fx_bary *scratch_poly = r->work->clip_scratch.poly;
@@ -286,9 +337,14 @@ void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
     uint8_t n;
     if ((c0 & c1 & c2) != 0) return;
     if ((c0 | c1 | c2) == 0) {
-        raster_unclipped(r, map, tri, window);
+        raster_unclipped(r, map, tri, win, window);
         return;
     }
     n = fx_clip_polygon(tri, poly, scratch_poly, map);
-    if (n >= 3) raster_fan(r, map, tri, poly, n, window);
+    if (n >= 3) raster_fan(r, map, tri, poly, n, win, window);
+}
+
+void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex tri[3])
+{
+    fx_clip_triangle_at(r, map, tri, NULL);
 }

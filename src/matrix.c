@@ -1,8 +1,11 @@
-/* Matrix stacks and the matrix calls: S15.16, column-major as GL (m[col * 4 + row]),
- * every product exact in int64 and rounded once. */
+/* Matrix stacks and the matrix calls, column-major as GL (m[col * 4 + row]), in the
+ * precise format of fixel.h: int32 mantissas with a shift per column, so a panel's
+ * ortho (2 / 320) or a frustum keeps about 30 significant bits where S15.16 kept 9
+ * (docs/raster.md, matrix precision). */
 #include <string.h>
 
 #include "fx_internal.h"
+#include "fx_xform.h"
 
 /* Angles in S15.16 degrees. */
 #define DEG_QUARTER ((int32_t)90 << 16)
@@ -84,41 +87,177 @@ fx_fixed fx_dot4(const fx_fixed *a, uint32_t stride, const fx_fixed b[4])
     return fx_sat32(high + (int64_t)((low + 32768u) >> 16));
 }
 
-static fx_fixed dot_row(const fx_fixed *row, const fx_fixed v[4])
-{
-    return fx_dot4(row, 4, v);
-}
-
 void fx_mat_transform(const fx_fixed m[16], const fx_fixed v[4], fx_fixed out[4])
 {
     uint8_t r;
-    for (r = 0; r < 4; r++) out[r] = dot_row(&m[r], v);
+    for (r = 0; r < 4; r++) out[r] = fx_dot4(&m[r], 4, v);
 }
 
-/* out = a * b; out must not alias a. */
-static void mat_mul(const fx_fixed a[16], const fx_fixed b[16], fx_fixed out[16])
+/* ---- the precise format (fixel.h: mantissas, a shift per column) ------------------- */
+
+/* Column shifts stay in [0, SHIFT_MAX]: 0 is S15.16 (so a matrix saturates where an
+ * S15.16 one would), SHIFT_MAX keeps every shift below below 64. */
+#define SHIFT_MAX 40
+/* Builders (ortho, frustum, rotate, translate, scale) write their matrix with
+ * BUILD_FRAC fraction bits in int64 before it is normalized. */
+#define BUILD_FRAC 44
+
+/* A sum of products held as floor(value / 2^16) and the low 16 bits (4 products of
+ * up to 2^62 each do not fit int64 otherwise). */
+typedef struct acc64 {
+    int64_t hi;
+    uint32_t lo;
+} acc64;
+
+static void acc_add(acc64 *a, int64_t p)
 {
-    uint8_t c;
-    for (c = 0; c < 4; c++) fx_mat_transform(a, &b[4 * c], &out[4 * c]);
+    a->hi += fx_shr64(p, 16);
+    a->lo += (uint32_t)((uint64_t)p & 0xFFFFu);
+}
+
+/* Column c of (m, sh) from values v[4] with `frac` fraction bits: each mantissa is
+ * floor(v / 2^d) for the smallest d >= 0 giving int32 mantissas, and the shift is
+ * frac - 16 - d, held to [0, SHIFT_MAX] (mantissas saturate at 0).  At shift 0 the
+ * mantissa is rounded instead (half up), so a column's S15.16 value (fx_get_matrix,
+ * round half up) is the exact value rounded once either way. */
+static void set_column(fx_fixed *m, int8_t *sh, const acc64 v[4], int frac, int nearest)
+{
+    int64_t w[4], big = 0;
+    int d = 0, s, r;
+    int wide = 0;
+    for (r = 0; r < 4; r++)
+        if (v[r].hi >= ((int64_t)1 << 46) || v[r].hi < -((int64_t)1 << 46)) wide = 1;
+    for (r = 0; r < 4; r++) {
+        /* the exact value if it fits, else floor(value / 2^16) */
+        w[r] = wide ? v[r].hi + (int64_t)(v[r].lo >> 16)
+                    : v[r].hi * 65536 + (int64_t)v[r].lo;
+        if ((w[r] < 0 ? -w[r] : w[r]) > big) big = w[r] < 0 ? -w[r] : w[r];
+    }
+    if (wide) frac -= 16;
+    while ((big >> d) > INT32_MAX - 1) d++;
+    s = frac - 16 - d;
+    if (s > SHIFT_MAX) s = SHIFT_MAX;
+    if (s < 2) s = 0;   /* round to odd needs two spare bits to round once (below) */
+    d = frac - 16 - s;
+    for (r = 0; r < 4; r++) {
+        int64_t x = w[r];
+        if (d > 0 && (s == 0 || nearest)) x = fx_shr64(x + ((int64_t)1 << (d - 1)), (unsigned)d);
+        else if (d > 0) x = fx_shr64(x, (unsigned)d) | ((x & (((int64_t)1 << d) - 1)) != 0);
+        else x *= (int64_t)1 << -d;
+        m[r] = fx_sat32(x);
+    }
+    *sh = (int8_t)s;
+}
+
+/* All four columns from int64 values with `frac` fraction bits. */
+static void set_columns(fx_fixed m[16], int8_t sh[4], const int64_t v[16], int frac)
+{
+    uint8_t c, r;
+    for (c = 0; c < 4; c++) {
+        acc64 a[4];
+        for (r = 0; r < 4; r++) {
+            a[r].hi = fx_shr64(v[4 * c + r], 16);
+            a[r].lo = (uint32_t)((uint64_t)v[4 * c + r] & 0xFFFFu);
+        }
+        set_column(&m[4 * c], &sh[c], a, frac, 0);
+    }
+}
+
+/* out = a * b in the precise format; out must not alias a or b.  Column c sums the
+ * products a[r][k] b[k][c] aligned to the coarsest column k of a that meets a nonzero
+ * b[k][c] (finer ones are shifted down, floor).  nearest: mantissas rounded to nearest
+ * (a draw's projection * modelview); else rounded to odd, so that the stack's S15.16
+ * value (fx_get_matrix) is the exact product rounded once. */
+static void pmat_mul(const fx_fixed a[16], const int8_t ash[4], const fx_fixed b[16],
+                     const int8_t bsh[4], fx_fixed out[16], int8_t osh[4], int nearest)
+{
+    uint8_t c, r, k;
+    for (c = 0; c < 4; c++) {
+        acc64 v[4];
+        int lo = SHIFT_MAX;
+        for (k = 0; k < 4; k++)
+            if (b[4 * c + k] != 0 && ash[k] < lo) lo = ash[k];
+        for (r = 0; r < 4; r++) {
+            v[r].hi = 0;
+            v[r].lo = 0;
+            for (k = 0; k < 4; k++)
+                acc_add(&v[r], fx_shr64((int64_t)a[4 * k + r] * b[4 * c + k],
+                                        (unsigned)(ash[k] - lo)));
+        }
+        set_column(&out[4 * c], &osh[c], v, 32 + lo + bsh[c], nearest);
+    }
+}
+
+void fx_pmat_mul(const fx_fixed a[16], const int8_t ash[4], const fx_fixed b[16],
+                 const int8_t bsh[4], fx_fixed out[16], int8_t osh[4])
+{
+    pmat_mul(a, ash, b, bsh, out, osh, 1);
+}
+
+/* (m, sh) times v (S15.16): out in S15.16, rounded once; when precise != NULL also
+ * the four values with 16 + min(sh) fraction bits (floor), the clip position the
+ * window mapping divides. */
+void fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4],
+                   fx_fixed out[4], int64_t precise[4])
+{
+    int lo = sh[0];
+    uint8_t r, k;
+    for (k = 1; k < 4; k++)
+        if (sh[k] < lo) lo = sh[k];
+    for (r = 0; r < 4; r++) {
+        acc64 a = { 0, 0 };
+        int64_t q;
+        for (k = 0; k < 4; k++)
+            acc_add(&a, fx_shr64((int64_t)m[4 * k + r] * v[k], (unsigned)(sh[k] - lo)));
+        /* value = hi 2^16 + lo with 32 + lo fraction bits: rounded to 16 */
+        if (lo == 0) q = a.hi + (int64_t)((a.lo + 32768u) >> 16);
+        else q = fx_shr64(a.hi + (int64_t)(a.lo >> 16) + ((int64_t)1 << (lo - 1)),
+                          (unsigned)lo);
+        out[r] = fx_sat32(q);
+        if (precise != NULL) precise[r] = a.hi + (int64_t)(a.lo >> 16);
+    }
+}
+
+/* The S15.16 matrix of (m, sh), rounded (half up) and saturated. */
+static void to_fixed(const fx_fixed m[16], const int8_t sh[4], fx_fixed out[16])
+{
+    uint8_t k;
+    for (k = 0; k < 16; k++) {
+        int s = sh[k / 4];
+        out[k] = s == 0 ? m[k]
+                        : fx_sat32(fx_shr64((int64_t)m[k] + ((int64_t)1 << (s - 1)),
+                                            (unsigned)s));
+    }
+}
+
+/* round(num * 2^k / den) for den != 0 by long division, 30 bits a step (|den| < 2^33);
+ * saturated near 2^61 for degenerate arguments. */
+static int64_t scaled_div(int64_t num, int64_t den, unsigned k)
+{
+    int neg = (num < 0) != (den < 0);
+    uint64_t n = num < 0 ? 0u - (uint64_t)num : (uint64_t)num;
+    uint64_t d = den < 0 ? 0u - (uint64_t)den : (uint64_t)den;
+    uint64_t q = n / d, rem = n % d;
+    while (k > 0) {
+        unsigned c = k > 30 ? 30 : k;
+        if (q >= ((uint64_t)1 << (61 - c))) {
+            q = (uint64_t)1 << 61;
+            rem = 0;
+            break;
+        }
+        rem <<= c;
+        q = (q << c) + rem / d;
+        rem %= d;
+        k -= c;
+    }
+    if (2 * rem >= d) q++;
+    return neg ? -(int64_t)q : (int64_t)q;
 }
 
 /* S1.30 product, rounded. */
 static int64_t mul30(int64_t a, int64_t b)
 {
     return fx_shr64(a * b + ((int64_t)1 << 29), 30);
-}
-
-/* S1.30 to S15.16, rounded and saturated. */
-static fx_fixed s30_to_fixed(int64_t v)
-{
-    return fx_sat32(fx_shr64(v + ((int64_t)1 << 13), 14));
-}
-
-/* num / den as S15.16, where the quotient of the raw values already carries the 16
- * fraction bits; rounded and saturated.  den != 0. */
-static fx_fixed div_fixed(int64_t num, int64_t den)
-{
-    return fx_sat32(fx_div_round64(num, den));
 }
 
 /* floor(sqrt(n)), bit by bit. */
@@ -139,36 +278,34 @@ static uint32_t isqrt64(uint64_t n)
     return (uint32_t)root;
 }
 
-/* sin(r) in S1.30 for r in [0, 90] degrees (S15.16): table lookup and linear
- * interpolation, rounded. */
-static int32_t sine_quarter(int32_t r)
-{
-    uint32_t index = (uint32_t)r / (uint32_t)SINE_STEP_DEG;
-    uint32_t frac = (uint32_t)r % (uint32_t)SINE_STEP_DEG;
-    uint64_t rise;
-    if (frac == 0) return (int32_t)quarter_sine[index];
-    rise = (uint64_t)(quarter_sine[index + 1] - quarter_sine[index]) * frac;
-    return (int32_t)(quarter_sine[index]
-                     + (uint32_t)((rise + SINE_STEP_DEG / 2) / (uint32_t)SINE_STEP_DEG));
-}
-
-/* Sine and cosine of any S15.16 angle in degrees, S1.30.  Multiples of 90 degrees are
- * exact. */
+/* Sine and cosine of any S15.16 angle in degrees, S1.30: the table at the step below
+ * the angle, then the angle addition formulas with the rest d (below 0.0062 rad):
+ * sin d = d - d^3 / 6, cos d = 1 - d^2 / 2 (both within 1e-10).  Multiples of 90 degrees
+ * are exact. */
 static void sin_cos(fx_fixed degrees, int32_t *s, int32_t *c)
 {
-    int32_t d = degrees % DEG_FULL;
+    int32_t deg = degrees % DEG_FULL;
     int32_t r, quadrant;
-    int32_t near_sin, near_cos;
-    if (d < 0) d += DEG_FULL;
-    quadrant = d / DEG_QUARTER;
-    r = d % DEG_QUARTER;
-    near_sin = sine_quarter(r);
-    near_cos = sine_quarter(DEG_QUARTER - r);
+    int64_t sa, ca, d, d2, sd, cd, ns, nc;
+    uint32_t index;
+    if (deg < 0) deg += DEG_FULL;
+    quadrant = deg / DEG_QUARTER;
+    r = deg % DEG_QUARTER;
+    index = (uint32_t)r / (uint32_t)SINE_STEP_DEG;
+    sa = quarter_sine[index];
+    ca = quarter_sine[SINE_STEPS - index];
+    /* d in S1.30 radians: rest * pi / 180 / 65536, pi / 180 * 2^30 = 18740330.5 */
+    d = ((int64_t)(r - (int32_t)index * SINE_STEP_DEG) * 37480661 + 65536) >> 17;
+    d2 = mul30(d, d);
+    sd = d - mul30(d2, d) / 6;
+    cd = FX_BARY_ONE - d2 / 2;
+    ns = mul30(sa, cd) + mul30(ca, sd);
+    nc = mul30(ca, cd) - mul30(sa, sd);
     switch (quadrant) {
-    case 0: *s = near_sin; *c = near_cos; break;
-    case 1: *s = near_cos; *c = -near_sin; break;
-    case 2: *s = -near_sin; *c = -near_cos; break;
-    default: *s = -near_cos; *c = near_sin; break;
+    case 0: *s = (int32_t)ns; *c = (int32_t)nc; break;
+    case 1: *s = (int32_t)nc; *c = (int32_t)-ns; break;
+    case 2: *s = (int32_t)-ns; *c = (int32_t)-nc; break;
+    default: *s = (int32_t)-nc; *c = (int32_t)ns; break;
     }
 }
 
@@ -207,31 +344,31 @@ static int unit_axis(fx_fixed x, fx_fixed y, fx_fixed z, int32_t n[3])
     return 1;
 }
 
-/* GL's glRotate matrix for unit axis n and sine/cosine s, c (all S1.30). */
-static void rotation_matrix(const int32_t n[3], int32_t s, int32_t c, fx_fixed m[16])
+/* GL's glRotate matrix for unit axis n and sine/cosine s, c (all S1.30), with
+ * BUILD_FRAC fraction bits. */
+static void rotation_matrix(const int32_t n[3], int32_t s, int32_t c, int64_t m[16])
 {
     int64_t omc = (int64_t)FX_BARY_ONE - c;     /* 1 - cos */
     int64_t xs = mul30(n[0], s), ys = mul30(n[1], s), zs = mul30(n[2], s);
     int64_t xy = mul30(mul30(n[0], n[1]), omc);
     int64_t yz = mul30(mul30(n[1], n[2]), omc);
     int64_t xz = mul30(mul30(n[0], n[2]), omc);
-    memcpy(m, identity, sizeof identity);
-    m[0] = s30_to_fixed(mul30(mul30(n[0], n[0]), omc) + c);
-    m[1] = s30_to_fixed(xy + zs);
-    m[2] = s30_to_fixed(xz - ys);
-    m[4] = s30_to_fixed(xy - zs);
-    m[5] = s30_to_fixed(mul30(mul30(n[1], n[1]), omc) + c);
-    m[6] = s30_to_fixed(yz + xs);
-    m[8] = s30_to_fixed(xz + ys);
-    m[9] = s30_to_fixed(yz - xs);
-    m[10] = s30_to_fixed(mul30(mul30(n[2], n[2]), omc) + c);
+    const int64_t e[16] = {
+        mul30(mul30(n[0], n[0]), omc) + c, xy + zs, xz - ys, 0,
+        xy - zs, mul30(mul30(n[1], n[1]), omc) + c, yz + xs, 0,
+        xz + ys, yz - xs, mul30(mul30(n[2], n[2]), omc) + c, 0,
+        0, 0, 0, FX_BARY_ONE
+    };
+    uint8_t k;
+    for (k = 0; k < 16; k++) m[k] = e[k] * ((int64_t)1 << (BUILD_FRAC - 30));
 }
 
 /* ---- the current stack ------------------------------------------------------------ */
 
-/* The stacks differ in depth only: a view gives matrices, top and depth alike. */
+/* The stacks differ in depth only: a view gives matrices, shifts, top and depth alike. */
 typedef struct stack_view {
     fx_fixed (*m)[16];
+    int8_t (*sh)[4];
     uint8_t *top;
     uint8_t depth;
 } stack_view;
@@ -242,30 +379,44 @@ static stack_view stack_of_mode(fx_context *ctx, uint8_t mode)
     fx_matrix_stack_short *s;
     if (mode == 0) {
         v.m = ctx->modelview.m;
+        v.sh = ctx->modelview.shift;
         v.top = &ctx->modelview.top;
         v.depth = FX_MATRIX_STACK_DEPTH;
         return v;
     }
     s = mode == 1 ? &ctx->projection : &ctx->texture[ctx->active_texture];
     v.m = s->m;
+    v.sh = s->shift;
     v.top = &s->top;
     v.depth = FX_SHORT_STACK_DEPTH;
     return v;
 }
 
-static fx_fixed *current_top(fx_context *ctx)
+/* Current = current * (m, sh), as every GL matrix call composes. */
+static void mult_current(fx_context *ctx, const fx_fixed m[16], const int8_t sh[4])
 {
     stack_view s = stack_of_mode(ctx, ctx->matrix_mode);
-    return s.m[*s.top];
+    fx_fixed product[16];
+    int8_t psh[4];
+    pmat_mul(s.m[*s.top], s.sh[*s.top], m, sh, product, psh, 0);
+    memcpy(s.m[*s.top], product, sizeof product);
+    memcpy(s.sh[*s.top], psh, sizeof psh);
 }
 
-/* Current = current * m, as every GL matrix call composes. */
-static void mult_current(fx_context *ctx, const fx_fixed m[16])
+/* Current = current * m, m given with BUILD_FRAC fraction bits. */
+static void mult_built(fx_context *ctx, const int64_t m[16])
 {
-    fx_fixed product[16];
-    fx_fixed *top = current_top(ctx);
-    mat_mul(top, m, product);
-    memcpy(top, product, sizeof product);
+    fx_fixed pm[16];
+    int8_t sh[4];
+    set_columns(pm, sh, m, BUILD_FRAC);
+    mult_current(ctx, pm, sh);
+}
+
+/* The identity with BUILD_FRAC fraction bits. */
+static void built_identity(int64_t m[16])
+{
+    uint8_t k;
+    for (k = 0; k < 16; k++) m[k] = k % 5 == 0 ? (int64_t)1 << BUILD_FRAC : 0;
 }
 
 /* fx_enum matrix mode to 0 modelview, 1 projection, 2 texture; -1 if invalid. */
@@ -303,10 +454,18 @@ void fx_active_texture(fx_context *ctx, uint8_t unit)
     ctx->active_texture = unit;
 }
 
+/* An S15.16 matrix as the current one: each column as given (shift 0). */
+static void load_fixed(fx_context *ctx, const fx_fixed m[16])
+{
+    stack_view s = stack_of_mode(ctx, ctx->matrix_mode);
+    memcpy(s.m[*s.top], m, sizeof identity);
+    memset(s.sh[*s.top], 0, sizeof s.sh[0]);
+}
+
 void fx_load_identity(fx_context *ctx)
 {
     if (ctx == NULL) return;
-    memcpy(current_top(ctx), identity, sizeof identity);
+    load_fixed(ctx, identity);
 }
 
 void fx_load_matrix(fx_context *ctx, const fx_fixed m[16])
@@ -316,17 +475,18 @@ void fx_load_matrix(fx_context *ctx, const fx_fixed m[16])
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    memcpy(current_top(ctx), m, sizeof identity);
+    load_fixed(ctx, m);
 }
 
 void fx_mult_matrix(fx_context *ctx, const fx_fixed m[16])
 {
+    static const int8_t zero[4] = { 0, 0, 0, 0 };
     if (ctx == NULL) return;
     if (m == NULL) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    mult_current(ctx, m);
+    mult_current(ctx, m, zero);
 }
 
 void fx_push_matrix(fx_context *ctx)
@@ -339,6 +499,7 @@ void fx_push_matrix(fx_context *ctx)
         return;
     }
     memcpy(s.m[*s.top + 1], s.m[*s.top], sizeof s.m[0]);
+    memcpy(s.sh[*s.top + 1], s.sh[*s.top], sizeof s.sh[0]);
     (*s.top)++;
 }
 
@@ -354,29 +515,28 @@ void fx_pop_matrix(fx_context *ctx)
     (*s.top)--;
 }
 
-/* C * T only changes column 3, to C * (x, y, z, 1): the same value the full product
- * gives, as multiplying by 0 and FX_ONE is exact. */
+/* Translate, scale, rotate, frustum and ortho build their matrix with BUILD_FRAC
+ * fraction bits and multiply it in the precise format. */
 void fx_translate(fx_context *ctx, fx_fixed x, fx_fixed y, fx_fixed z)
 {
-    const fx_fixed t[4] = { x, y, z, FX_ONE };
-    fx_fixed column[4];
-    fx_fixed *top;
+    int64_t m[16];
     if (ctx == NULL) return;
-    top = current_top(ctx);
-    fx_mat_transform(top, t, column);
-    memcpy(&top[12], column, sizeof column);
+    built_identity(m);
+    m[12] = (int64_t)x * ((int64_t)1 << (BUILD_FRAC - 16));
+    m[13] = (int64_t)y * ((int64_t)1 << (BUILD_FRAC - 16));
+    m[14] = (int64_t)z * ((int64_t)1 << (BUILD_FRAC - 16));
+    mult_built(ctx, m);
 }
 
-/* C * S scales columns 0..2: again exactly what the full product gives. */
 void fx_scale(fx_context *ctx, fx_fixed x, fx_fixed y, fx_fixed z)
 {
-    const fx_fixed s[3] = { x, y, z };
-    fx_fixed *top;
-    uint8_t c, r;
+    int64_t m[16];
     if (ctx == NULL) return;
-    top = current_top(ctx);
-    for (c = 0; c < 3; c++)
-        for (r = 0; r < 4; r++) top[4 * c + r] = fx_mul(top[4 * c + r], s[c]);
+    built_identity(m);
+    m[0] = (int64_t)x * ((int64_t)1 << (BUILD_FRAC - 16));
+    m[5] = (int64_t)y * ((int64_t)1 << (BUILD_FRAC - 16));
+    m[10] = (int64_t)z * ((int64_t)1 << (BUILD_FRAC - 16));
+    mult_built(ctx, m);
 }
 
 /* A zero axis is undefined in GL; it leaves the matrix unchanged, without an error. */
@@ -384,59 +544,59 @@ void fx_rotate(fx_context *ctx, fx_fixed degrees, fx_fixed x, fx_fixed y, fx_fix
 {
     int32_t n[3];
     int32_t s, c;
-    fx_fixed r[16];
+    int64_t r[16];
     if (ctx == NULL) return;
     if (!unit_axis(x, y, z, n)) return;
     sin_cos(degrees, &s, &c);
     rotation_matrix(n, s, c, r);
-    mult_current(ctx, r);
+    mult_built(ctx, r);
 }
 
-/* GL's glFrustum.  Inputs are below 2^31, so every numerator stays below 2^63: the
- * 2 f n term is under 2^63 because both factors are positive int32. */
+/* GL's glFrustum and glOrtho, each entry a quotient of the raw S15.16 values (divisors
+ * below 2^33; 2 f n is below 2^63 as both factors are positive int32). */
 void fx_frustum(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom, fx_fixed top,
                 fx_fixed near_val, fx_fixed far_val)
 {
     int64_t rl = (int64_t)right - left, tb = (int64_t)top - bottom;
     int64_t fn = (int64_t)far_val - near_val;
-    fx_fixed m[16];
+    int64_t m[16];
     if (ctx == NULL) return;
     if (rl == 0 || tb == 0 || fn == 0 || near_val <= 0 || far_val <= 0) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
     memset(m, 0, sizeof m);
-    m[0] = div_fixed((int64_t)near_val * 2 * FX_ONE, rl);
-    m[5] = div_fixed((int64_t)near_val * 2 * FX_ONE, tb);
-    m[8] = div_fixed(((int64_t)right + left) * FX_ONE, rl);
-    m[9] = div_fixed(((int64_t)top + bottom) * FX_ONE, tb);
-    m[10] = div_fixed(-((int64_t)far_val + near_val) * FX_ONE, fn);
-    m[11] = -FX_ONE;
-    m[14] = div_fixed(-((int64_t)far_val * near_val * 2), fn);
-    mult_current(ctx, m);
+    m[0] = scaled_div((int64_t)near_val * 2, rl, BUILD_FRAC);
+    m[5] = scaled_div((int64_t)near_val * 2, tb, BUILD_FRAC);
+    m[8] = scaled_div((int64_t)right + left, rl, BUILD_FRAC);
+    m[9] = scaled_div((int64_t)top + bottom, tb, BUILD_FRAC);
+    m[10] = scaled_div(-((int64_t)far_val + near_val), fn, BUILD_FRAC);
+    m[11] = -((int64_t)1 << BUILD_FRAC);
+    m[14] = scaled_div(-((int64_t)far_val * near_val * 2), fn, BUILD_FRAC - 16);
+    mult_built(ctx, m);
 }
 
-/* GL's glOrtho; numerators stay below 2^49. */
 void fx_ortho(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom, fx_fixed top,
               fx_fixed near_val, fx_fixed far_val)
 {
-    const int64_t two = (int64_t)2 * FX_ONE * FX_ONE;
-    int64_t rl = (int64_t)right - left, tb = (int64_t)top - bottom;
-    int64_t fn = (int64_t)far_val - near_val;
-    fx_fixed m[16];
+    const int64_t d[3] = { (int64_t)right - left, (int64_t)top - bottom,
+                           (int64_t)near_val - far_val };
+    const int64_t sum[3] = { (int64_t)right + left, (int64_t)top + bottom,
+                             (int64_t)near_val + far_val };
+    int64_t m[16];
+    uint8_t k;
     if (ctx == NULL) return;
-    if (rl == 0 || tb == 0 || fn == 0) {
+    if (d[0] == 0 || d[1] == 0 || d[2] == 0) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    memcpy(m, identity, sizeof identity);
-    m[0] = div_fixed(two, rl);
-    m[5] = div_fixed(two, tb);
-    m[10] = div_fixed(-two, fn);
-    m[12] = div_fixed(-((int64_t)right + left) * FX_ONE, rl);
-    m[13] = div_fixed(-((int64_t)top + bottom) * FX_ONE, tb);
-    m[14] = div_fixed(-((int64_t)far_val + near_val) * FX_ONE, fn);
-    mult_current(ctx, m);
+    built_identity(m);
+    for (k = 0; k < 3; k++) {
+        /* 2 / (r - l), -(r + l) / (r - l); z: -2 / (f - n), -(f + n) / (f - n) */
+        m[5 * k] = scaled_div((int64_t)2 * FX_ONE, d[k], BUILD_FRAC);
+        m[12 + k] = scaled_div(k == 2 ? sum[k] : -sum[k], d[k], BUILD_FRAC);
+    }
+    mult_built(ctx, m);
 }
 
 void fx_get_matrix(fx_context *ctx, fx_enum mode, fx_fixed out[16])
@@ -454,7 +614,14 @@ void fx_get_matrix(fx_context *ctx, fx_enum mode, fx_fixed out[16])
         return;
     }
     s = stack_of_mode(ctx, (uint8_t)index);
-    memcpy(out, s.m[*s.top], sizeof identity);
+    to_fixed(s.m[*s.top], s.sh[*s.top], out);
+}
+
+/* The current modelview in S15.16 (the eye-space planes are set from it). */
+void fx_modelview_fixed(const fx_context *ctx, fx_fixed out[16])
+{
+    const fx_matrix_stack *mv = &ctx->modelview;
+    to_fixed(mv->m[mv->top], mv->shift[mv->top], out);
 }
 
 /* The inverse of an affine modelview [A t; 0 1] is [A^-1, -A^-1 t; 0 1], A^-1 from
@@ -504,8 +671,7 @@ void fx_plane_transform(const fx_fixed p[4], const fx_fixed m[16], fx_fixed out[
 
 void fx_clip_plane(fx_context *ctx, fx_enum plane, const fx_fixed equation[4])
 {
-    const fx_matrix_stack *mv;
-    fx_fixed inv[16];
+    fx_fixed mv[16], inv[16];
     if (ctx == NULL) return;
     if (plane < FX_CLIP_PLANE0 || plane >= FX_CLIP_PLANE0 + FX_USER_CLIP_PLANES) {
         fx_set_error(ctx, FX_INVALID_ENUM);
@@ -515,8 +681,8 @@ void fx_clip_plane(fx_context *ctx, fx_enum plane, const fx_fixed equation[4])
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    mv = &ctx->modelview;
-    if (!fx_mat_affine_inverse(mv->m[mv->top], inv)) {
+    fx_modelview_fixed(ctx, mv);
+    if (!fx_mat_affine_inverse(mv, inv)) {
         fx_set_error(ctx, FX_INVALID_OPERATION);
         return;
     }

@@ -3,6 +3,7 @@
  * binding of textures to units. */
 #include <string.h>
 #include "fx_internal.h"
+#include "fx_xform.h"
 
 #if FX_CFG_TEXTURE
 
@@ -142,9 +143,9 @@ void fx_texgen_plane(fx_context *ctx, fx_enum coord, fx_enum mode, const fx_fixe
         memcpy(g->object_plane[c], plane, 4 * sizeof plane[0]);
     } else {
         /* GL: p' = p M^-1 with the modelview current now */
-        const fx_matrix_stack *mv = &ctx->modelview;
-        fx_fixed inv[16];
-        if (!fx_mat_affine_inverse(mv->m[mv->top], inv)) {
+        fx_fixed mv[16], inv[16];
+        fx_modelview_fixed(ctx, mv);
+        if (!fx_mat_affine_inverse(mv, inv)) {
             fx_set_error(ctx, FX_INVALID_OPERATION);
             return;
         }
@@ -182,7 +183,7 @@ void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
         if (g->enabled & (1u << k))
             tc[k] = g->mode[k] == 0 ? fx_dot4(g->object_plane[k], 1, object)
                                     : fx_dot4(g->eye_plane[k], 1, eye);
-    fx_mat_transform(tm->m[tm->top], tc, out);
+    fx_pmat_apply(tm->m[tm->top], tm->shift[tm->top], tc, out, NULL);
 }
 
 #else /* FX_CFG_TEXTURE == 0: the calls report that the feature is not built */

@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "fx_internal.h"
+#include "fx_xform.h"
 
 /* fx_array.type */
 #define ARRAY_NONE 0
@@ -20,6 +21,8 @@ typedef struct vertex_source {
     uint8_t index_bytes;        /* 1 or 2 */
     uint32_t first;
     fx_viewmap map;
+    fx_fixed mvp[16];           /* projection * modelview, the stacks' precise format */
+    int8_t mvp_shift[4];
 } vertex_source;
 
 /* ---- arrays and the current colour --------------------------------------------------- */
@@ -130,16 +133,22 @@ static void fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4]
     }
 }
 
-/* Array element to clip space: eye = modelview * object, clip = projection * eye. */
-static void load_vertex(const fx_context *ctx, uint32_t element, fx_clip_vertex *out)
+/* Array element to clip space: eye = modelview * object (S15.16: fog, texgen, user
+ * planes) and clip = (projection * modelview) * object, whose precise value also gives
+ * the vertex's window x, y, z (win): both from the object position, so a panel's ortho
+ * or a near frustum keeps its precision to the window. */
+static void load_vertex(const vertex_source *src, uint32_t element, fx_clip_vertex *out,
+                        int32_t win[3])
 {
+    const fx_context *ctx = src->ctx;
     fx_fixed object[4], eye[4];
+    int64_t clip[4];
     const fx_matrix_stack *mv = &ctx->modelview;
-    const fx_matrix_stack_short *pr = &ctx->projection;
     uint32_t u;
     fetch_position(&ctx->vertex_array, element, object);
-    fx_mat_transform(mv->m[mv->top], object, eye);
-    fx_mat_transform(pr->m[pr->top], eye, &out->a[FX_ATTR_POS]);
+    fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], object, eye, NULL);
+    fx_pmat_apply(src->mvp, src->mvp_shift, object, &out->a[FX_ATTR_POS], clip);
+    fx_window_xyz(&src->map, clip, win);
     fetch_color(ctx, element, &out->a[FX_ATTR_RGBA]);
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
         fx_vertex_texcoord(ctx, u, element, object, eye, &out->a[FX_ATTR_TEX + 4 * u]);
@@ -165,13 +174,13 @@ static uint32_t source_element(const vertex_source *src, uint32_t i)
     return src->first + i;
 }
 
-/* Window vertex to rasterizer vertex: x, y rounded to 1/256 pixel, z scaled to the
- * depth units, rounded (validated: |x|, |y| <= 2^29, z in [0, FX_ONE]). */
+/* Window vertex to rasterizer vertex: x, y as given (S15.16 is FX_VTX_FRAC), z scaled
+ * to the depth units, rounded (validated: |x|, |y| <= 2^29, z in [0, FX_ONE]). */
 static void window_to_vtx(const fx_window_vertex *v, fx_vtx *out)
 {
     uint8_t k;
-    out->x = fx_shr32(v->x + 128, 8);
-    out->y = fx_shr32(v->y + 128, 8);
+    out->x = v->x;
+    out->y = v->y;
     out->z = (int32_t)(((int64_t)v->z * FX_Z_MAX + FX_ONE / 2) >> 16);
     out->w = v->w;
     for (k = 0; k < 4; k++) out->rgba[k] = (int32_t)v->rgba[k] << FX_C_FRAC;
@@ -195,10 +204,11 @@ static void draw_array_triangle(const vertex_source *src, uint32_t i0, uint32_t 
                                 uint32_t i2)
 {
     fx_clip_vertex *tri = src->raster->work->clip;
-    load_vertex(src->ctx, source_element(src, i0), &tri[0]);
-    load_vertex(src->ctx, source_element(src, i1), &tri[1]);
-    load_vertex(src->ctx, source_element(src, i2), &tri[2]);
-    fx_clip_triangle(src->raster, &src->map, tri);
+    int32_t win[3][3];
+    load_vertex(src, source_element(src, i0), &tri[0], win[0]);
+    load_vertex(src, source_element(src, i1), &tri[1], win[1]);
+    load_vertex(src, source_element(src, i2), &tri[2], win[2]);
+    fx_clip_triangle_at(src->raster, &src->map, tri, (const int32_t (*)[3])win);
 }
 
 /* One triangle of the draw, its vertices given by draw position, the last provoking. */
@@ -257,6 +267,12 @@ static int begin_draw(fx_context *ctx, vertex_source *src, fx_raster *raster)
     src->raster = raster;
     fx_viewmap_init(&src->map, &ctx->state);
     src->map.user_planes = ctx->clip_enables;
+    if (transformed) {
+        const fx_matrix_stack *mv = &ctx->modelview;
+        const fx_matrix_stack_short *pr = &ctx->projection;
+        fx_pmat_mul(pr->m[pr->top], pr->shift[pr->top], mv->m[mv->top], mv->shift[mv->top],
+                    src->mvp, src->mvp_shift);
+    }
     return !transformed || (src->map.w > 0 && src->map.h > 0);
 }
 
@@ -361,13 +377,13 @@ void fx_draw_window(fx_context *ctx, fx_enum mode, const fx_window_vertex *verti
 /* Eye-space z of triangle t's centroid (the sum of its three z, which sorts alike). */
 static int64_t triangle_eye_z(const fx_context *ctx, const uint16_t *idx)
 {
-    const fx_fixed *mv = ctx->modelview.m[ctx->modelview.top];
+    const fx_matrix_stack *mv = &ctx->modelview;
     int64_t z = 0;
     uint32_t k;
     for (k = 0; k < 3; k++) {
         fx_fixed p[4], eye[4];
         fetch_position(&ctx->vertex_array, idx[k], p);
-        fx_mat_transform(mv, p, eye);
+        fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], p, eye, NULL);
         z += eye[2];
     }
     return z;

@@ -8,6 +8,8 @@
 #include "fx_internal.h"
 #include "unit.h"
 
+/* One pixel in the units of fx_vtx.x and .y. */
+#define PX (1 << FX_VTX_FRAC)
 #define VW 64
 #define VH 48
 
@@ -100,8 +102,8 @@ static void test_guard_band(void)
     CHECK_EQ(n, 4);
     for (k = 0; k < n; k++) {
         fx_clip_to_window(small_map(), tri, &poly[k], 0, &v);
-        CHECK(v.x <= FX_VTX_XY_MAX_PIXELS * 256);
-        if (v.x >= FX_VTX_XY_MAX_PIXELS * 256 - 1) on_band++;
+        CHECK(v.x <= FX_VTX_XY_MAX_PIXELS * PX);
+        if (v.x >= FX_VTX_XY_MAX_PIXELS * PX - PX / 256) on_band++;   /* within 1/256 px */
     }
     CHECK_EQ(on_band, 2);
 }
@@ -125,8 +127,8 @@ static void test_near_cut(void)
 
     map_init(&map, 0, 0, VW, VH, 0, FX_ONE);
     fx_clip_to_window(&map, tri, &poly[0], 0, &v);
-    CHECK_EQ(v.x, (int32_t)(1.5 * VW / 2 * 256));
-    CHECK_EQ(v.y, VH / 2 * 256);
+    CHECK_EQ(v.x, (int32_t)(1.5 * VW / 2 * PX));
+    CHECK_EQ(v.y, VH / 2 * PX);
     CHECK_EQ(v.z, 0);
     CHECK_EQ(v.w, FX_ONE);
     CHECK_EQ(v.rgba[0], 255 << 15);
@@ -173,17 +175,17 @@ static void test_viewport_mapping(void)
     tri[2] = cv(1, -1.5, 1, 2, 0, 0, 0, 0);
     map_init(&map, 10, -20, VW, VH, 0, FX_ONE);
     fx_clip_to_window(&map, tri, &id[0], 0, &v);
-    CHECK_EQ(v.x, (10 + VW / 2) * 256);
-    CHECK_EQ(v.y, (-20 + VH / 2) * 256);
+    CHECK_EQ(v.x, (10 + VW / 2) * PX);
+    CHECK_EQ(v.y, (-20 + VH / 2) * PX);
     CHECK_EQ(v.z, (FX_Z_MAX + 1) / 2);
     fx_clip_to_window(&map, tri, &id[1], 0, &v);
-    CHECK_EQ(v.x, 10 * 256);
-    CHECK_EQ(v.y, -20 * 256);
+    CHECK_EQ(v.x, 10 * PX);
+    CHECK_EQ(v.y, -20 * PX);
     CHECK_EQ(v.z, 0);
     CHECK_EQ(v.w, 2 * FX_ONE);
     fx_clip_to_window(&map, tri, &id[2], 0, &v);
-    CHECK_EQ(v.x, (10 + VW * 3 / 4) * 256);
-    CHECK_EQ(v.y, (-20 + VH / 8) * 256);
+    CHECK_EQ(v.x, (10 + VW * 3 / 4) * PX);
+    CHECK_EQ(v.y, (-20 + VH / 8) * PX);
     CHECK_EQ(v.z, ((long long)FX_Z_MAX * 3 + 2) / 4);
     /* depth range [0.25, 0.75] */
     map_init(&map, 0, 0, VW, VH, FX_ONE / 4, 3 * FX_ONE / 4);
@@ -264,7 +266,7 @@ static void test_extremes(void)
 {
     const int32_t special[] = { INT32_MIN, INT32_MIN + 1, -FX_ONE, -1, 0, 1, FX_ONE,
                                 INT32_MAX - 1, INT32_MAX };
-    const int32_t xy_max = FX_VTX_XY_MAX_PIXELS * 256;
+    const int32_t xy_max = FX_VTX_XY_MAX_PIXELS * PX;
     fx_viewmap map;
     int iter, bad = 0, clipped = 0;
     map_init(&map, -FX_MAX_VIEWPORT, FX_MAX_VIEWPORT, FX_MAX_VIEWPORT, FX_MAX_VIEWPORT, 0,
@@ -328,18 +330,27 @@ static int covers(const fx_vtx *a, const fx_vtx *b, const fx_vtx *c, int px, int
 
 static int clampi(long long v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : (int)v); }
 
-static void count_triangle(unsigned char *hits, const fx_vtx *a, const fx_vtx *b,
-                           const fx_vtx *c)
+/* Coverage is decided on the 1/256 grid the rasterizer snaps window x, y to. */
+static void count_triangle(unsigned char *hits, const fx_vtx *fa, const fx_vtx *fb,
+                           const fx_vtx *fc)
 {
-    int x0 = clampi(((long long)(a->x < b->x ? (a->x < c->x ? a->x : c->x)
-                                              : (b->x < c->x ? b->x : c->x))) / 256 - 1, 0, VW);
-    int x1 = clampi(((long long)(a->x > b->x ? (a->x > c->x ? a->x : c->x)
-                                              : (b->x > c->x ? b->x : c->x))) / 256 + 1, 0, VW);
-    int y0 = clampi(((long long)(a->y < b->y ? (a->y < c->y ? a->y : c->y)
-                                              : (b->y < c->y ? b->y : c->y))) / 256 - 1, 0, VH);
-    int y1 = clampi(((long long)(a->y > b->y ? (a->y > c->y ? a->y : c->y)
-                                              : (b->y > c->y ? b->y : c->y))) / 256 + 1, 0, VH);
-    int x, y;
+    fx_vtx sa = *fa, sb = *fb, sc = *fc;
+    const fx_vtx *a = &sa, *b = &sb, *c = &sc;
+    int x0, x1, y0, y1, x, y;
+    sa.x = fx_vtx_snap(fa->x);
+    sa.y = fx_vtx_snap(fa->y);
+    sb.x = fx_vtx_snap(fb->x);
+    sb.y = fx_vtx_snap(fb->y);
+    sc.x = fx_vtx_snap(fc->x);
+    sc.y = fx_vtx_snap(fc->y);
+    x0 = clampi(((long long)(a->x < b->x ? (a->x < c->x ? a->x : c->x)
+                                          : (b->x < c->x ? b->x : c->x))) / 256 - 1, 0, VW);
+    x1 = clampi(((long long)(a->x > b->x ? (a->x > c->x ? a->x : c->x)
+                                          : (b->x > c->x ? b->x : c->x))) / 256 + 1, 0, VW);
+    y0 = clampi(((long long)(a->y < b->y ? (a->y < c->y ? a->y : c->y)
+                                          : (b->y < c->y ? b->y : c->y))) / 256 - 1, 0, VH);
+    y1 = clampi(((long long)(a->y > b->y ? (a->y > c->y ? a->y : c->y)
+                                          : (b->y > c->y ? b->y : c->y))) / 256 + 1, 0, VH);
     for (y = y0; y < y1; y++)
         for (x = x0; x < x1; x++)
             if (covers(a, b, c, x, y)) hits[y * VW + x]++;
