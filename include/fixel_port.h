@@ -254,6 +254,7 @@ typedef struct fxp_display {
     uint8_t te;                 /* TEON sent: flushes wait for the TE edge (fxp_display_te) */
     uint8_t pending;            /* a data_start transfer may still be running */
     uint32_t te_timeout_us;
+    uint32_t te_offset_us;      /* start this long after the TE edge (fxp_display_te) */
     int32_t win[4];             /* last CASET / RASET values sent, -1: unknown */
     fxp_cost cost;
     fxp_stats stats;
@@ -274,9 +275,13 @@ int fxp_display_backlight(fxp_display *d, int on);
  * level above 0 is on.  0 is off. */
 int fxp_display_brightness(fxp_display *d, uint32_t permille);
 /* Tearing effect: on sends TEON (V-blank only) and makes every flush wait for the TE
- * line's rising edge first (timeout_us, 0: 50 ms); FXP_ENODEV when the transport has no
- * TE line (caps FXP_CAN_TE).  Off sends TEOFF. */
-int fxp_display_te(fxp_display *d, int on, uint32_t timeout_us);
+ * line's rising edge first (timeout_us, 0: 50 ms), then offset_us more; FXP_ENODEV when
+ * the transport has no TE line (caps FXP_CAN_TE).  Off sends TEOFF.
+ * offset 0 suits a bus that writes a row faster than the panel scans one: the write
+ * starts at the top in V-blank and stays ahead of the scan.  A slower bus must start
+ * behind the scan instead (after V-blank and the first rows, about 1 ms at 60 Hz) and
+ * finish before the next refresh reaches it; slower than one refresh, nothing helps. */
+int fxp_display_te(fxp_display *d, int on, uint32_t offset_us, uint32_t timeout_us);
 int fxp_display_sleep(fxp_display *d, int sleep);   /* SLPIN / SLPOUT with their waits */
 int fxp_display_close(fxp_display *d);              /* display off, sleep in, backlight off */
 const char *fxp_display_error(const fxp_display *d);

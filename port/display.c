@@ -243,7 +243,7 @@ int fxp_display_brightness(fxp_display *d, uint32_t permille)
 }
 
 
-int fxp_display_te(fxp_display *d, int on, uint32_t timeout_us)
+int fxp_display_te(fxp_display *d, int on, uint32_t offset_us, uint32_t timeout_us)
 {
     int rc;
     if (d == NULL || !d->on) return FXP_EINVAL;
@@ -253,6 +253,7 @@ int fxp_display_te(fxp_display *d, int on, uint32_t timeout_us)
     if (rc < 0) return rc;
     d->te = (uint8_t)(on != 0);
     d->te_timeout_us = timeout_us ? timeout_us : 50000;
+    d->te_offset_us = offset_us;
     return 0;
 }
 
@@ -268,7 +269,9 @@ static int te_sync(fxp_display *d)
     if (rc == FXP_ETIMEDOUT)
         return fail(d, rc, "tearing effect: no TE edge within %u us (TEON sent; is TE wired?)",
                     d->te_timeout_us);
-    return rc < 0 ? bus_fail(d, rc, "TE wait") : 0;
+    if (rc < 0) return bus_fail(d, rc, "TE wait");
+    if (d->te_offset_us) d->bus->delay_us(d->bus->user, d->te_offset_us);
+    return 0;
 }
 
 int fxp_display_sleep(fxp_display *d, int sleep)

@@ -34,6 +34,8 @@ static void usage(void)
            "                      LINE is CHIP:OFFSET (gpiochip0:25, or the chip's label:\n"
            "                      pinctrl-rp1:25) or a line name (GPIO25)\n"
            "  --te LINE           the panel's TE output: TEON, each frame waits for its edge\n"
+           "                      (with --emulate any LINE: the emulator's TE)\n"
+           "  --te-offset-us N    start N us after the edge (a bus slower than the scan: ~1000)\n"
            "  --pwm CHIP:CH       PWM backlight (/sys/class/pwm, e.g. pwmchip0:0)\n"
            "  --brightness N      backlight 0..1000 (with --pwm; default 1000)\n"
            "  --spi-clock-mhz F   the SPI controller's input clock (spi-bcm2835: the core\n"
@@ -213,7 +215,7 @@ int main(int argc, char **argv)
     void *async_mem = NULL;
     int rotation = 0, frames = 300, emulate = 0, use_async = 0, quiet = 0, mode = -1, i, frame;
     long n;
-    long brightness = 1000;
+    long brightness = 1000, te_offset = 0;
     const char *write_fw = NULL;
     double clock_mhz = 0, cmd_mhz = 0, spi_clk_mhz = 0;
     fxp_linux_info info;
@@ -264,6 +266,9 @@ int main(int argc, char **argv)
         else if (ARG("--backlight")) parse_line(v, &cfg.backlight);
         else if (ARG("--power")) parse_line(v, &cfg.power);
         else if (ARG("--te")) parse_line(v, &cfg.te);
+        else if (ARG("--te-offset-us")) {
+            if (!arg_long(a, v, 0, 100000, &te_offset)) return 2;
+        }
         else if (ARG("--pwm")) cfg.pwm = v;
         else if (ARG("--brightness")) {
             if (!arg_long(a, v, 0, 1000, &brightness)) return 2;
@@ -372,7 +377,7 @@ int main(int argc, char **argv)
         fxp_display_set_clocks(d, custom.cmd_hz, custom.pixel_hz, cfg.bufsiz ? cfg.bufsiz : 4096, 0);
     }
     /* with --emulate, --te (any value) uses the emulator's TE line */
-    if ((cfg.te.chip || cfg.te.name) && fxp_display_te(d, 1, 100000) < 0) {
+    if ((cfg.te.chip || cfg.te.name) && fxp_display_te(d, 1, (uint32_t)te_offset, 100000) < 0) {
         fprintf(stderr, "fixel-panel: %s\n", fxp_display_error(d));
         return 1;
     }

@@ -1034,6 +1034,664 @@ static void test_arguments(void)
     fxp_emu_free(e);
 }
 
+/* ==== issue 18: the port on real boards ======================================== */
+#ifndef TEST_NO_PNG_READ
+int test_read_png(const char *path, int *w, int *h, uint8_t **rgba);
+#endif
+
+/* A transport that records the command bytes and forwards everything to another. */
+typedef struct rec {
+    fxp_transport inner, outer;
+    uint8_t cmds[1024];
+    unsigned n;
+} rec;
+
+static int r_command(void *u, uint8_t c)
+{
+    rec *r = (rec *)u;
+    if (r->n < sizeof r->cmds) r->cmds[r->n++] = c;
+    return r->inner.command(r->inner.user, c);
+}
+static int r_data(void *u, const void *p, size_t n, unsigned f)
+{
+    rec *r = (rec *)u;
+    return r->inner.data(r->inner.user, p, n, f);
+}
+static int r_line(void *u, fxp_line l, int a)
+{
+    rec *r = (rec *)u;
+    return r->inner.line(r->inner.user, l, a);
+}
+static void r_delay(void *u, uint32_t us)
+{
+    rec *r = (rec *)u;
+    r->inner.delay_us(r->inner.user, us);
+}
+static int r_set_mode(void *u, unsigned m)
+{
+    rec *r = (rec *)u;
+    return r->inner.set_mode(r->inner.user, m);
+}
+
+static fxp_transport *rec_wrap(rec *r, const fxp_transport *inner)
+{
+    memset(r, 0, sizeof *r);
+    r->inner = *inner;
+    r->outer.user = r;
+    r->outer.command = r_command;
+    r->outer.data = r_data;
+    r->outer.line = r_line;
+    r->outer.delay_us = r_delay;
+    r->outer.set_mode = inner->set_mode ? r_set_mode : NULL;
+    r->outer.wired = inner->wired;
+    r->outer.caps = inner->caps & ~(uint32_t)FXP_CAN_TE;
+    return &r->outer;
+}
+
+/* The commands of a panel-mipi-dbi sequence, delays left out. */
+static unsigned seq_commands(const uint8_t *s, size_t len, uint8_t *out)
+{
+    size_t i = 0;
+    unsigned n = 0;
+    while (i + 1 < len) {
+        if (!(s[i] == FXP_CMD_NOP && s[i + 1] == 1)) out[n++] = s[i];
+        i += 2u + s[i + 1];
+    }
+    return n;
+}
+
+static int write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    int ok;
+    if (f == NULL) return -1;
+    ok = fputs(text, f) >= 0;
+    return (fclose(f) == 0 && ok) ? 0 : -1;
+}
+
+/* An ST7789 240x240 IPS module's complete power-up, written as the panel-mipi-dbi
+ * documentation describes such a file (sleep out, format, address mode, the vendor
+ * registers, inversion on, normal mode, display on). */
+static const uint8_t st7789_fw[] = {
+    FXP_CMD_SLPOUT, 0, FXP_SEQ_DELAY(120),
+    FXP_CMD_COLMOD, 1, 0x55, FXP_SEQ_DELAY(10),
+    FXP_CMD_MADCTL, 1, 0x00,
+    0xB2, 5, 0x0C, 0x0C, 0x00, 0x33, 0x33,
+    0xB7, 1, 0x35, 0xBB, 1, 0x19, 0xC0, 1, 0x2C, 0xC2, 2, 0x01, 0xFF, 0xC3, 1, 0x12,
+    0xC4, 1, 0x20, 0xC6, 1, 0x0F, 0xD0, 2, 0xA4, 0xA1,
+    0xE0, 14, 0xD0, 0x04, 0x0D, 0x11, 0x13, 0x2B, 0x3F, 0x54, 0x4C, 0x18, 0x0D, 0x0B, 0x1F, 0x23,
+    0xE1, 14, 0xD0, 0x04, 0x0C, 0x11, 0x13, 0x2C, 0x3F, 0x44, 0x51, 0x2F, 0x1F, 0x1F, 0x20, 0x23,
+    FXP_CMD_INVON, 0, FXP_CMD_NORON, 0, FXP_SEQ_DELAY(10), FXP_CMD_DISPON, 0, FXP_SEQ_DELAY(10)};
+
+/* Defect 1: panel-mipi-dbi names its firmware <compatible>.bin, with a comma. */
+static void test_firmware_comma(const char *tmp)
+{
+    fxp_panel_store st;
+    char err[512], path[512], text[1024], prof[512];
+    snprintf(path, sizeof path, "%s/adafruit,st7789-pitft.bin", tmp);
+    CHECK_EQ(fxp_mipi_dbi_write(path, st7789_fw, sizeof st7789_fw), 0);
+    snprintf(text, sizeof text, "base st7789-240x240\nname adafruit,st7789-pitft\nfirmware %s\n", path);
+    CHECK_MSG(fxp_panel_parse(&st, text, strlen(text), err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(st.panel.init_len, sizeof st7789_fw);
+    CHECK(strcmp(st.panel.name, "adafruit,st7789-pitft") == 0);
+    /* a relative name is looked up next to the profile file */
+    snprintf(prof, sizeof prof, "%s/pitft.panel", tmp);
+    CHECK_EQ(write_text(prof, "base st7789-240x240\nfirmware adafruit,st7789-pitft.bin\n"), 0);
+    CHECK_MSG(fxp_panel_load(&st, prof, err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(st.panel.init_len, sizeof st7789_fw);
+}
+
+/* Defect 2 and the issue's interop test: a firmware file made with the kernel's format
+ * drives the emulator to the image of the built-in profile, and the display sends the
+ * file as the whole sequence (the kernel's SWRESET after the RESET pulse, then the file,
+ * nothing else). */
+static void test_firmware_complete(const char *tmp)
+{
+    const fxp_emu_model *m = fxp_emu_model_find("st7789-240x240");
+    fxp_panel_store st;
+    char err[512], path[512], text[1024];
+    uint8_t want[256], glass_fw[240 * 240 * 4], glass_ref[240 * 240 * 4];
+    unsigned nw, i;
+    int rot;
+    snprintf(path, sizeof path, "%s/adafruit,st7789-pitft.bin", tmp);
+    CHECK_EQ(fxp_mipi_dbi_write(path, st7789_fw, sizeof st7789_fw), 0);
+    /* no `invert` or `base` line: the file alone says INVON */
+    snprintf(text, sizeof text,
+             "name adafruit,st7789-pitft\nsize 240x240\ngram 240x320\norigin 0 0\nspi-mode 3\n"
+             "firmware %s\n", path);
+    CHECK_MSG(fxp_panel_parse(&st, text, strlen(text), err, sizeof err) == 0, "%s", err);
+    CHECK(st.panel.flags & FXP_PANEL_SEQ_COMPLETE);
+    CHECK(!(st.panel.flags & FXP_PANEL_MADCTL_SET));
+    nw = seq_commands(st7789_fw, sizeof st7789_fw, want);
+    {
+        fxp_emu *e = fxp_emu_new(m), *ref = fxp_emu_new(m);
+        fxp_transport *t = fxp_emu_transport(e, 10000000, 62500000, 4096, 0);
+        rec r;
+        fxp_display d, dr;
+        fxp_emu_state es;
+        fx_buffer fb = make_fb(FX_RGB565_BE, 240, 240);
+        fx_context ctx;
+        CHECK_MSG(fxp_display_open(&d, &st.panel, rec_wrap(&r, t), 0) == 0, "%s", fxp_display_error(&d));
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+        CHECK_EQ(r.n, 1 + nw);
+        CHECK_EQ(r.cmds[0], FXP_CMD_SWRESET);
+        CHECK(r.n == 1 + nw && memcmp(r.cmds + 1, want, nw) == 0);
+        fxp_emu_get_state(e, &es);
+        CHECK_EQ(es.inverted, 1);   /* an INVOFF after the file would invert the IPS glass */
+        CHECK_EQ(es.madctl, 0x00);
+        CHECK_EQ(es.colmod, 0x55);
+        CHECK_EQ(es.gamma, 3);
+        CHECK(es.display_on && !es.sleeping);
+        setup_ctx(&ctx, &fb);
+        draw_scene(&ctx, 4);
+        CHECK_EQ(fxp_flush_full(&d, &fb), 0);
+        CHECK_MSG(compare_panel(e, m, &fb, 0, 0, 1) == 0, "firmware profile image");
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+        /* the built-in profile on another emulator: the same glass */
+        CHECK_EQ(fxp_display_open(&dr, fxp_panel_find("st7789-240x240"), fxp_emu_transport(ref, 10000000, 62500000, 4096, 0), 0), 0);
+        CHECK_EQ(fxp_flush_full(&dr, &fb), 0);
+        fxp_emu_glass(e, glass_fw);
+        fxp_emu_glass(ref, glass_ref);
+        CHECK(memcmp(glass_fw, glass_ref, sizeof glass_fw) == 0);
+        free(fb.data);
+        fxp_emu_free(e);
+        fxp_emu_free(ref);
+    }
+    /* rotations: a `madctl` line asks for MADCTL, sent once after the file */
+    snprintf(text, sizeof text,
+             "name fw\nsize 240x240\ngram 240x320\norigin 0 0\nspi-mode 3\n"
+             "madctl 0x00 0x60 0xC0 0xA0\nfirmware %s\n", path);
+    CHECK_MSG(fxp_panel_parse(&st, text, strlen(text), err, sizeof err) == 0, "%s", err);
+    for (rot = 0; rot < 4; rot++) {
+        fxp_emu *e = fxp_emu_new(m);
+        rec r;
+        fxp_display d;
+        fx_buffer fb;
+        fx_context ctx;
+        unsigned madctls = 0;
+        CHECK_EQ(fxp_display_open(&d, &st.panel, rec_wrap(&r, fxp_emu_transport(e, 10000000, 62500000, 4096, 0)), (unsigned)rot), 0);
+        for (i = 1 + nw; i < r.n; i++) madctls += r.cmds[i] == FXP_CMD_MADCTL;
+        CHECK_EQ(r.n, 2 + nw);
+        CHECK_EQ(madctls, 1);
+        fb = make_fb(FX_RGB565_BE, d.width, d.height);
+        setup_ctx(&ctx, &fb);
+        draw_scene(&ctx, rot);
+        CHECK_EQ(fxp_flush_full(&d, &fb), 0);
+        CHECK_MSG(compare_panel(e, m, &fb, rot, 0, 1) == 0, "firmware rot %d", rot);
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+        free(fb.data);
+        fxp_emu_free(e);
+    }
+}
+
+/* Defect 3: sequences the kernel sends to real panels pass the emulator; its rule is the
+ * datasheet's (120 ms before SLPOUT after a RESX release or a SWRESET sent in Sleep Out
+ * mode; SWRESET in Sleep In mode needs only 5 ms before the next command). */
+static void send(fxp_transport *t, const uint8_t *s, size_t len)
+{
+    size_t i = 0;
+    while (i + 1 < len) {
+        if (s[i] == FXP_CMD_NOP && s[i + 1] == 1) {
+            t->delay_us(t->user, s[i + 2] * 1000u);
+        } else {
+            t->command(t->user, s[i]);
+            if (s[i + 1]) t->data(t->user, s + i + 2, s[i + 1], 0);
+        }
+        i += 2u + s[i + 1];
+    }
+}
+
+static void fbtft_reset(fxp_transport *t)
+{
+    /* fbtft_reset: RESET asserted 20-40 us, released, 120 ms */
+    t->line(t->user, FXP_LINE_RESET, 1);
+    t->delay_us(t->user, 20);
+    t->line(t->user, FXP_LINE_RESET, 0);
+    t->delay_us(t->user, 120000);
+}
+
+static void test_kernel_sequences(const char *tmp)
+{
+    /* staging/fbtft/fb_ili9341.c init_display (the MI0283QT-9A sequence) */
+    static const uint8_t fb_ili9341[] = {
+        0x01, 0, FXP_SEQ_DELAY(5), 0x28, 0,
+        0xCF, 3, 0x00, 0x83, 0x30, 0xED, 4, 0x64, 0x03, 0x12, 0x81, 0xE8, 3, 0x85, 0x01, 0x79,
+        0xCB, 5, 0x39, 0x2C, 0x00, 0x34, 0x02, 0xF7, 1, 0x20, 0xEA, 2, 0x00, 0x00,
+        0xC0, 1, 0x26, 0xC1, 1, 0x11, 0xC5, 2, 0x35, 0x3E, 0xC7, 1, 0xBE, 0x3A, 1, 0x55,
+        0xB1, 2, 0x00, 0x1B, 0x26, 1, 0x01, 0xB7, 1, 0x07, 0xB6, 4, 0x0A, 0x82, 0x27, 0x00,
+        0x11, 0, FXP_SEQ_DELAY(100), 0x29, 0, FXP_SEQ_DELAY(20), 0x36, 1, 0x48};
+    /* staging/fbtft/fb_st7789v.c init_display (HSD20 IPS) after the same reset */
+    static const uint8_t fb_st7789v[] = {
+        0x11, 0, FXP_SEQ_DELAY(120), 0x3A, 1, 0x55, 0xB2, 5, 0x05, 0x05, 0x00, 0x33, 0x33,
+        0xB7, 1, 0x75, 0xC2, 2, 0x01, 0xFF, 0xC3, 1, 0x13, 0xC4, 1, 0x20, 0xBB, 1, 0x22,
+        0xC5, 1, 0x20, 0xD0, 2, 0xA4, 0xA1, 0x29, 0, 0x21, 0, 0x36, 1, 0x00};
+    /* drm/tiny/ili9341.c (yx240qv29) enable, as a panel-mipi-dbi file: the driver's
+     * own reset, SWRESET and 5 ms come first */
+    static const uint8_t drm_ili9341[] = {
+        0x28, 0, 0xCF, 3, 0x00, 0xC1, 0x30, 0xED, 4, 0x64, 0x03, 0x12, 0x81,
+        0xE8, 3, 0x85, 0x00, 0x78, 0xCB, 5, 0x39, 0x2C, 0x00, 0x34, 0x02, 0xF7, 1, 0x20,
+        0xEA, 2, 0x00, 0x00, 0xC0, 1, 0x23, 0xC1, 1, 0x10, 0xC5, 2, 0x3E, 0x28, 0xC7, 1, 0x86,
+        0x3A, 1, 0x55, 0xB1, 2, 0x00, 0x1B, 0xF2, 1, 0x00, 0x26, 1, 0x01,
+        0xE0, 15, 0x0F, 0x31, 0x2B, 0x0C, 0x0E, 0x08, 0x4E, 0xF1, 0x37, 0x07, 0x10, 0x03, 0x0E, 0x09, 0x00,
+        0xE1, 15, 0x00, 0x0E, 0x14, 0x03, 0x11, 0x07, 0x31, 0xC1, 0x48, 0x08, 0x0F, 0x0C, 0x31, 0x36, 0x0F,
+        0xB7, 1, 0x07, 0xB6, 4, 0x08, 0x82, 0x27, 0x00, 0x11, 0, FXP_SEQ_DELAY(100),
+        0x29, 0, FXP_SEQ_DELAY(100), 0x36, 1, 0x48};
+    fxp_transport *t;
+    fxp_emu *e;
+    fxp_emu_state st;
+    e = fresh("ili9341", &t);
+    fbtft_reset(t);
+    send(t, fb_ili9341, sizeof fb_ili9341);
+    CHECK_MSG(fxp_emu_errors(e) == 0, "fb_ili9341: %s", fxp_emu_first_error(e));
+    fxp_emu_get_state(e, &st);
+    CHECK(st.display_on && !st.sleeping);
+    fxp_emu_free(e);
+    e = fresh("st7789-240x320", &t);
+    fbtft_reset(t);
+    send(t, fb_st7789v, sizeof fb_st7789v);
+    CHECK_MSG(fxp_emu_errors(e) == 0, "fb_st7789v: %s", fxp_emu_first_error(e));
+    fxp_emu_free(e);
+    {
+        fxp_panel_store ps;
+        char err[512], path[512], text[1024];
+        fxp_display d;
+        snprintf(path, sizeof path, "%s/adafruit,yx240qv29.bin", tmp);
+        CHECK_EQ(fxp_mipi_dbi_write(path, drm_ili9341, sizeof drm_ili9341), 0);
+        snprintf(text, sizeof text, "base ili9341\nfirmware %s\n", path);
+        CHECK_MSG(fxp_panel_parse(&ps, text, strlen(text), err, sizeof err) == 0, "%s", err);
+        run_profile(&ps.panel, "ili9341", "drm ili9341 firmware");
+        e = fresh("ili9341", &t);
+        CHECK_EQ(fxp_display_open(&d, &ps.panel, t, 0), 0);
+        CHECK_MSG(fxp_emu_errors(e) == 0, "drm ili9341 firmware: %s", fxp_emu_first_error(e));
+        fxp_emu_get_state(e, &st);
+        CHECK_EQ(st.gamma, 3);
+        fxp_emu_free(e);
+    }
+    /* the firmware checks are the kernel's, no stricter: a NOP with two parameters is a
+     * command like any other; a stray byte or no command at all is refused */
+    {
+        uint8_t file[64], out[64];
+        size_t len;
+        char err[256];
+        static const uint8_t nop2[] = {0x00, 2, 0xAA, 0xBB, 0x29, 0};
+        memcpy(file, "MIPI DBI\0\0\0\0\0\0\0\1", 16);
+        memcpy(file + 16, nop2, sizeof nop2);
+        CHECK_MSG(fxp_mipi_dbi_parse(file, 16 + sizeof nop2, out, sizeof out, &len, err, sizeof err) == 0, "%s", err);
+        CHECK_EQ(len, sizeof nop2);
+        file[16 + sizeof nop2] = 0x13;   /* one byte more: malformed */
+        CHECK_EQ(fxp_mipi_dbi_parse(file, 16 + sizeof nop2 + 1, out, sizeof out, &len, err, sizeof err), FXP_EPARSE);
+        CHECK(has(err, "malformed"));
+        CHECK_EQ(fxp_mipi_dbi_parse(file, 17, out, sizeof out, &len, err, sizeof err), FXP_EPARSE);
+        file[16] = 0x29;
+        file[17] = 0;
+        CHECK_EQ(fxp_mipi_dbi_parse(file, 18, out, sizeof out, &len, err, sizeof err), 0);
+        /* and the emulator ignores the NOP's data, as the controllers do */
+        e = fresh("ili9341", &t);
+        fbtft_reset(t);
+        send(t, nop2, sizeof nop2);
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+        fxp_emu_free(e);
+    }
+}
+
+/* Defect 5: the panel's SPI mode reaches the transport without fixel-panel. */
+static void test_spi_mode(void)
+{
+    const char *names[2] = {"st7789-240x240", "ili9341"};
+    int k;
+    for (k = 0; k < 2; k++) {
+        fxp_transport *t;
+        fxp_emu *e = fresh(names[k], &t);
+        fxp_display d;
+        fxp_emu_state st;
+        fx_buffer fb;
+        CHECK_EQ(fxp_display_open(&d, fxp_panel_find(names[k]), t, 0), 0);
+        fb = make_fb(FX_RGB565_BE, d.width, d.height);
+        CHECK_EQ(fxp_flush_full(&d, &fb), 0);
+        fxp_emu_get_state(e, &st);
+        CHECK_EQ(st.spi_mode, fxp_panel_find(names[k])->spi_mode);
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s: %s", names[k], fxp_emu_first_error(e));
+        free(fb.data);
+        fxp_emu_free(e);
+    }
+}
+
+/* Defect 6: every built-in profile sends both gamma tables with the datasheet's counts
+ * (the emulator checks the vendor registers' parameter counts, C2 included). */
+static void test_profile_registers(void)
+{
+    unsigned i;
+    for (i = 0; i < fxp_panel_count; i++) {
+        const fxp_panel *p = fxp_panels[i];
+        const fxp_emu_model *m = fxp_emu_model_find(p->name);
+        fxp_emu *e = fxp_emu_new(m);
+        fxp_display d;
+        fxp_emu_state st;
+        CHECK_EQ(fxp_display_open(&d, p, fxp_emu_transport(e, 10000000, 32000000, 4096, 0), 0), 0);
+        fxp_emu_get_state(e, &st);
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s: %s", p->name, fxp_emu_first_error(e));
+        if (m->vendor_params) CHECK_MSG(st.gamma == 3, "%s: gamma %u", p->name, st.gamma);
+        fxp_emu_free(e);
+    }
+}
+
+/* P1: nothing is cut: 50 parameters stay 50, a 1025-byte line is read whole, longer
+ * lines and lists are errors naming the line. */
+static void test_profile_limits(const char *tmp)
+{
+    fxp_panel_store st;
+    char err[512], path[512];
+    static char text[6000];
+    size_t n;
+    int k;
+    n = (size_t)snprintf(text, sizeof text, "size 240x320\ninit 0xE0");
+    for (k = 0; k < 50; k++) n += (size_t)snprintf(text + n, sizeof text - n, " %d", k + 1);
+    text[n++] = '\n';
+    CHECK_MSG(fxp_panel_parse(&st, text, n, err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(st.panel.init_len, 52);
+    CHECK_EQ(st.init[1], 50);
+    CHECK_EQ(st.init[51], 50);
+    /* a 1025-byte line whose last value is past byte 1023 */
+    n = (size_t)snprintf(text, sizeof text, "size 240x320\ninit 0xB0");
+    while (n < 13 + 1025 - 5) text[n++] = ' ';
+    n += (size_t)snprintf(text + n, sizeof text - n, " 0x07\n");
+    CHECK_MSG(fxp_panel_parse(&st, text, n, err, sizeof err) == 0, "%s", err);
+    CHECK_EQ(st.panel.init_len, 3);
+    CHECK_EQ(st.init[2], 0x07);
+    /* 5000 bytes on one line */
+    memset(text, ' ', 5000);
+    memcpy(text, "size 240x320\n# ", 15);
+    text[5000] = '\n';
+    CHECK_EQ(fxp_panel_parse(&st, text, 5001, err, sizeof err), FXP_EPARSE);
+    CHECK_MSG(has(err, "line 2") && has(err, "longer"), "%s", err);
+    /* 256 parameters do not fit the count byte */
+    n = (size_t)snprintf(text, sizeof text, "size 240x320\ninit 0xE0");
+    for (k = 0; k < 256; k++) n += (size_t)snprintf(text + n, sizeof text - n, " 1");
+    CHECK_EQ(fxp_panel_parse(&st, text, n, err, sizeof err), FXP_EPARSE);
+    CHECK_MSG(has(err, "255"), "%s", err);
+    /* P3: errors from a file name the file */
+    snprintf(path, sizeof path, "%s/bogus.panel", tmp);
+    CHECK_EQ(write_text(path, "size 240x320\nbogus 1\n"), 0);
+    CHECK_EQ(fxp_panel_load(&st, path, err, sizeof err), FXP_EPARSE);
+    CHECK_MSG(strncmp(err, path, strlen(path)) == 0 && has(err, "line 2: unknown key 'bogus'"), "%s", err);
+}
+
+/* P2: rectangles near INT32_MAX are clipped without signed overflow (the sanitizer build
+ * aborts on one) and give the right area. */
+static void test_rect_overflow(void)
+{
+    fxp_transport *t;
+    fxp_emu *e = fresh("ili9341", &t);
+    fxp_display d;
+    fx_buffer fb, prev;
+    fxp_damage dmg;
+    fx_rect wide = {100, 0, INT32_MAX, 10}, far = {INT32_MAX - 5, 0, 100, 10};
+    fx_rect big = {-10, -10, INT32_MAX, INT32_MAX}, high = {0, INT32_MAX - 1, 10, 10};
+    int i;
+    CHECK_EQ(fxp_display_open(&d, fxp_panel_find("ili9341"), t, 1), 0);
+    fb = make_fb(FX_RGB565_BE, d.width, d.height);
+    prev = make_fb(FX_RGB565_BE, d.width, d.height);
+    fxp_emu_reset_stats(e);
+    CHECK_EQ(fxp_flush_rect(&d, &fb, &wide), 0);
+    CHECK_EQ(fxp_emu_stats(e)->pixel_bytes, (320 - 100) * 10 * 2);
+    fxp_emu_reset_stats(e);
+    CHECK_EQ(fxp_flush_rect(&d, &fb, &far), 0);
+    CHECK_EQ(fxp_flush_rect(&d, &fb, &high), 0);
+    CHECK_EQ(fxp_emu_stats(e)->pixel_bytes, 0);
+    fxp_damage_clear(&dmg);
+    fxp_damage_add(&dmg, &wide, &d.cost);
+    fxp_damage_add(&dmg, &far, &d.cost);
+    fxp_damage_add(&dmg, &high, &d.cost);
+    for (i = 0; i < FXP_MAX_RECTS; i++) {   /* a full list: merges (bbox) of huge boxes */
+        fx_rect r = {INT32_MAX - 100 + i, INT32_MAX - 50, INT32_MAX, 40};
+        fxp_damage_add(&dmg, &r, &d.cost);
+    }
+    fxp_damage_plan(&dmg, &d.cost, d.width, d.height);
+    CHECK(dmg.count <= 1);
+    CHECK_EQ(fxp_damage_diff(&dmg, &fb, &prev, &big, &d.cost), 0);
+    fxp_copy_rect(&prev, &fb, &big);
+    CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+    free(fb.data);
+    free(prev.data);
+    fxp_emu_free(e);
+}
+
+/* Defect 9: the PNG writer is the port's own; an independent decoder reads it back. */
+static void test_png(const char *tmp)
+{
+    fxp_transport *t;
+    fxp_emu *e = fresh("st7789-135x240", &t);
+    fxp_display d;
+    fx_buffer fb;
+    fx_context ctx;
+    char path[512];
+    CHECK_EQ(fxp_display_open(&d, fxp_panel_find("st7789-135x240"), t, 1), 0);
+    fb = make_fb(FX_RGB565_BE, d.width, d.height);
+    setup_ctx(&ctx, &fb);
+    draw_scene(&ctx, 3);
+    CHECK_EQ(fxp_flush_full(&d, &fb), 0);
+    snprintf(path, sizeof path, "%s/glass.png", tmp);
+    CHECK_EQ(fxp_emu_write_png(e, path), 0);
+#ifndef TEST_NO_PNG_READ
+    {
+        int w = 0, h = 0;
+        uint8_t *back = NULL, *glass = (uint8_t *)malloc(135 * 240 * 4);
+        CHECK_EQ(test_read_png(path, &w, &h, &back), 0);
+        CHECK_EQ(w, 135);
+        CHECK_EQ(h, 240);
+        fxp_emu_glass(e, glass);
+        CHECK(back && w == 135 && h == 240 && memcmp(back, glass, 135 * 240 * 4) == 0);
+        free(back);
+        free(glass);
+    }
+#endif
+    /* a failed write says so and leaves no temporary file */
+    snprintf(path, sizeof path, "%s/no-such-dir/glass.png", tmp);
+    CHECK(fxp_emu_write_png(e, path) != 0);
+    free(fb.data);
+    fxp_emu_free(e);
+}
+
+/* ---- band streaming with double-buffered band memory ---------------------------------- */
+typedef struct band_run {
+    fxp_bands s;
+    fxp_emu *e;
+    struct timespec last;
+    uint64_t render_ns, render_max;
+    int misuse;                 /* send without swapping buffers or waiting (must fail) */
+    fxp_display *d;
+    fx_buffer *only;
+} band_run;
+
+static uint64_t since(struct timespec *t)
+{
+    struct timespec n;
+    uint64_t d;
+    clock_gettime(CLOCK_MONOTONIC, &n);
+    d = (uint64_t)(n.tv_sec - t->tv_sec) * 1000000000u + (uint64_t)(n.tv_nsec - t->tv_nsec);
+    *t = n;
+    return d;
+}
+
+static int band_cb(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows)
+{
+    band_run *b = (band_run *)user;
+    uint64_t r = since(&b->last);
+    b->render_ns += r;
+    if (r > b->render_max) b->render_max = r;
+    fxp_emu_advance(b->e, r);   /* the band's rendering on the emulator's clock */
+    if (b->misuse) return fxp_flush_band(b->d, b->only, first_row, rows) < 0;
+    return fxp_bands_done(&b->s, ctx, first_row, rows);
+}
+
+static void draw_band_scene(fx_context *ctx, int32_t W, int32_t H, int seed)
+{
+    fx_window_vertex v[9];
+    fx_viewport(ctx, 0, 0, W, H);
+    fx_clear_color(ctx, FX_ONE / 5 + seed * 1000, FX_ONE / 3, FX_ONE / 2, FX_ONE);
+    fx_clear(ctx, FX_COLOR_BUFFER_BIT);
+    v[0] = wv(FX_FIXED(2), FX_FIXED(3), 255, 0, 0);
+    v[1] = wv(FX_FIXED(W - 5), FX_FIXED(H / 3), 0, 255, 0);
+    v[2] = wv(FX_FIXED(W / 4), FX_FIXED(H - 2), 0, 0, 255);
+    v[3] = wv(FX_FIXED(W / 2 + seed), FX_FIXED(H / 2), 255, 255, 0);
+    v[4] = wv(FX_FIXED(W - 1), FX_FIXED(H - 1), 0, 255, 255);
+    v[5] = wv(FX_FIXED(W / 3), FX_FIXED(H - 7), 255, 0, 255);
+    v[6] = wv(FX_FIXED(1) + 3000, FX_FIXED(H / 2) + 777, 17, 200, 90);
+    v[7] = wv(FX_FIXED(W / 5), FX_FIXED(1), 250, 128, 3);
+    v[8] = wv(FX_FIXED(W / 6), FX_FIXED(H / 4 + seed), 3, 64, 250);
+    fx_draw_window(ctx, FX_TRIANGLES, v, 9);
+}
+
+static void test_bands(void)
+{
+    enum { W = 320, H = 240, ROWS = 16 };
+    const fxp_panel *p = fxp_panel_find("ili9341");
+    const fxp_emu_model *m = fxp_emu_model_find("ili9341");
+    static uint16_t band0[W * ROWS], band1[W * ROWS];
+    static uint8_t arena[12288];
+    fx_memory_plan plan;
+    fx_buffer whole;
+    fx_context wctx;
+    int frame, misuse;
+    CHECK_EQ(fx_band_memory(&plan, FX_RGB565_BE, W, ROWS, 0, 0, 0, 0, 9, 0, 4, 2), FX_NO_ERROR);
+    CHECK(plan.arena <= sizeof arena);
+    whole = make_fb(FX_RGB565_BE, W, H);
+    for (misuse = 0; misuse < 2; misuse++) {
+        fxp_emu *e = fxp_emu_new(m);
+        fxp_transport *t = fxp_emu_transport(e, 10000000, 62500000, 65536, 0);
+        fxp_display *d = (fxp_display *)calloc(1, sizeof *d);
+        fx_context *ctx = (fx_context *)calloc(1, sizeof *ctx);
+        band_run b;
+        uint64_t t0, bus0, frames_ns = 0, bus_ns = 0, render_ns = 0;
+        memset(&b, 0, sizeof b);
+        b.e = e;
+        b.misuse = misuse;
+        b.d = d;
+        CHECK_EQ(fxp_display_open(d, p, t, 1), 0);
+        CHECK_EQ(fxp_bands_init(&b.s, d, ctx, FX_RGB565_BE, ROWS, band0, band1, sizeof band0), 0);
+        fx_init(ctx);
+        fx_attach(ctx, FX_COLOR_BACK, fxp_bands_first(&b.s));
+        b.only = &b.s.buf[0];
+        for (frame = 0; frame < (misuse ? 1 : 4); frame++) {
+            fx_error fe;
+            t0 = fxp_emu_now_ns(e);
+            bus0 = fxp_emu_stats(e)->busy_ns;
+            b.render_ns = 0;
+            fxp_bands_first(&b.s);
+            ctx->color[0].data = band0;
+            CHECK_EQ(fx_frame_begin(ctx, arena, sizeof arena, H, ROWS), FX_NO_ERROR);
+            draw_band_scene(ctx, W, H, frame);
+            since(&b.last);
+            fe = fx_frame_end(ctx, band_cb, &b);
+            CHECK_EQ(fe, FX_NO_ERROR);
+            CHECK_EQ(misuse ? fxp_display_wait(d) : fxp_bands_finish(&b.s), 0);
+            frames_ns += fxp_emu_now_ns(e) - t0;
+            bus_ns += fxp_emu_stats(e)->busy_ns - bus0;
+            render_ns += b.render_ns;
+            /* the same frame drawn whole */
+            setup_ctx(&wctx, &whole);
+            draw_band_scene(&wctx, W, H, frame);
+            if (!misuse) {
+                CHECK_EQ(b.s.sent, (uint32_t)((frame + 1) * (H / ROWS)));
+                CHECK_MSG(compare_panel(e, m, &whole, 1, 0, 1) == 0, "bands frame %d", frame);
+            } else {
+                /* one band buffer reused while its DMA runs: the panel shows wrong rows */
+                CHECK(compare_panel(e, m, &whole, 1, 0, 2) > 0);
+            }
+        }
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+        if (!misuse) {
+            uint32_t ram = (uint32_t)(sizeof band0 + sizeof band1) + plan.arena;
+            CHECK(ram <= 32768);
+            /* rendering overlapped the bus: the frame took less than both one after the other */
+            CHECK(frames_ns < bus_ns + render_ns);
+            printf("bands: 320x240 RGB565 in %d-row bands at 62.5 MHz: band memory 2 x %u B + arena "
+                   "%u B = %u B (fx_context %u B, fxp_display %u B beside); %.3f ms a frame "
+                   "(bus %.3f ms, host render %.3f ms: %.1f%% of the bus-limited rate)\n",
+                   ROWS, (unsigned)sizeof band0, plan.arena, ram, (unsigned)sizeof(fx_context),
+                   (unsigned)sizeof(fxp_display), frames_ns / 4e6, bus_ns / 4e6, render_ns / 4e6,
+                   100.0 * (double)bus_ns / (double)frames_ns);
+        }
+        /* argument checks: a band of another width, rows past the frame */
+        {
+            fx_buffer narrow = make_fb(FX_RGB565_BE, 240, ROWS);
+            CHECK_EQ(fxp_flush_band(d, &narrow, 0, ROWS), FXP_EINVAL);
+            CHECK_EQ(fxp_flush_band(d, &b.s.buf[0], H - 8, ROWS), FXP_EINVAL);
+            CHECK(has(fxp_display_error(d), "do not fit"));
+            free(narrow.data);
+        }
+        free(ctx);
+        free(d);
+        fxp_emu_free(e);
+    }
+    free(whole.data);
+}
+
+/* ---- tearing effect --------------------------------------------------------------------- */
+/* 24 full frames, each started at another phase of the 60 Hz refresh (steps of 1/24):
+ * without TE the phase decides; with TE every frame starts at the edge (+ offset). */
+static void te_run(const char *name, uint32_t hz, int te, uint32_t offset_us, uint32_t *writes,
+                   uint32_t *torn)
+{
+    const fxp_panel *p = fxp_panel_find(name);
+    const fxp_emu_model *m = fxp_emu_model_find(name);
+    fxp_emu *e = fxp_emu_new(m);
+    fxp_display d;
+    fx_buffer fb;
+    fx_context ctx;
+    int frame;
+    CHECK_EQ(fxp_display_open(&d, p, fxp_emu_transport(e, 10000000, hz, 65536, 0), 0), 0);
+    if (te) CHECK_EQ(fxp_display_te(&d, 1, offset_us, 0), 0);
+    fb = make_fb(FX_RGB565_BE, d.width, d.height);
+    setup_ctx(&ctx, &fb);
+    for (frame = 0; frame < 24; frame++) {
+        uint64_t phase = (uint64_t)m->frame_ns * (uint64_t)frame / 24u, now = fxp_emu_now_ns(e);
+        draw_scene(&ctx, frame);
+        fxp_emu_advance(e, (phase + m->frame_ns - now % m->frame_ns) % m->frame_ns);
+        CHECK_EQ(fxp_flush_full(&d, &fb), 0);
+    }
+    fxp_emu_tearing(e, writes, torn);
+    CHECK_EQ(d.stats.te_waits, te ? 24u : 0u);
+    CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
+    free(fb.data);
+    fxp_emu_free(e);
+}
+
+static void test_te(void)
+{
+    uint32_t w, t0, t1, t2, t3, t4;
+    /* 80 MHz: a row (240 px) in 48 us, the scan takes 50.8 us: start at the edge */
+    te_run("st7789-240x240", 80000000, 1, 0, &w, &t0);
+    CHECK_EQ(w, 24);
+    CHECK_EQ(t0, 0);
+    te_run("st7789-240x240", 80000000, 0, 0, &w, &t1);
+    CHECK(t1 > 0);
+    /* 62.5 MHz: 61 us a row, slower than the scan: at the edge the scan overtakes; 1 ms
+     * after it (behind the scan) it never meets it */
+    te_run("st7789-240x240", 62500000, 1, 0, &w, &t2);
+    CHECK_EQ(t2, 24);
+    te_run("st7789-240x240", 62500000, 1, 1000, &w, &t3);
+    CHECK_EQ(t3, 0);
+    te_run("st7789-240x240", 62500000, 0, 0, &w, &t4);
+    CHECK(t4 > 0 && t4 < 24);
+    printf("TE: st7789-240x240, frames torn of 24 (phases 1/24 apart): 80 MHz TE %u, no TE %u; "
+           "62.5 MHz TE at the edge %u, TE + 1 ms %u, no TE %u\n", t0, t1, t2, t3, t4);
+    {
+        fxp_transport *t;
+        fxp_emu *e = fresh("ili9341", &t);
+        fxp_display d;
+        CHECK_EQ(fxp_display_open(&d, fxp_panel_find("ili9341"), t, 0), 0);
+        /* no TEON: the line never rises */
+        CHECK_EQ(t->wait_te(t->user, 30000), FXP_ETIMEDOUT);
+        t->caps &= ~FXP_CAN_TE;
+        CHECK_EQ(fxp_display_te(&d, 1, 0, 0), FXP_ENODEV);
+        /* PWM brightness through the transport */
+        CHECK_EQ(fxp_display_brightness(&d, 300), 0);
+        CHECK_EQ(fxp_emu_brightness(e), 300);
+        fxp_emu_free(e);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *tmp = argc > 2 ? argv[2] : "/tmp";
@@ -1048,5 +1706,15 @@ int main(int argc, char **argv)
     test_profile_files(tmp);
     test_async();
     test_arguments();
+    test_firmware_comma(tmp);
+    test_firmware_complete(tmp);
+    test_kernel_sequences(tmp);
+    test_spi_mode();
+    test_profile_registers();
+    test_profile_limits(tmp);
+    test_rect_overflow();
+    test_png(tmp);
+    test_bands();
+    test_te();
     return TEST_END("test_port");
 }
