@@ -189,6 +189,11 @@ int fxp_panel_load(fxp_panel_store *store, const char *path, char *err, size_t e
 int fxp_mipi_dbi_parse(const uint8_t *file, size_t size, uint8_t *out, size_t cap,
                        size_t *len, char *err, size_t errlen);
 int fxp_mipi_dbi_write(const char *path, const uint8_t *seq, size_t len);
+/* The complete power-up of a profile as panel-mipi-dbi runs a firmware file (after its
+ * own RESET and SWRESET): the init registers, COLMOD, MADCTL for rotation 0, INVON or
+ * INVOFF, SLPOUT and 120 ms, NORON, DISPON.  A profile that already is a complete
+ * sequence is copied.  0, or FXP_EINVAL when cap is too small. */
+int fxp_panel_firmware(const fxp_panel *p, uint8_t *out, size_t cap, size_t *len);
 
 /* Offsets that put the glass at (x0, y0)..(x0+width, y0+height) of a gram_w x gram_h
  * controller memory (as MADCTL 0 addresses it) for each rotation's MADCTL. */

@@ -106,9 +106,11 @@ port-test: $(PORT_OUT)/test_port $(PORT_OUT)/test_port-san $(PORT_OUT)/test_linu
 	@mkdir -p $(PORT_OUT)/png $(PORT_OUT)/tmp
 	$(PORT_OUT)/test_port $(PORT_OUT)/png $(PORT_OUT)/tmp
 	$(PORT_OUT)/test_port-san "" $(PORT_OUT)/tmp
-	$(PORT_OUT)/test_linux-v1
-	$(PORT_OUT)/test_linux-v2
+	rm -rf $(PORT_OUT)/tmp/v1 $(PORT_OUT)/tmp/v2 && mkdir -p $(PORT_OUT)/tmp/v1 $(PORT_OUT)/tmp/v2
+	$(PORT_OUT)/test_linux-v1 $(PORT_OUT)/tmp/v1
+	$(PORT_OUT)/test_linux-v2 $(PORT_OUT)/tmp/v2
 	$(OUT)/fixel-panel --emulate --frames 20 --panel ili9341 --rotation 1 --clock 62.5 >/dev/null
+	sh tests/port/cli_test.sh $(OUT)/fixel-panel $(PORT_OUT)/tmp/cli
 
 port-bench: $(OUT)/fixel-panel
 	@for p in ili9341 st7789-240x240 st7789-135x240 ili9488; do \

@@ -72,6 +72,27 @@ int fxp_mipi_dbi_write(const char *path, const uint8_t *seq, size_t len)
     return ok ? 0 : FXP_EIO;
 }
 
+int fxp_panel_firmware(const fxp_panel *p, uint8_t *out, size_t cap, size_t *len)
+{
+    size_t n = 0;
+    const uint8_t tail[] = {
+        FXP_CMD_COLMOD, 1, (uint8_t)(p->pixfmt == FXP_PIX_RGB666 ? 0x66 : 0x55),
+        FXP_CMD_MADCTL, 1, (uint8_t)(p->madctl[0] | (p->bgr ? FXP_MADCTL_BGR : 0)),
+        (uint8_t)(p->invert ? FXP_CMD_INVON : FXP_CMD_INVOFF), 0,
+        FXP_CMD_SLPOUT, 0, FXP_SEQ_DELAY(120), FXP_CMD_NORON, 0, FXP_CMD_DISPON, 0};
+    if (p == NULL || out == NULL || len == NULL) return FXP_EINVAL;
+    if (p->init_len > cap) return FXP_EINVAL;
+    if (p->init_len) memcpy(out, p->init, p->init_len);
+    n = p->init_len;
+    if (!(p->flags & FXP_PANEL_SEQ_COMPLETE)) {
+        if (n + sizeof tail > cap) return FXP_EINVAL;
+        memcpy(out + n, tail, sizeof tail);
+        n += sizeof tail;
+    }
+    *len = n;
+    return 0;
+}
+
 static int read_file(const char *path, uint8_t **data, size_t *size, char *err, size_t errlen)
 {
     FILE *f = fopen(path, "rb");

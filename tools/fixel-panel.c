@@ -314,16 +314,18 @@ int main(int argc, char **argv)
         return 2;
     }
     if (write_fw) {
-        if (panel->init == NULL || panel->init_len == 0) {
-            fprintf(stderr, "fixel-panel: %s has no init sequence to write\n", panel->name);
+        static uint8_t seq[FXP_INIT_MAX + 64];
+        size_t len;
+        if (fxp_panel_firmware(panel, seq, sizeof seq, &len) != 0) {
+            fprintf(stderr, "fixel-panel: %s: sequence too long for a firmware file\n", panel->name);
             return 1;
         }
-        if (fxp_mipi_dbi_write(write_fw, panel->init, panel->init_len) != 0) {
+        if (fxp_mipi_dbi_write(write_fw, seq, len) != 0) {
             fprintf(stderr, "fixel-panel: cannot write %s: %s\n", write_fw, strerror(errno));
             return 1;
         }
-        printf("%s: panel-mipi-dbi firmware, %u bytes of commands (%s)\n", write_fw,
-               (unsigned)panel->init_len, panel->name);
+        printf("%s: panel-mipi-dbi firmware, %u bytes of commands (%s, the complete power-up)\n",
+               write_fw, (unsigned)len, panel->name);
         return 0;
     }
 

@@ -29,6 +29,8 @@ typedef struct fake {
     uint32_t max_len;
     uint32_t speeds[2];     /* speed of 1-byte transfers, of longer ones */
     uint8_t bpw_seen[2];
+    int only8;              /* the controller takes 8-bit words only (spi-bcm2835) */
+    unsigned bpw16_transfers;
 } fake;
 
 static int fake_ioctl(void *user, int fd, unsigned long req, void *arg)
@@ -43,7 +45,13 @@ static int fake_ioctl(void *user, int fd, unsigned long req, void *arg)
         *(uint8_t *)arg = f->force_mode ? f->force_mode : f->mode;
         return 0;
     }
-    if (req == SPI_IOC_WR_BITS_PER_WORD) return 0;
+    if (req == SPI_IOC_WR_BITS_PER_WORD) {
+        if (f->only8 && *(uint8_t *)arg != 8) {
+            errno = EINVAL;   /* spi_setup: bits_per_word not in the controller's mask */
+            return -1;
+        }
+        return 0;
+    }
     if (req == SPI_IOC_WR_MAX_SPEED_HZ) {
         f->speed = *(uint32_t *)arg;
         return 0;
@@ -56,6 +64,11 @@ static int fake_ioctl(void *user, int fd, unsigned long req, void *arg)
         struct spi_ioc_transfer *tr = (struct spi_ioc_transfer *)arg;
         uint32_t n = tr->len;
         f->calls++;
+        if (tr->bits_per_word == 16) f->bpw16_transfers++;
+        if (f->only8 && tr->bits_per_word != 0 && tr->bits_per_word != 8) {
+            errno = EINVAL;
+            return -1;
+        }
         if (f->fail_emsgsize_over && n > (uint32_t)f->fail_emsgsize_over) {
             errno = EMSGSIZE;
             return -1;
@@ -105,7 +118,7 @@ static void test_chunking(void)
     for (i = 0; i < sizeof frame; i++) frame[i] = (uint8_t)(i * 7 + (i >> 9));
     for (k = 0; k < 3; k++) {
         fake f;
-        fxp_linux_sys sys = {fake_ioctl, NULL};
+        fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
         fxp_linux_config c = base_config();
         fxp_linux *l;
         fxp_transport *t;
@@ -142,7 +155,7 @@ static void test_chunking(void)
     /* 16-bit words: pixels of a little-endian RGB565 buffer go as words, never split */
     {
         fake f;
-        fxp_linux_sys sys = {fake_ioctl, NULL};
+        fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
         fxp_linux_config c = base_config();
         fxp_linux *l;
         fxp_transport *t;
@@ -171,7 +184,7 @@ static void test_chunking(void)
     /* a driver that refuses the transfer size names the cause */
     {
         fake f;
-        fxp_linux_sys sys = {fake_ioctl, NULL};
+        fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
         fxp_linux_config c = base_config();
         fxp_linux *l;
         fxp_transport *t;
@@ -192,7 +205,7 @@ static void test_chunking(void)
     /* a mode the controller does not take is reported */
     {
         fake f;
-        fxp_linux_sys sys = {fake_ioctl, NULL};
+        fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
         fxp_linux_config c = base_config();
         memset(&f, 0, sizeof f);
         sys.user = &f;
@@ -210,7 +223,7 @@ static void test_chunking(void)
 static void test_display_over_fake(void)
 {
     fake f;
-    fxp_linux_sys sys = {fake_ioctl, NULL};
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
     fxp_linux_config c = base_config();
     fxp_linux *l;
     fxp_display d;
@@ -240,11 +253,213 @@ static void test_display_over_fake(void)
     free(f.got);
 }
 
+/* Defect 4: 16-bit words asked of a controller that has 8 only: the open succeeds, the
+ * pixels go as 8-bit words byte-swapped (mipi_dbi's swap_bytes), the wire is the same. */
+static void test_words16_fallback(void)
+{
+    fake f;
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
+    fxp_linux_config c = base_config();
+    fxp_linux *l;
+    fxp_display d;
+    fxp_linux_info info;
+    fx_buffer fb;
+    static uint16_t px[240 * 320];
+    char err[256];
+    size_t i;
+    memset(&f, 0, sizeof f);
+    f.only8 = 1;
+    sys.user = &f;
+    c.bits_per_word = 16;
+    c.bufsiz = 4096;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (l == NULL) return;
+    fxp_linux_get_info(l, &info);
+    CHECK_EQ(info.words16_refused, 1);
+    CHECK_EQ(info.bits_per_word, 8);
+    CHECK(!(fxp_linux_transport(l)->caps & FXP_CAN_WORDS16));
+    CHECK_EQ(fxp_display_open(&d, fxp_panel_find("ili9341"), fxp_linux_transport(l), 0), 0);
+    for (i = 0; i < 240 * 320; i++) px[i] = (uint16_t)(i * 40503u);
+    fx_buffer_init(&fb, FX_RGB565, 240, 320, px, sizeof px);   /* host order */
+    f.ngot = 0;
+    CHECK_MSG(fxp_flush_full(&d, &fb) == 0, "%s", fxp_display_error(&d));
+    CHECK_EQ(f.bpw16_transfers, 0);
+    CHECK_EQ(f.ngot, 11 + sizeof px);
+    {
+        int same = 1;
+        for (i = 0; i < 240 * 320 && same; i++)
+            same = f.got[11 + 2 * i] == (uint8_t)(px[i] >> 8) && f.got[12 + 2 * i] == (uint8_t)px[i];
+        CHECK(same);   /* MSB first on the wire, as 16-bit words would have been */
+    }
+    fxp_linux_close(l);
+    free(f.got);
+}
+
+/* Defect 5: the display applies the panel's SPI mode (3 for the CS-less 240x240). */
+static void test_panel_mode(void)
+{
+    fake f;
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
+    fxp_linux_config c = base_config();
+    fxp_linux *l;
+    fxp_display d;
+    char err[256];
+    memset(&f, 0, sizeof f);
+    sys.user = &f;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (l == NULL) return;
+    CHECK_EQ(f.mode, 0);
+    CHECK_EQ(fxp_display_open(&d, fxp_panel_find("st7789-240x240"), fxp_linux_transport(l), 0), 0);
+    CHECK_EQ(f.mode, 3);
+    f.force_mode = 1;   /* a controller that cannot: the open says so */
+    CHECK(fxp_display_open(&d, fxp_panel_find("ili9341"), fxp_linux_transport(l), 0) < 0);
+    CHECK_MSG(strstr(fxp_display_error(&d), "SPI mode") != NULL, "%s", fxp_display_error(&d));
+    fxp_linux_close(l);
+    free(f.got);
+}
+
+static int mkfile(const char *path, const char *text, size_t n)
+{
+    FILE *fp = fopen(path, "wb");
+    if (fp == NULL) return -1;
+    fwrite(text, 1, n, fp);
+    return fclose(fp);
+}
+
+static void mkdirs(const char *path)
+{
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", path);
+    if (system(cmd) != 0) printf("  mkdir -p %s failed\n", path);
+}
+
+/* Defect 7: spi-bcm2835's SCK is the core clock over an even divider. */
+static void test_real_clock(const char *tmp)
+{
+    char root[512], path[700], err[256];
+    fake f;
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
+    fxp_linux_config c = base_config();
+    fxp_linux *l;
+    fxp_linux_info info;
+    CHECK_EQ(fxp_bcm2835_spi_hz(400000000, 62500000), 50000000);   /* cdiv 7 -> 8 */
+    CHECK_EQ(fxp_bcm2835_spi_hz(400000000, 10000000), 10000000);   /* 40 */
+    CHECK_EQ(fxp_bcm2835_spi_hz(250000000, 32000000), 31250000);   /* 8 */
+    CHECK_EQ(fxp_bcm2835_spi_hz(400000000, 80000000), 66666666);   /* 5 -> 6 */
+    CHECK_EQ(fxp_bcm2835_spi_hz(400000000, 300000000), 200000000); /* clk / 2 at most */
+    CHECK_EQ(fxp_bcm2835_spi_hz(400000000, 1000), 400000000 / 65536); /* slowest */
+    snprintf(root, sizeof root, "%s/sysfs", tmp);
+    snprintf(path, sizeof path, "%s/class/spidev/spidev0.0/device", root);
+    mkdirs(path);
+    snprintf(path, sizeof path, "%s/class/spidev/spidev0.0/of_node", root);
+    mkdirs(path);
+    snprintf(path, sizeof path, "%s/class/spidev/spidev0.0/of_node/compatible", root);
+    CHECK_EQ(mkfile(path, "brcm,bcm2835-spi\0", 17), 0);
+    memset(&f, 0, sizeof f);
+    sys.user = &f;
+    sys.sysfs = root;
+    c.spidev = "/dev/spidev0.0";
+    c.controller_hz = 400000000;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (l) {
+        fxp_linux_get_info(l, &info);
+        CHECK(strcmp(info.controller, "spi-bcm2835") == 0);
+        CHECK_EQ(info.exact, 1);
+        CHECK_EQ(info.requested_pixel_hz, 62500000);
+        CHECK_EQ(info.pixel_hz, 50000000);
+        CHECK_EQ(info.cmd_hz, 10000000);
+        printf("  bcm2835 at 400 MHz: 62.5 MHz asked -> %u Hz on the wire\n", info.pixel_hz);
+        fxp_linux_close(l);
+    }
+    /* the core clock from debugfs when not given */
+    snprintf(path, sizeof path, "%s/kernel/debug/clk/vpu", root);
+    mkdirs(path);
+    snprintf(path, sizeof path, "%s/kernel/debug/clk/vpu/clk_rate", root);
+    CHECK_EQ(mkfile(path, "250000000\n", 10), 0);
+    c.controller_hz = 0;
+    c.pixel_hz = 40000000;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (l) {
+        fxp_linux_get_info(l, &info);
+        CHECK_EQ(info.controller_hz, 250000000);
+        CHECK_EQ(info.pixel_hz, 31250000);   /* 40 MHz: cdiv 7 -> 8 */
+        fxp_linux_close(l);
+    }
+    /* another controller: the requested clock, said to be unverified */
+    sys.sysfs = tmp;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK(l != NULL);
+    if (l) {
+        fxp_linux_get_info(l, &info);
+        CHECK_EQ(info.exact, 0);
+        CHECK_EQ(info.pixel_hz, 40000000);
+        fxp_linux_close(l);
+    }
+    free(f.got);
+}
+
+/* PWM backlight through /sys/class/pwm (a copy of its files under tmp). */
+static void test_pwm(const char *tmp)
+{
+    char root[512], path[700], err[256], buf[64];
+    fake f;
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
+    fxp_linux_config c = base_config();
+    fxp_linux *l;
+    fxp_display d;
+    FILE *fp;
+    snprintf(root, sizeof root, "%s/sysfs-pwm", tmp);
+    snprintf(path, sizeof path, "%s/class/pwm/pwmchip0", root);
+    mkdirs(path);
+    snprintf(path, sizeof path, "%s/class/pwm/pwmchip0/export", root);
+    CHECK_EQ(mkfile(path, "", 0), 0);
+    memset(&f, 0, sizeof f);
+    sys.user = &f;
+    sys.sysfs = root;
+    c.pwm = "pwmchip0:1";
+    /* export written, but no kernel to make pwm1 appear: the error says so */
+    CHECK(fxp_linux_open_sys(&c, &sys, 99, err, sizeof err) == NULL);
+    CHECK_MSG(strstr(err, "pwm1") && strstr(err, "export"), "%s", err);
+    fp = fopen(path, "r");
+    CHECK(fp && fgets(buf, sizeof buf, fp) && strcmp(buf, "1\n") == 0);
+    if (fp) fclose(fp);
+    snprintf(path, sizeof path, "%s/class/pwm/pwmchip0/pwm1", root);
+    mkdirs(path);
+    c.pwm_period_ns = 50000;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (l == NULL) return;
+    CHECK_EQ(fxp_display_open(&d, fxp_panel_find("ili9341"), fxp_linux_transport(l), 0), 0);
+    CHECK_EQ(fxp_display_brightness(&d, 250), 0);
+    {
+        const char *names[3] = {"period", "duty_cycle", "enable"};
+        const char *want[3] = {"50000\n", "12500\n", "1\n"};
+        int k;
+        for (k = 0; k < 3; k++) {
+            snprintf(path, sizeof path, "%s/class/pwm/pwmchip0/pwm1/%s", root, names[k]);
+            fp = fopen(path, "r");
+            buf[0] = 0;
+            if (fp) {
+                if (!fgets(buf, sizeof buf, fp)) buf[0] = 0;
+                fclose(fp);
+            }
+            CHECK_MSG(strcmp(buf, want[k]) == 0, "%s: '%s'", names[k], buf);
+        }
+    }
+    CHECK_EQ(fxp_display_backlight(&d, 0), 0);   /* no backlight line: PWM off */
+    fxp_linux_close(l);
+    free(f.got);
+}
+
 static void test_gpio_errors(void)
 {
     char err[256];
     fxp_linux_config c = base_config();
-    fxp_linux_sys sys = {fake_ioctl, NULL};
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
     fake f;
     memset(&f, 0, sizeof f);
     sys.user = &f;
@@ -273,11 +488,16 @@ static void test_gpio_errors(void)
     printf("  /dev/null: %s\n", err);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    const char *tmp = argc > 1 ? argv[1] : "/tmp";
     printf("Linux transport built against %s\n", fxp_linux_gpiod_api());
     test_chunking();
     test_display_over_fake();
+    test_words16_fallback();
+    test_panel_mode();
+    test_real_clock(tmp);
+    test_pwm(tmp);
     test_gpio_errors();
     return TEST_END(fxp_linux_gpiod_api());
 }

@@ -1224,6 +1224,49 @@ static void test_firmware_complete(const char *tmp)
     }
 }
 
+/* Every built-in profile written as a firmware file (fxp_panel_firmware, the kernel's
+ * format) and loaded back as a complete sequence shows the built-in profile's glass. */
+static void test_firmware_every_profile(const char *tmp)
+{
+    unsigned i;
+    for (i = 0; i < fxp_panel_count; i++) {
+        const fxp_panel *p = fxp_panels[i];
+        const fxp_emu_model *m = fxp_emu_model_find(p->name);
+        uint8_t seq[FXP_INIT_MAX + 64];
+        size_t len;
+        char path[512], text[1024], err[512];
+        fxp_panel_store st;
+        fxp_emu *e = fxp_emu_new(m), *ref = fxp_emu_new(m);
+        fxp_display d, dr;
+        fx_buffer fb;
+        fx_context ctx;
+        uint8_t *g1 = (uint8_t *)malloc((size_t)m->glass_w * m->glass_h * 4);
+        uint8_t *g2 = (uint8_t *)malloc((size_t)m->glass_w * m->glass_h * 4);
+        CHECK_EQ(fxp_panel_firmware(p, seq, sizeof seq, &len), 0);
+        snprintf(path, sizeof path, "%s/fixel,%s.bin", tmp, p->name);
+        CHECK_EQ(fxp_mipi_dbi_write(path, seq, len), 0);
+        snprintf(text, sizeof text, "base %s\nfirmware %s\n", p->name, path);
+        CHECK_MSG(fxp_panel_parse(&st, text, strlen(text), err, sizeof err) == 0, "%s", err);
+        CHECK_EQ(fxp_display_open(&d, &st.panel, fxp_emu_transport(e, 10000000, 32000000, 4096, 0), 0), 0);
+        CHECK_EQ(fxp_display_open(&dr, p, fxp_emu_transport(ref, 10000000, 32000000, 4096, 0), 0), 0);
+        fb = make_fb(FX_RGB565_BE, d.width, d.height);
+        setup_ctx(&ctx, &fb);
+        draw_scene(&ctx, (int)i);
+        CHECK_EQ(fxp_flush_full(&d, &fb), 0);
+        CHECK_EQ(fxp_flush_full(&dr, &fb), 0);
+        fxp_emu_glass(e, g1);
+        fxp_emu_glass(ref, g2);
+        CHECK_MSG(memcmp(g1, g2, (size_t)m->glass_w * m->glass_h * 4) == 0, "%s firmware glass", p->name);
+        CHECK_MSG(compare_panel(e, m, &fb, 0, p->pixfmt == FXP_PIX_RGB666, 1) == 0, "%s firmware", p->name);
+        CHECK_MSG(fxp_emu_errors(e) == 0, "%s firmware: %s", p->name, fxp_emu_first_error(e));
+        free(g1);
+        free(g2);
+        free(fb.data);
+        fxp_emu_free(e);
+        fxp_emu_free(ref);
+    }
+}
+
 /* Defect 3: sequences the kernel sends to real panels pass the emulator; its rule is the
  * datasheet's (120 ms before SLPOUT after a RESX release or a SWRESET sent in Sleep Out
  * mode; SWRESET in Sleep In mode needs only 5 ms before the next command). */
@@ -1709,6 +1752,7 @@ int main(int argc, char **argv)
     test_firmware_comma(tmp);
     test_firmware_complete(tmp);
     test_kernel_sequences(tmp);
+    test_firmware_every_profile(tmp);
     test_spi_mode();
     test_profile_registers();
     test_profile_limits(tmp);
