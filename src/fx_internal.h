@@ -110,19 +110,20 @@ int32_t fx_fog_factor(const fx_state *st, int32_t c);
 void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3]);
 void fx_logic(uint8_t op, const uint8_t s[4], const uint8_t d[4], uint8_t out[4]);
 
-/* Span kinds (fx_raster.span_kind) */
-#define FX_SPAN_GENERAL 0
-#define FX_SPAN_FILL 1
-#define FX_SPAN_FAST 2
-#define FX_SPAN_TEXTURED 3
-
-#if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
-/* span_tex.c: the fast textured spans.  fx_pick_textured sets r->span_kind and
- * r->fast_case and returns 1 when one handles the draw's texturing (the key's other
- * conditions are checked by the caller). */
-int fx_pick_textured(fx_raster *r);
-void fx_span_textured(const fx_raster *r, const fx_frag_run *run);
-#endif
+/* Private encodings of enums in fx_state and fx_texture (the values the setters store):
+ * blend factors as FX_ZERO 0, FX_FACTOR_ONE 1 .. FX_SRC_ALPHA_SATURATE 14 (blend.c);
+ * blend equations from FX_FUNC_ADD; environment modes (texenv.c); wraps and filters
+ * (texture.c). */
+#define FX_BLEND_FACTOR(f) ((uint8_t)((f) - FX_FACTOR_ONE + 1))
+#define FX_BLEND_EQ_ADD 0
+#define FX_ENV_REPLACE 0
+#define FX_ENV_MODULATE 1
+#define FX_ENV_COMBINE 5
+#define FX_WRAP_REPEAT 0
+#define FX_WRAP_CLAMP_TO_EDGE 1
+#define FX_WRAP_MIRRORED_REPEAT 2
+#define FX_FILTER_NEAREST 0
+#define FX_FILTER_LINEAR 1
 
 /* Writes one run with the span the draw chose.  Every span's contract: every pixel of
  * the run lies inside the raster's clip rectangle, which lies inside every attached

@@ -16,7 +16,7 @@
  * Every value depends only on the triangle, so a triangle drawn twice with other
  * fragment state gets identical coverage and depth.
  */
-#include "fx_internal.h"
+#include "fx_span.h"
 
 
 
@@ -571,8 +571,8 @@ static int32_t fx_step_of(int64_t from, int64_t to, int32_t n)
  * CLAMP_TO_EDGE, so the run's steps stay in 32 bits. */
 static int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size)
 {
-    int64_t period = ((int64_t)size << FX_UV_FRAC) * (wrap == 2 ? 2 : 1);
-    if (wrap == 1)
+    int64_t period = ((int64_t)size << FX_UV_FRAC) * (wrap == FX_WRAP_MIRRORED_REPEAT ? 2 : 1);
+    if (wrap == FX_WRAP_CLAMP_TO_EDGE)
         return fx_clamp64(u, -((int32_t)1 << 29), (int32_t)1 << 29);
     u %= period;
     return (int32_t)(u < 0 ? u + period : u);

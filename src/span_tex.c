@@ -11,15 +11,12 @@
  * fx_texture_sample, fx_env_fixed in texture.c and texenv.c), so the bytes are the
  * same: tests/unit/test_raster.c and `make span-check` compare it with the general
  * path. */
-#include "fx_internal.h"
+#include "fx_span.h"
 #include "fx_depth.h"
 #include "fx_pixel.h"
 #include "fx_texel.h"
 
-#if FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE
-
-#define TEX_RGBA8888 0u
-#define TEX_RGB565 1u
+#if FX_FAST_TEXTURED
 
 /* Texel (i, j) as 8-bit RGBA, as texture.c's fx_texel expands the two formats; in
  * 32-bit values, which the blend below keeps in registers. */
@@ -27,7 +24,7 @@ static FX_ALWAYS_INLINE void fx_fetch(const uint8_t *level, uint32_t row_bytes, 
                                       uint32_t j, uint32_t tex_format, uint32_t out[4])
 {
     const uint8_t *p = level + j * row_bytes;
-    if (tex_format == TEX_RGBA8888) {
+    if (tex_format == FX_TEX_RGBA8888) {
         p += 4u * i;
         out[0] = p[0];
         out[1] = p[1];
@@ -90,7 +87,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     const fx_texture *t = &r->st->unit[0].tex;
     fx_fast_level lv;
     /* the state the loop tests, in locals (see fx_fast_level) */
-    int modulate = r->st->unit[0].mode == 1;
+    int modulate = r->st->unit[0].mode == FX_ENV_MODULATE;
     uint8_t depth_func = r->depth_func, depth_write = r->depth_write;
     uint8_t alpha_test = r->alpha_test, alpha_func = r->st->alpha_func;
     uint8_t alpha_ref = r->st->alpha_ref, fogged = r->fog;
@@ -101,7 +98,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     lv.texels = (const uint8_t *)t->level[0];
     lv.wm = (uint32_t)t->width - 1u;
     lv.hm = (uint32_t)t->height - 1u;
-    lv.row_bytes = (uint32_t)t->width * (tex_format == TEX_RGBA8888 ? 4u : 2u);
+    lv.row_bytes = (uint32_t)t->width * (tex_format == FX_TEX_RGBA8888 ? 4u : 2u);
     for (k = 0; k < 4; k++) {
         c[k] = run->c[k];
         dc[k] = run->dc[k];
@@ -116,7 +113,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         }
         /* an RGB texture leaves alpha to the primary colour in both modes */
         out[3] = (uint32_t)(c[3] + 128) >> 8;
-        if (tex_format == TEX_RGBA8888)
+        if (tex_format == FX_TEX_RGBA8888)
             out[3] = modulate ? fx_mul88(out[3], texel[3]) : texel[3];
 #if FX_CFG_FOG
         if (fogged)
@@ -138,27 +135,38 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     (void)fogged;
 }
 
-/* Cases: colour format (RGB565, RGB565_BE, RGBA8888, XRGB8888) * 4 + texture format
- * * 2 + filter, each an inlined instance of the template. */
+/* One function per colour format whose switch is the textured case list
+ * (FX_TEXTURED_CASES), each case an inlined instance of the template. */
+#define FX_TEX_INSTANCE(name, tf, linear) \
+    case name: fx_span_tex(r, run, FX_SPAN_FORMAT, tf, linear); break;
+#define FX_TEX_FORMAT_FUNCTION(function) \
+    static void function(const fx_raster *r, const fx_frag_run *run) \
+    { \
+        switch (r->fast_case) { \
+        FX_TEXTURED_CASES(FX_TEX_INSTANCE) \
+        default: break; \
+        } \
+    }
+#define FX_SPAN_FORMAT FX_RGB565
+FX_TEX_FORMAT_FUNCTION(fx_span_tex_565)
+#undef FX_SPAN_FORMAT
+#define FX_SPAN_FORMAT FX_RGB565_BE
+FX_TEX_FORMAT_FUNCTION(fx_span_tex_565be)
+#undef FX_SPAN_FORMAT
+#define FX_SPAN_FORMAT FX_RGBA8888
+FX_TEX_FORMAT_FUNCTION(fx_span_tex_8888)
+#undef FX_SPAN_FORMAT
+#define FX_SPAN_FORMAT FX_XRGB8888
+FX_TEX_FORMAT_FUNCTION(fx_span_tex_x888)
+#undef FX_SPAN_FORMAT
+
 void fx_span_textured(const fx_raster *r, const fx_frag_run *run)
 {
-    switch (r->fast_case) {
-    case 0: fx_span_tex(r, run, FX_RGB565, TEX_RGBA8888, 0); break;
-    case 1: fx_span_tex(r, run, FX_RGB565, TEX_RGBA8888, 1); break;
-    case 2: fx_span_tex(r, run, FX_RGB565, TEX_RGB565, 0); break;
-    case 3: fx_span_tex(r, run, FX_RGB565, TEX_RGB565, 1); break;
-    case 4: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGBA8888, 0); break;
-    case 5: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGBA8888, 1); break;
-    case 6: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGB565, 0); break;
-    case 7: fx_span_tex(r, run, FX_RGB565_BE, TEX_RGB565, 1); break;
-    case 8: fx_span_tex(r, run, FX_RGBA8888, TEX_RGBA8888, 0); break;
-    case 9: fx_span_tex(r, run, FX_RGBA8888, TEX_RGBA8888, 1); break;
-    case 10: fx_span_tex(r, run, FX_RGBA8888, TEX_RGB565, 0); break;
-    case 11: fx_span_tex(r, run, FX_RGBA8888, TEX_RGB565, 1); break;
-    case 12: fx_span_tex(r, run, FX_XRGB8888, TEX_RGBA8888, 0); break;
-    case 13: fx_span_tex(r, run, FX_XRGB8888, TEX_RGBA8888, 1); break;
-    case 14: fx_span_tex(r, run, FX_XRGB8888, TEX_RGB565, 0); break;
-    default: fx_span_tex(r, run, FX_XRGB8888, TEX_RGB565, 1); break;
+    switch (r->color_format) {
+    case FX_RGB565: fx_span_tex_565(r, run); break;
+    case FX_RGB565_BE: fx_span_tex_565be(r, run); break;
+    case FX_RGBA8888: fx_span_tex_8888(r, run); break;
+    default: fx_span_tex_x888(r, run); break;
     }
 }
 
@@ -167,29 +175,26 @@ static int fx_pow2(uint32_t n)
     return (n & (n - 1u)) == 0;
 }
 
-int fx_pick_textured(fx_raster *r)
+int fx_textured_case(const fx_raster *r)
 {
     const struct fx_texunit *u = &r->st->unit[0];
     const fx_texture *t = &u->tex;
-    uint32_t fmt, tex_format;
-    if (r->texturing != 1u || (r->tex_lod & 1u) || u->mode > 1 || t->wrap_s != 0 ||
-        t->wrap_t != 0 || t->mag_filter > 1 || !fx_pow2(t->width) || !fx_pow2(t->height))
-        return 0;
+    uint32_t tex_format;
+    if (r->texturing != 1u || (r->tex_lod & 1u) || u->mode > FX_ENV_MODULATE ||
+        t->wrap_s != FX_WRAP_REPEAT || t->wrap_t != FX_WRAP_REPEAT ||
+        t->mag_filter > FX_FILTER_LINEAR || !fx_pow2(t->width) || !fx_pow2(t->height))
+        return -1;
     if (t->format == FX_RGBA8888)
-        tex_format = TEX_RGBA8888;
+        tex_format = FX_TEX_RGBA8888;
     else if (t->format == FX_RGB565)
-        tex_format = TEX_RGB565;
+        tex_format = FX_TEX_RGB565;
     else
-        return 0;
-    switch (r->color_format) {
-    case FX_RGB565: fmt = 0; break;
-    case FX_RGB565_BE: fmt = 1; break;
-    case FX_RGBA8888: fmt = 2; break;
-    default: fmt = 3; break;
-    }
-    r->span_kind = FX_SPAN_TEXTURED;
-    r->fast_case = (uint8_t)(fmt * 4u + tex_format * 2u + t->mag_filter);
-    return 1;
+        return -1;
+#define FX_TEX_MATCH(name, tf, linear) \
+    if ((tf) == tex_format && (linear) == t->mag_filter) return name;
+    FX_TEXTURED_CASES(FX_TEX_MATCH)
+#undef FX_TEX_MATCH
+    return -1;
 }
 
 #endif

@@ -130,17 +130,18 @@ bool check_file(const std::string &path, const std::vector<int> &heights) {
     return ok;
 }
 
-// The specialised spans of a FX_CFG_FAST_SPANS 2 build (src/fx_internal.h, span.c,
-// span_tex.c): the fill; per colour format the 12 cases of fx_span_fast (depth class
-// * 3 + blend class, stencil with D16 and D24, the alpha test or fog); the 16 textured
-// cases, whose
-// number holds the colour format.  (kind, case, format), format -1: any.
+// The specialised spans of a FX_CFG_FAST_SPANS 2 build, as the span table in
+// src/fx_span.h lists them: the fill (kind 1); per colour format the 12 cases of
+// FX_FAST_CASES (kind 2) and the 4 of FX_TEXTURED_CASES (kind 3).  (kind, case,
+// format), format -1: any.
 std::vector<std::tuple<int, int, int>> specialised_spans() {
+    const int fast_cases = 12, textured_cases = 4;
     std::vector<std::tuple<int, int, int>> all = {std::make_tuple(1, 0, -1)};
     const int formats[4] = {FX_RGB565, FX_RGB565_BE, FX_RGBA8888, FX_XRGB8888};
-    for (int f : formats)
-        for (int c = 0; c <= 11; c++) all.push_back(std::make_tuple(2, c, f));
-    for (int c = 0; c < 16; c++) all.push_back(std::make_tuple(3, c, -1));
+    for (int f : formats) {
+        for (int c = 0; c < fast_cases; c++) all.push_back(std::make_tuple(2, c, f));
+        for (int c = 0; c < textured_cases; c++) all.push_back(std::make_tuple(3, c, f));
+    }
     return all;
 }
 
