@@ -327,6 +327,41 @@ const fx_buffer *fxp_bands_first(fxp_bands *s);
 int fxp_bands_done(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows);
 int fxp_bands_finish(fxp_bands *s);
 
+/* ---- the bare-metal transport (port/bare.c: freestanding, no libc) ----------------- */
+/* Filled in by the firmware for its SPI block.  write sends n bytes at hz with CS held
+ * (blocking); set_dc drives DC (1: data); delay_us waits.  Optional: set_line for RESET /
+ * backlight / power (bit (1 << fxp_line) in lines); dma_start starts n bytes and returns,
+ * its end reported by calling fxp_bare_dma_done from the DMA interrupt (transfers longer
+ * than max_dma, when set, are chained there); idle is called while waiting for it (WFI);
+ * wait_te waits for the TE edge (0 or FXP_ETIMEDOUT). */
+typedef struct fxp_bare_ops {
+    void *user;
+    int (*write)(void *user, const uint8_t *bytes, size_t n, uint32_t hz);
+    void (*set_dc)(void *user, int data);
+    void (*delay_us)(void *user, uint32_t us);
+    int (*set_line)(void *user, fxp_line line, int active);
+    uint32_t lines;
+    int (*dma_start)(void *user, const uint8_t *bytes, size_t n, uint32_t hz);
+    void (*idle)(void *user);
+    int (*wait_te)(void *user, uint32_t timeout_us);
+    uint32_t cmd_hz, pixel_hz;
+    size_t max_dma;
+} fxp_bare_ops;
+
+typedef struct fxp_bare {
+    fxp_transport t;
+    fxp_bare_ops ops;
+    int dc;
+    volatile int busy;          /* a DMA transfer is running */
+    int failed;
+    const uint8_t *next;        /* the rest of a chained transfer */
+    size_t left;
+    uint32_t hz;
+} fxp_bare;
+
+fxp_transport *fxp_bare_init(fxp_bare *b, const fxp_bare_ops *ops);
+void fxp_bare_dma_done(fxp_bare *b);
+
 /* ---- optional flush thread with double buffering (port/async.c, POSIX threads) ---- */
 typedef struct fxp_async fxp_async;     /* opaque; fxp_async_bytes() tells its size */
 size_t fxp_async_bytes(void);
@@ -379,6 +414,10 @@ typedef struct fxp_bus_stats {
 typedef struct fxp_emu fxp_emu;     /* opaque, allocated by fxp_emu_new (libc) */
 
 fxp_emu *fxp_emu_new(const fxp_emu_model *m);
+/* Without an allocator (FXP_FREESTANDING builds): the emulator in caller memory of
+ * fxp_emu_bytes(m) bytes, 8-byte aligned. */
+size_t fxp_emu_bytes(const fxp_emu_model *m);
+fxp_emu *fxp_emu_new_in(const fxp_emu_model *m, void *memory, size_t bytes);
 void fxp_emu_free(fxp_emu *e);
 /* The transport that feeds this emulator, clocked at cmd_hz / pixel_hz; max_transfer
  * splits data the way spidev would (0: 4096); txn_ns is charged per transfer. */

@@ -1,16 +1,32 @@
 /* A panel on a transport: power-up and reset, rotation, whole-frame and dirty-region
  * flushes with the cost model, bus accounting. */
 #include <stdarg.h>
-#include <stdio.h>
 #include <string.h>
 
 #include "fixel_port.h"
+
+/* FXP_FREESTANDING 1 (bare-metal builds without a C library): messages keep their
+ * format text without the values; nothing else changes. */
+#ifndef FXP_FREESTANDING
+#define FXP_FREESTANDING 0
+#endif
+#if !FXP_FREESTANDING
+#include <stdio.h>
+#endif
 
 static int fail(fxp_display *d, int code, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
+#if FXP_FREESTANDING
+    {
+        size_t i;
+        for (i = 0; fmt[i] && i + 1 < sizeof d->msg; i++) d->msg[i] = fmt[i];
+        d->msg[i] = 0;
+    }
+#else
     vsnprintf(d->msg, sizeof d->msg, fmt, ap);
+#endif
     va_end(ap);
     return code;
 }

@@ -5,11 +5,19 @@
  * transport's delays and the bytes' clocking advance.  Violations of the datasheet
  * timings and of the protocol are counted and the first one is kept as text. */
 #include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "fixel_port.h"
+
+/* FXP_FREESTANDING 1: no C library (the emulator compiled into bare-metal firmware):
+ * fxp_emu_new_in only, violation texts without their values. */
+#ifndef FXP_FREESTANDING
+#define FXP_FREESTANDING 0
+#endif
+#if !FXP_FREESTANDING
+#include <stdio.h>
+#include <stdlib.h>
+#endif
 
 #define MS 1000000u
 #define US 1000u
@@ -65,6 +73,7 @@ const fxp_emu_model *fxp_emu_model_find(const char *name)
 
 struct fxp_emu {
     fxp_emu_model m;
+    int owned;                  /* from fxp_emu_new: fxp_emu_free releases it */
     uint32_t *gram;
     fxp_transport t;
     uint32_t cmd_hz, pixel_hz, max_transfer, txn_ns;
@@ -107,7 +116,15 @@ static void violation(fxp_emu *e, const char *fmt, ...)
     e->errors++;
     if (e->errors > 1) return;
     va_start(ap, fmt);
+#if FXP_FREESTANDING
+    {
+        size_t i;
+        for (i = 0; fmt[i] && i + 1 < sizeof e->first; i++) e->first[i] = fmt[i];
+        e->first[i] = 0;
+    }
+#else
     vsnprintf(e->first, sizeof e->first, fmt, ap);
+#endif
     va_end(ap);
 }
 
@@ -592,11 +609,32 @@ static const char *emu_error(void *user)
     return e->lasterr[0] ? e->lasterr : NULL;
 }
 
+static void emu_setup(fxp_emu *e);
+
+size_t fxp_emu_bytes(const fxp_emu_model *m)
+{
+    size_t head = (sizeof(fxp_emu) + 7u) & ~(size_t)7u;
+    return m ? head + (size_t)m->gram_w * m->gram_h * sizeof(uint32_t) : 0;
+}
+
+fxp_emu *fxp_emu_new_in(const fxp_emu_model *m, void *memory, size_t bytes)
+{
+    fxp_emu *e = (fxp_emu *)memory;
+    if (m == NULL || memory == NULL || m->gram_w == 0 || m->gram_h == 0 ||
+        bytes < fxp_emu_bytes(m))
+        return NULL;
+    memset(e, 0, sizeof *e);
+    e->m = *m;
+    e->gram = (uint32_t *)((uint8_t *)memory + ((sizeof(fxp_emu) + 7u) & ~(size_t)7u));
+    emu_setup(e);
+    return e;
+}
+
+#if !FXP_FREESTANDING
 fxp_emu *fxp_emu_new(const fxp_emu_model *m)
 {
     fxp_emu *e;
-    size_t i, n;
-    uint32_t seed = 0x12345678u;
+    size_t n;
     if (m == NULL || m->gram_w == 0 || m->gram_h == 0) return NULL;
     e = (fxp_emu *)calloc(1, sizeof *e);
     if (e == NULL) return NULL;
@@ -607,6 +645,16 @@ fxp_emu *fxp_emu_new(const fxp_emu_model *m)
         free(e);
         return NULL;
     }
+    e->owned = 1;
+    emu_setup(e);
+    return e;
+}
+#endif
+
+static void emu_setup(fxp_emu *e)
+{
+    size_t i, n = (size_t)e->m.gram_w * e->m.gram_h;
+    uint32_t seed = 0x12345678u;
     /* power-up memory is noise */
     for (i = 0; i < n; i++) {
         seed = seed * 1664525u + 1013904223u;
@@ -628,14 +676,15 @@ fxp_emu *fxp_emu_new(const fxp_emu_model *m)
     e->t.wired = 1u << FXP_LINE_DC | 1u << FXP_LINE_RESET | 1u << FXP_LINE_BACKLIGHT;
     e->t.caps = FXP_CAN_WORDS16 | FXP_CAN_TE;
     e->max_transfer = 4096;
-    return e;
 }
 
 void fxp_emu_free(fxp_emu *e)
 {
-    if (e == NULL) return;
+    if (e == NULL || !e->owned) return;
+#if !FXP_FREESTANDING
     free(e->gram);
     free(e);
+#endif
 }
 
 fxp_transport *fxp_emu_transport(fxp_emu *e, uint32_t cmd_hz, uint32_t pixel_hz,

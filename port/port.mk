@@ -8,6 +8,8 @@
 #                 (v2 from bookworm-backports, fetched once into $(OUT)/gpiod-v2), the
 #                 same tests under ASan+UBSan; glass images in $(OUT)/port/png
 #   port-bench    bus bytes / transfers per frame and the fps each clock gives
+#   port-bare     the port on Cortex-M3 under qemu (port/bare.c, bands by DMA) against
+#                 the emulator compiled in: panel memory equal to the host build's
 #   test-vm       the Linux transport on a real kernel under qemu (gpio-sim, spi-gpio,
 #                 spidev); prints why when it has to skip
 #   port-clean
@@ -16,7 +18,7 @@ PORT_OUT      := $(OUT)/port
 PORT_LIB      := $(OUT)/libfixel_port.a
 PORT_CFLAGS    = -std=c99 -O2 -g -Wall -Wextra -Wpedantic -Wshadow -Werror -Iinclude
 PORT_SRC      := port/profiles.c port/display.c port/profile_file.c port/async.c port/emu.c \
-                 port/png.c
+                 port/png.c port/bare.c
 PORT_OBJ      := $(patsubst port/%.c,$(PORT_OUT)/%.o,$(PORT_SRC))
 PORT_HDR      := include/fixel_port.h include/fixel.h
 PORT_MULTIARCH := $(shell $(CC) -print-multiarch 2>/dev/null)
@@ -111,6 +113,7 @@ port-test: $(PORT_OUT)/test_port $(PORT_OUT)/test_port-san $(PORT_OUT)/test_linu
 	$(PORT_OUT)/test_linux-v2 $(PORT_OUT)/tmp/v2
 	$(OUT)/fixel-panel --emulate --frames 20 --panel ili9341 --rotation 1 --clock 62.5 >/dev/null
 	sh tests/port/cli_test.sh $(OUT)/fixel-panel $(PORT_OUT)/tmp/cli
+	@$(MAKE) --no-print-directory port-bare
 
 port-bench: $(OUT)/fixel-panel
 	@for p in ili9341 st7789-240x240 st7789-135x240 ili9488; do \
@@ -131,3 +134,33 @@ $(PORT_OUT)/vm-test-v2: tests/port/vm_test.c $(PORT_OUT)/linux-v2.o $(PORT_LIB) 
 
 port-clean:
 	rm -rf $(PORT_OUT) $(PORT_LIB) $(OUT)/fixel-panel
+
+# ---- bare metal: the port on Cortex-M3 (qemu mps2-an385) against the emulator compiled in --
+# port/baremetal/bare_main.c streams 320x240 bands through port/bare.c by "DMA"; the host
+# build and the firmware must print the same panel-memory hashes (make port-bare, in
+# port-test when the cross compiler and qemu-system-arm are there).
+PORT_BARE_SRC := port/baremetal/bare_main.c port/bare.c port/display.c port/profiles.c port/emu.c \
+                 embedded/fxp_fmt.c
+PORT_BARE_DEP := $(PORT_BARE_SRC) $(PORT_HDR) embedded/fxp_fmt.h embedded/fxp_hash.h
+.PHONY: port-bare
+$(PORT_OUT)/bare-host/bare: $(PORT_BARE_DEP) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O2 -g -Wall -Wextra -Wpedantic -Werror -DBARE_HOST -DFXP_FREESTANDING=1 -Iinclude -Iembedded \
+	  $(PORT_BARE_SRC) $(LIB) -o $@
+$(PORT_OUT)/bare-host/run.txt: $(PORT_OUT)/bare-host/bare
+	$< > $@ || { cat $@; echo "port-bare: host run failed"; exit 1; }
+$(PORT_OUT)/bare-m3/bare.elf: $(PORT_BARE_DEP) embedded/fw/semihost.c embedded/fw/startup_cm.c embedded/fw/mps2.ld \
+                              $(EMB)/m3/libfixel.a $(EMB)/m3/mem.o
+	@mkdir -p $(dir $@)
+	arm-none-eabi-gcc $(EMB_FW_CFLAGS) -Werror -Os -g $(m3_ARCH) -DFXP_FREESTANDING=1 -Iembedded/fw \
+	  -nostdlib -nostartfiles -Lembedded/fw -T embedded/fw/mps2.ld -Wl,--gc-sections \
+	  $(PORT_BARE_SRC) embedded/fw/semihost.c embedded/fw/startup_cm.c $(EMB)/m3/libfixel.a $(EMB)/m3/mem.o -lgcc -o $@
+$(PORT_OUT)/bare-m3/run.txt: $(PORT_OUT)/bare-m3/bare.elf
+	timeout 120 $(an385_QEMU) -kernel $< > $@ 2>&1 || { tail -5 $@; echo "port-bare: Cortex-M3 run failed"; exit 1; }
+port-bare: $(PORT_OUT)/bare-host/run.txt $(PORT_OUT)/bare-m3/run.txt
+	@if [ "$$(grep '^port-bare' $(PORT_OUT)/bare-m3/run.txt)" = "$$(grep '^port-bare' $(PORT_OUT)/bare-host/run.txt)" ] && \
+	    [ "$$(grep -c '^port-bare' $(PORT_OUT)/bare-host/run.txt)" -eq 3 ]; then \
+	  echo "port-bare: Cortex-M3 (mps2-an385) panel memory equal to the host's in 3 frames"; \
+	  grep '^#' $(PORT_OUT)/bare-m3/run.txt | sed 's/^# /port-bare: M3: /'; \
+	else echo "port-bare: the Cortex-M3 panel memory DIFFERS from the host's:"; \
+	  cat $(PORT_OUT)/bare-host/run.txt $(PORT_OUT)/bare-m3/run.txt; exit 1; fi

@@ -69,7 +69,7 @@ fi
 
 # --- out-of-tree modules ---------------------------------------------------------------
 MOD=$CACHE/mod-$KVER
-STAMP=$(cat "$HERE/fixel_board.c" "$0" | cksum | cut -d' ' -f1)
+STAMP=$(cat "$HERE/fixel_board.c" "$HERE/run-vm.sh" | cksum | cut -d' ' -f1)
 if [ "$(cat "$MOD/stamp" 2>/dev/null)" != "$STAMP" ] || [ ! -f "$MOD/fixel_board.ko" ]; then
     rm -rf "$MOD" && mkdir -p "$MOD"
     cp "$SRC/drivers/gpio/gpio-sim.c" "$SRC/drivers/gpio/gpiolib.h" "$SRC/drivers/spi/spi-gpio.c" \

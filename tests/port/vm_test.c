@@ -1,6 +1,7 @@
 /* Runs inside the `make test-vm` guest: the Linux transport against a real kernel's
  * gpio-sim chip ("fixel-sim": 0 DC "fixel-dc", 1 RESET "fixel-reset", 2 backlight
- * "fixel-bl", 4 SCK, 5 MOSI, 6 CS taken by spi-gpio) and /dev/spidev0.0 on spi-gpio.
+ * "fixel-bl", 3 TE input "fixel-te" driven through its pull, 4 SCK, 5 MOSI, 6 CS taken by
+ * spi-gpio) and /dev/spidev0.0 on spi-gpio.
  *   vm_test SIM_SYSFS_DIR     (the gpiochip directory holding sim_gpioN/)
  * Outputs are read back through sim_gpioN/value. */
 #define _POSIX_C_SOURCE 200809L
@@ -15,6 +16,7 @@
 #include <unistd.h>
 
 #include <linux/spi/spidev.h>
+#include <pthread.h>
 
 #include "fixel.h"
 #include "fixel_port.h"
@@ -41,6 +43,49 @@ static double now_s(void)
     return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
 }
 
+/* The panel's TE output, played by gpio-sim: the input's pull goes up (a rising edge,
+ * delivered as an edge event) and down again every period. */
+static int sim_pull(int line, const char *v)
+{
+    char path[512];
+    int fd, ok;
+    snprintf(path, sizeof path, "%s/sim_gpio%d/pull", sim, line);
+    fd = open(path, O_WRONLY);
+    if (fd < 0) return -1;
+    ok = write(fd, v, strlen(v)) == (ssize_t)strlen(v);
+    close(fd);
+    return ok ? 0 : -1;
+}
+
+typedef struct te_gen {
+    int pulses, period_ms;
+    volatile int stop;
+    double rise[64];
+    int n;
+} te_gen;
+
+static void sleep_ms(int ms)
+{
+    struct timespec ts;
+    ts.tv_sec = ms / 1000;
+    ts.tv_nsec = (long)(ms % 1000) * 1000000L;
+    nanosleep(&ts, NULL);
+}
+
+static void *te_thread(void *arg)
+{
+    te_gen *g = (te_gen *)arg;
+    int i;
+    for (i = 0; i < g->pulses && !g->stop && i < 64; i++) {
+        sleep_ms(g->period_ms - 2);
+        g->rise[g->n] = now_s();
+        if (sim_pull(3, "pull-up") == 0) g->n++;
+        sleep_ms(2);
+        sim_pull(3, "pull-down");
+    }
+    return NULL;
+}
+
 static fxp_linux_config config(uint8_t mode)
 {
     fxp_linux_config c;
@@ -55,6 +100,7 @@ static fxp_linux_config config(uint8_t mode)
     c.reset.offset = 1;
     c.backlight.name = "fixel-bl";
     c.backlight.offset = 0;
+    c.te.name = "fixel-te";                 /* input with rising-edge events */
     c.consumer = "fixel-vm";
     return c;
 }
@@ -74,10 +120,9 @@ int main(int argc, char **argv)
     sim = argv[1];
     printf("vm-test: %s, chip %s, sysfs %s\n", fxp_linux_gpiod_api(), argv[2], sim);
     c = config(3);
-#if 1
-    /* libgpiod v2 opens chips by path only: use the device node the init script found */
-    if (strcmp(fxp_linux_gpiod_api(), "libgpiod v2") == 0) c.reset.chip = argv[2];
-#endif
+    /* RESET by the chip's label with both APIs (v2 has no label lookup of its own), DC
+     * and backlight by line name: nothing depends on how the chips were numbered */
+    sim_pull(3, "pull-down");
     l = fxp_linux_open(&c, err, sizeof err);
     CHECK_MSG(l != NULL, "%s", err);
     if (l == NULL) return TEST_END("vm-test");
@@ -162,7 +207,46 @@ int main(int argc, char **argv)
         fx_attach(&ctx, FX_COLOR_BACK, &fb);
         fx_clear_color(&ctx, FX_ONE, 0, FX_ONE / 2, FX_ONE);
         fx_clear(&ctx, FX_COLOR_BUFFER_BIT);
+        /* TE: no edge yet -> timeout; edges from gpio-sim -> each wait returns after one */
+        CHECK(t->caps & FXP_CAN_TE);
+        {
+            double a = now_s();
+            CHECK_EQ(t->wait_te(t->user, 60000), FXP_ETIMEDOUT);
+            CHECK(now_s() - a >= 0.055);
+        }
+        {
+            te_gen g;
+            pthread_t th;
+            int k, got = 0;
+            double worst = 0;
+            memset(&g, 0, sizeof g);
+            g.pulses = 40;
+            g.period_ms = 30;
+            CHECK_EQ(pthread_create(&th, NULL, te_thread, &g), 0);
+            for (k = 0; k < 5; k++) {
+                int rc = t->wait_te(t->user, 500000);
+                double at = now_s();
+                int last = g.n;   /* edges raised so far (the waker may be counted late) */
+                if (rc == 0) got++;
+                if (rc == 0 && last > 0 && at - g.rise[last - 1] > worst) worst = at - g.rise[last - 1];
+                CHECK_EQ(rc, 0);
+            }
+            /* a flush with TE on waits for the next edge too */
+            CHECK_MSG(fxp_display_te(&d, 1, 0, 500000) == 0, "%s", fxp_display_error(&d));
+            {
+                fx_rect small = {0, 0, 8, 8};
+                CHECK_MSG(fxp_flush_rect(&d, &fb, &small) == 0, "%s", fxp_display_error(&d));
+                CHECK_EQ(d.stats.te_waits, 1);
+            }
+            g.stop = 1;
+            pthread_join(th, NULL);
+            CHECK_EQ(got, 5);
+            printf("vm-test: TE through gpio-sim edge events: %d waits returned, worst %.1f ms "
+                   "after the edge was raised (TCG)\n", got, worst * 1e3);
+            CHECK_EQ(fxp_display_te(&d, 0, 0, 0), 0);
+        }
         t0 = now_s();
+        d.stats.pixel_bytes = 0;
         CHECK_MSG(fxp_flush_rect(&d, &fb, &r) == 0, "%s", fxp_display_error(&d));
         t1 = now_s();
         CHECK_EQ(d.stats.pixel_bytes, 240 * 320 * 2);
