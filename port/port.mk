@@ -98,9 +98,14 @@ $(PORT_OUT)/test_port-san: tests/port/test_port.c tests/port/port_test.h $(PORT_
 # The example program, against the system's libgpiod (whichever API pkg-config reports):
 # C only, libgpiod and libc (its --png is port/png.c), so a board needs libgpiod-dev and a
 # compiler, nothing of the host tools (docs/port.md, "Packages").
-$(OUT)/fixel-panel: tools/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR)
+# --pass FILE renders pass files with the tools' renderer (C++, no OpenImageIO).
+PORT_PASS_OBJ := $(PORT_OUT)/panel_pass.o $(call tool_obj,render_fixel) $(TOOLS_COMMON)
+$(PORT_OUT)/panel_pass.o: tools/panel_pass.cpp $(TOOLS_HDR)
+	@mkdir -p $(dir $@)
+	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
+$(OUT)/fixel-panel: tools/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR) $(PORT_PASS_OBJ)
 	$(CC) $(PORT_CFLAGS) -c tools/fixel-panel.c -o $(PORT_OUT)/fixel-panel.o
-	$(CC) $(PORT_OUT)/fixel-panel.o $(PORT_OUT)/linux-sys.o \
+	$(CXX) $(PORT_OUT)/fixel-panel.o $(PORT_OUT)/linux-sys.o $(PORT_PASS_OBJ) \
 	  $(PORT_LIB) $(LIB) $$(pkg-config --libs libgpiod) -lpthread -o $@
 
 port-test: $(PORT_OUT)/test_port $(PORT_OUT)/test_port-san $(PORT_OUT)/test_linux-v1 \

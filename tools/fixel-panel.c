@@ -47,6 +47,8 @@ static void usage(void)
            "  --async             flush on a second thread, double buffered\n"
            "  --emulate           the bus-level emulator instead of hardware (virtual clock)\n"
            "  --png PATH          with --emulate: the glass after the last frame\n"
+           "  --pass FILE         show every pass of a pass file (docs/passes.md), scaled to\n"
+           "                      fit; with --emulate each is checked on the glass\n"
            "  --quiet-frames      only the summary line\n");
 }
 
@@ -101,6 +103,87 @@ static int arg_mhz(const char *opt, const char *v, double lo, double hi, double 
     }
     *out = f;
     return 1;
+}
+
+/* ---- pass files (--pass): each pass's image scaled onto the panel ---------------------- */
+typedef int (*fxp_pass_fn)(void *user, const char *pass, const uint8_t *rgba, int w, int h);
+int fxp_pass_play(const char *path, double max_seconds, fxp_pass_fn fn, void *user, char *err,
+                  size_t errlen);
+
+typedef struct player {
+    fxp_display *d;
+    fx_buffer *fb;
+    fxp_emu *emu;
+    int rotation, quiet, shown;
+    long mismatched;            /* glass pixels unlike the framebuffer (--emulate) */
+} player;
+
+/* 565 as the emulated glass shows it: 5/6 bits widened to 6, then to 8 */
+static void glass_rgb(uint16_t v, uint8_t out[3])
+{
+    uint32_t r = v >> 11, g = (v >> 5) & 63u, b = v & 31u;
+    r = r << 1 | r >> 4;
+    b = b << 1 | b >> 4;
+    out[0] = (uint8_t)(r << 2 | r >> 4);
+    out[1] = (uint8_t)(g << 2 | g >> 4);
+    out[2] = (uint8_t)(b << 2 | b >> 4);
+}
+
+static int show_pass(void *user, const char *name, const uint8_t *rgba, int w, int h)
+{
+    player *p = (player *)user;
+    int W = p->d->width, H = p->d->height, x, y, sw, sh, ox, oy;
+    uint8_t *px = (uint8_t *)p->fb->data;
+    /* fit inside, keep the aspect, centre, black around */
+    if ((int64_t)W * h <= (int64_t)H * w) {
+        sw = W;
+        sh = (int)((int64_t)h * W / w);
+    } else {
+        sh = H;
+        sw = (int)((int64_t)w * H / h);
+    }
+    if (sw < 1) sw = 1;
+    if (sh < 1) sh = 1;
+    ox = (W - sw) / 2;
+    oy = (H - sh) / 2;
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++) {
+            uint32_t v = 0;
+            if (x >= ox && x < ox + sw && y >= oy && y < oy + sh) {
+                const uint8_t *s = rgba + ((size_t)((y - oy) * h / sh) * w + (size_t)((x - ox) * w / sw)) * 4;
+                v = (uint32_t)(s[0] >> 3) << 11 | (uint32_t)(s[1] >> 2) << 5 | (uint32_t)(s[2] >> 3);
+            }
+            px[(size_t)y * p->fb->stride + 2 * (size_t)x] = (uint8_t)(v >> 8);   /* RGB565_BE */
+            px[(size_t)y * p->fb->stride + 2 * (size_t)x + 1] = (uint8_t)v;
+        }
+    if (fxp_flush_full(p->d, p->fb) < 0) return 1;
+    p->shown++;
+    if (p->emu) {
+        uint16_t gw, gh, u, vv;
+        uint8_t *glass;
+        fxp_emu_glass_size(p->emu, &gw, &gh);
+        glass = (uint8_t *)malloc((size_t)gw * gh * 4);
+        if (glass == NULL) return 1;
+        fxp_emu_glass(p->emu, glass);
+        for (vv = 0; vv < gh; vv++)
+            for (u = 0; u < gw; u++) {
+                int fx, fy;
+                uint8_t want[3];
+                const uint8_t *b;
+                switch (p->rotation) {
+                case 0: fx = u; fy = vv; break;
+                case 1: fx = vv; fy = gw - 1 - u; break;
+                case 2: fx = gw - 1 - u; fy = gh - 1 - vv; break;
+                default: fx = gh - 1 - vv; fy = u; break;
+                }
+                b = px + (size_t)fy * p->fb->stride + 2 * (size_t)fx;
+                glass_rgb((uint16_t)(b[0] << 8 | b[1]), want);
+                if (memcmp(glass + ((size_t)vv * gw + u) * 4, want, 3) != 0) p->mismatched++;
+            }
+        free(glass);
+    }
+    if (!p->quiet) printf("pass %s: %dx%d shown as %dx%d at %d,%d\n", name, w, h, sw, sh, ox, oy);
+    return 0;
 }
 
 static double now_s(void)
@@ -216,7 +299,7 @@ int main(int argc, char **argv)
     int rotation = 0, frames = 300, emulate = 0, use_async = 0, quiet = 0, mode = -1, i, frame;
     long n;
     long brightness = 1000, te_offset = 0;
-    const char *write_fw = NULL;
+    const char *write_fw = NULL, *pass_file = NULL;
     double clock_mhz = 0, cmd_mhz = 0, spi_clk_mhz = 0;
     fxp_linux_info info;
     uint32_t wire_hz;
@@ -283,6 +366,7 @@ int main(int argc, char **argv)
             if (!arg_long(a, v, 1, 10000000, &n)) return 2;
             frames = (int)n;
         } else if (ARG("--png")) png = v;
+        else if (ARG("--pass")) pass_file = v;
         else if (strcmp(a, "--async") == 0) use_async = 1;
         else if (strcmp(a, "--emulate") == 0) emulate = 1;
         else if (strcmp(a, "--quiet-frames") == 0) quiet = 1;
@@ -419,7 +503,35 @@ int main(int argc, char **argv)
     }
     bytes0 = d->stats.pixel_bytes + d->stats.cmd_bytes + d->stats.param_bytes;
     t0 = now_s();
-    for (frame = 0; frames == 0 || frame < frames; frame++) {
+    if (pass_file) {
+        player pl;
+        memset(&pl, 0, sizeof pl);
+        pl.d = d;
+        pl.fb = &fb[0];
+        pl.emu = emu;
+        pl.rotation = rotation;
+        pl.quiet = quiet;
+        if (fb[0].format != FX_RGB565_BE) {
+            fprintf(stderr, "fixel-panel: --pass sends RGB565 big-endian frames (leave --bits 8)\n");
+            return 2;
+        }
+        if (fxp_pass_play(pass_file, 120.0, show_pass, &pl, err, sizeof err) != 0) {
+            fprintf(stderr, "fixel-panel: %s\n", err[0] ? err : fxp_display_error(d));
+            return 1;
+        }
+        printf("%s: %d pass(es) on %s %ux%u rot %d", pass_file, pl.shown, panel->name, d->width,
+               d->height, rotation * 90);
+        if (emu) printf(", glass %s (%ld pixels differ)", pl.mismatched ? "WRONG" : "exact",
+                        pl.mismatched);
+        printf("\n");
+        if (pl.mismatched || (emu && fxp_emu_errors(emu))) {
+            if (emu && fxp_emu_errors(emu))
+                fprintf(stderr, "fixel-panel: emulator: %s\n", fxp_emu_first_error(emu));
+            return 1;
+        }
+        frames = 0;
+    }
+    for (frame = 0; frame < frames; frame++) {
         double a = now_s(), b;
         fx_rect dirty;
         fxp_damage dmg;
@@ -465,10 +577,10 @@ int main(int argc, char **argv)
         fxp_async_stop(async);
     }
     if (emu) virt_frames_ns = fxp_emu_stats(emu)->busy_ns;
-    {
+    if (frames > 0) {   /* (--pass reported above) */
         double wall = now_s() - t0;
         uint64_t bytes = d->stats.pixel_bytes + d->stats.cmd_bytes + d->stats.param_bytes - bytes0;
-        double per = frames ? (double)bytes / frames : 0;
+        double per = (double)bytes / frames;
         printf("%s %ux%u rot %d scene %s, %d frames at %.1f MHz (%s): %.0f B/frame, "
                "%.1f transfers/frame, render %.2f ms/frame",
                panel->name, d->width, d->height, rotation * 90, scene, frames,

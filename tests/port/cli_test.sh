@@ -42,6 +42,11 @@ expect 0 "bus-bound" $E --panel-file "$T/fw.panel" --frames 3 --png "$T/fw.png"
 expect 1 "cannot write" $E --frames 1 --png "$T/no-such-dir/x.png"
 [ -e "$T/no-such-dir/x.png.tmp" ] && bad "temporary PNG left" || ok
 expect 0 "0 of 20 frame writes torn (TE sync)" $E --panel st7789-240x240 --clock 80 --te emu --frames 20
+# pass files on the panel: every pass of a corpus file, checked on the emulated glass
+expect 0 "5 pass(es) on ili9341 320x240 rot 90, glass exact" $E --panel ili9341 --rotation 1 \
+    --pass tests/passes/accum_scenes_320.pass --png "$T/pass.png"
+expect 0 "glass exact" $E --panel st7789-135x240 --rotation 3 --pass tests/passes/basic.pass
+expect 1 "no-such.pass" $E --pass "$T/no-such.pass"
 if command -v ldd >/dev/null 2>&1; then
     if ldd "$P" | grep -qi openimageio; then bad "fixel-panel links OpenImageIO"; else ok; fi
 fi
