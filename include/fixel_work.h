@@ -128,22 +128,14 @@ typedef struct fx_bary {
 
 /* ---- triangle setup (raster.c) ---- */
 
-/* Ceiling walk for one edge bound: value = ceil(N / D), rem = value * D - N in [0, D). */
+/* The bound one edge puts on the spans of the rows it spans: on the current row, value
+ * is the first covered pixel (an edge on the left) or the first uncovered one (on the
+ * right): ceil(N / den) with rem = value den - N in [0, den), N growing by
+ * step_q den + step_rem per row.  32 bits: the value lies within the edge's own x
+ * extent, den = 256 dy < 2^31 in the guard band. */
 typedef struct fx_walk {
-    int64_t rem;
-    int64_t den;       /* D > 0 */
-    int64_t step_rem;  /* per row: N grows by step_q * D + step_rem, 0 <= step_rem < D */
-    int64_t value;     /* may lie far outside the buffer for a nearly flat edge */
-    int64_t step_q;
+    int32_t value, rem, den, step_q, step_rem;
 } fx_walk;
-
-typedef struct fx_edge {
-    int64_t b;         /* E at X = 0 on the current row of centres */
-    int64_t db;        /* b's change per row */
-    int32_t a;         /* E's change per unit of X: -dy */
-    int8_t kind;       /* 1 left bound, -1 right bound, 0 horizontal */
-    fx_walk walk;
-} fx_edge;
 
 /* Attribute planes of a triangle (fx_tri.plane): depth in the buffer's units, the four
  * colours, the barycentric weights of vertices 1 and 2 (0.30, for triangles whose values
@@ -168,13 +160,16 @@ typedef struct fx_plane {
 
 /* Everything span emission needs of a triangle. */
 typedef struct fx_tri {
-    fx_edge e[3];      /* e[k] is the edge opposite vertex k */
+    fx_walk left, right;  /* the edges that bound the current row's span */
     const fx_vtx *v[3];
     const struct fx_raster *r;
     const int32_t *rgba[3];  /* per vertex, or all the provoking vertex's (flat) */
     fx_plane plane[FX_PL_COUNT];
     int32_t ri;        /* the planes' reference column */
     uint32_t planes;   /* bit k: plane k is set up */
+    uint8_t active[FX_PL_COUNT];   /* the planes set up, in order: stepped every row */
+    uint8_t nactive;
+    uint8_t fill[4];   /* the fill span's pixel, in the colour format's bytes */
     int32_t lod[FX_TEXTURE_UNITS];   /* linear triangles: constant level of detail */
     uint8_t affine;    /* all w equal: no perspective correction */
     uint8_t nonlinear; /* some value needs the chord test (fx_tri_nonlinear) */

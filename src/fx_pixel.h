@@ -79,8 +79,9 @@ static inline void fx_pixel_load(fx_format f, const uint8_t *row, int32_t x, uin
     }
 }
 
-/* Writes n pixels of one colour from x on: the bytes of one pixel, then doubling
- * copies, so a long fill runs at memcpy speed. */
+/* Writes n pixels of one colour from x on, in aligned words (the buffers' alignment,
+ * fixel.h); fx_pixel_fill_bytes takes the pixel as the format's bytes. */
 void fx_pixel_fill(fx_format f, uint8_t *row, int32_t x, int32_t n, const uint8_t rgba[4]);
+void fx_pixel_fill_bytes(fx_format f, uint8_t *row, int32_t x, int32_t n, const uint8_t bytes[4]);
 
 #endif

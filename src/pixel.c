@@ -2,21 +2,74 @@
 #include <string.h>
 #include "fx_pixel.h"
 
+/* Words stored over the caller's pixel arrays: GCC and Clang are told they may alias
+ * them. */
+#if defined(__GNUC__)
+typedef uint32_t fx_word __attribute__((__may_alias__));
+#else
+typedef uint32_t fx_word;
+#endif
+
+/* n pixels of 2 bytes b from p (2-aligned, as every 16-bit buffer is): words of two
+ * pixels where the address allows, 8 pixels an iteration. */
+static void fx_fill16(uint8_t *p, int32_t n, const uint8_t b[2])
+{
+    union { uint8_t b[4]; uint32_t w; } pair;
+    fx_word *q;
+    if (n > 0 && ((uintptr_t)p & 2u) != 0) {
+        p[0] = b[0];
+        p[1] = b[1];
+        p += 2;
+        n--;
+    }
+    pair.b[0] = pair.b[2] = b[0];
+    pair.b[1] = pair.b[3] = b[1];
+    q = (fx_word *)(void *)p;
+    for (; n >= 8; n -= 8, q += 4) {
+        q[0] = pair.w;
+        q[1] = pair.w;
+        q[2] = pair.w;
+        q[3] = pair.w;
+    }
+    for (; n >= 2; n -= 2)
+        *q++ = pair.w;
+    if (n > 0) {
+        p = (uint8_t *)q;
+        p[0] = b[0];
+        p[1] = b[1];
+    }
+}
+
+/* n pixels of 4 bytes b from p (4-aligned, as every 32-bit buffer is). */
+static void fx_fill32(uint8_t *p, int32_t n, const uint8_t b[4])
+{
+    union { uint8_t b[4]; uint32_t w; } px;
+    uint32_t *q = (fx_word *)(void *)p;
+    px.b[0] = b[0];
+    px.b[1] = b[1];
+    px.b[2] = b[2];
+    px.b[3] = b[3];
+    for (; n >= 4; n -= 4, q += 4) {
+        q[0] = px.w;
+        q[1] = px.w;
+        q[2] = px.w;
+        q[3] = px.w;
+    }
+    for (; n > 0; n--)
+        *q++ = px.w;
+}
+
+void fx_pixel_fill_bytes(fx_format f, uint8_t *row, int32_t x, int32_t n, const uint8_t bytes[4])
+{
+    if (fx_bytes_per_pixel(f) == 2u)
+        fx_fill16(row + 2u * (uint32_t)x, n, bytes);
+    else
+        fx_fill32(row + 4u * (uint32_t)x, n, bytes);
+}
+
 void fx_pixel_fill(fx_format f, uint8_t *row, int32_t x, int32_t n, const uint8_t rgba[4])
 {
-    uint32_t bpp = fx_bytes_per_pixel(f);
-    uint8_t *p = row + (uint32_t)x * bpp;
-    uint32_t total = (uint32_t)n * bpp, done;
-    uint32_t k;
-    if (n <= 0)
-        return;
-    fx_pixel_store_masked(f, p, 0, rgba, 0xF);
-    for (k = 1; k < bpp && p[k] == p[0]; k++)
-        ;
-    if (k == bpp) {
-        memset(p, p[0], (size_t)total);
-        return;
-    }
-    for (done = bpp; done < total; done *= 2u)
-        memcpy(p + done, p, (size_t)(done <= total - done ? done : total - done));
+    uint8_t bytes[4];
+    fx_pixel_store_masked(f, bytes, 0, rgba, 0xF);
+    fx_pixel_fill_bytes(f, row, x, n, bytes);
 }

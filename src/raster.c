@@ -7,18 +7,18 @@
  * ceil(N / D) for integers N and D that change by a constant per row.  An exact
  * quotient/remainder walk keeps it, with no division per row.  Left edges (dy < 0) and
  * bottom edges (dy == 0, dx > 0) include pixel centres on them; right and top edges do
- * not.  That is GL's rule, and makes shared edges watertight.
+ * not.  That is GL's rule, and makes shared edges watertight.  The triangle is walked
+ * in two halves, below and above its middle vertex: in each, one edge bounds the spans
+ * on each side (the third's half-plane holds the whole half).
  *
- * Attributes: at a "knot" (every FX_RUN-th pixel of a span, and its last pixel) the
- * barycentric weights are computed exactly from the edge functions, corrected for
- * perspective, and the attributes evaluated; between knots the span function steps them
- * linearly.  Depth uses the uncorrected weights (window z is linear in window space).
- * Every value depends only on the triangle, so a triangle drawn twice with other
- * fragment state gets identical coverage and depth.
+ * Attributes: planes through the vertex values at full-precision positions (below),
+ * stepped per row and evaluated per span; where some value is not linear in window
+ * space (perspective, fog, projective texture coordinates) spans are cut into runs
+ * between exact "knots".  Every value depends only on the triangle, so a triangle drawn
+ * twice with other fragment state gets identical coverage and depth.
  */
 #include "fx_span.h"
-
-
+#include "fx_pixel.h"
 
 static int64_t fx_floor_div64(int64_t n, int64_t d) /* d > 0 */
 {
@@ -33,15 +33,40 @@ static int64_t fx_ceil_div64(int64_t n, int64_t d) /* d > 0 */
     return -fx_floor_div64(-n, d);
 }
 
-static void fx_walk_init(fx_walk *w, int64_t n, int64_t d, int64_t dn)
+static int32_t fx_floor_div32(int32_t n, int32_t d) /* d > 0 */
 {
-    int64_t v = fx_ceil_div64(n, d);
-    int64_t q = fx_floor_div64(dn, d);
-    w->den = d;
-    w->value = v;
-    w->rem = v * d - n;
-    w->step_q = q;
-    w->step_rem = dn - q * d;
+    int32_t q = n / d;
+    if ((n % d) != 0 && n < 0)
+        q--;
+    return q;
+}
+
+/* Walks the edge from (xl, yl) up to (xu, yu) (1/256 pixel, yu > yl) from row `row` on:
+ * value = ceil((x* - 128) / 256) where x* is where the edge crosses the row's centre
+ * line, which is the first covered pixel behind a left edge (centres on it included)
+ * and the first uncovered one before a right edge (excluded), so both sides share it.
+ * N = dx (yc - yl) - dy (X0 + 128 - xl) relative to the pixel X0 of the lower end: below
+ * 2^30 in 32 bits for a first row within 256 of yl and sides below 2^21, else in 64. */
+static void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t yu, int32_t row)
+{
+    int32_t dx = xu - xl, dy = yu - yl, yc = 256 * row + 128;
+    int32_t px0 = fx_shr32(xl, 8), den = 256 * dy, q;
+    int32_t ox = 256 * px0 + 128 - xl, step = 256 * dx;
+    const int32_t small = (int32_t)1 << 21;
+    if (dx < small && dx > -small && dy < small && yc - yl < 256) {
+        int32_t n = dx * (yc - yl) - dy * ox;
+        q = -fx_floor_div32(-n, den);
+        w->rem = q * den - n;
+    } else {
+        int64_t n = (int64_t)dx * (yc - yl) - (int64_t)dy * ox;
+        int64_t q64 = fx_ceil_div64(n, den);
+        q = (int32_t)q64;
+        w->rem = (int32_t)(q64 * den - n);
+    }
+    w->den = den;
+    w->value = px0 + q;
+    w->step_q = fx_floor_div32(step, den);
+    w->step_rem = step - w->step_q * den;
 }
 
 static void fx_walk_step(fx_walk *w)
@@ -52,33 +77,6 @@ static void fx_walk_step(fx_walk *w)
         w->rem += w->den;
         w->value += 1;
     }
-}
-
-/* Edge from (xi, yi) to (xj, yj); yc is the first row's centre, 1/256 pixel. */
-static void fx_edge_init(fx_edge *e, int32_t xi, int32_t yi, int32_t xj, int32_t yj, int32_t yc)
-{
-    int64_t dx = (int64_t)xj - xi;
-    int64_t dy = (int64_t)yj - yi;
-    e->a = (int32_t)-dy;
-    e->b = dx * ((int64_t)yc - yi) + dy * xi;
-    e->db = dx * 256;
-    if (dy < 0) {
-        /* inclusive: a*(256 i + 128) + b >= 0  <=>  i >= ceil(-(128 a + b) / (256 a)) */
-        e->kind = 1;
-        fx_walk_init(&e->walk, -(128 * (int64_t)e->a + e->b), 256 * (int64_t)e->a, -e->db);
-    } else if (dy > 0) {
-        /* exclusive: a*(256 i + 128) + b > 0  <=>  i < ceil((b - 128 a') / (256 a')), a' = -a */
-        e->kind = -1;
-        fx_walk_init(&e->walk, e->b - 128 * dy, 256 * dy, e->db);
-    } else {
-        e->kind = 0;
-    }
-}
-
-/* A horizontal edge admits a row when E > 0, or E == 0 on a bottom edge (dx > 0). */
-static int fx_edge_admits_row(const fx_edge *e)
-{
-    return e->b > 0 || (e->b == 0 && e->db > 0);
 }
 
 /* The number of significant bits of v >= 0. */
@@ -214,6 +212,7 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
     at_ref = a0 * ((int64_t)1 << FX_PLANE_FRAC) + fx_shr64(p->gx * g->ox + p->gy * g->oy, FX_VTX_FRAC);
     p->row = at_ref + p->gy * (row0 - g->rj);
     t->planes |= 1u << k;
+    t->active[t->nactive++] = (uint8_t)k;
 }
 
 /* v (FX_PLANE_FRAC extra bits) in the attribute's units, rounded to nearest: values the
@@ -315,6 +314,7 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
     }
     t->ri = (int32_t)fx_shr64(px[0], FX_VTX_FRAC);
     t->planes = 0;
+    t->nactive = 0;
     t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
     for (k = 0; k < 3; k++)
         t->q[k] = (int32_t)(((int64_t)wmin << 30) / v[k]->w);
@@ -323,6 +323,12 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         for (k = 0; k < 3; k++)
             z[k] = fx_depth_units(r->depth_bits, (int32_t)fx_offset_z(v[k]->z, zoff));
         fx_plane_init(t, &g, FX_PL_Z, z[0], z[1], z[2], row0);
+    }
+    if (r->span_kind == FX_SPAN_FILL) {   /* a constant colour: no plane is needed */
+        uint8_t rgba[4];
+        for (k = 0; k < 4; k++)
+            rgba[k] = (uint8_t)((uint32_t)(t->rgba[0][k] + 0x8000) >> 16);
+        fx_pixel_store_masked(r->color_format, t->fill, 0, rgba, 0xF);
     }
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
     if (!t->nonlinear && r->texturing && !fx_texel_planes(t, &g, row0))
@@ -706,6 +712,11 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
 {
     fx_frag_run *run = &r->work->run;
     int32_t z0 = 0, dz = 0;
+    if (r->span_kind == FX_SPAN_FILL) {
+        fx_pixel_fill_bytes(r->color_format, r->color + (uint32_t)(r->height - 1 - y) * r->color_stride,
+                            x0, x1 - x0, t->fill);
+        return;
+    }
     run->y = y;
     run->back = t->back;
     if (t->planes & (1u << FX_PL_Z)) {
@@ -720,33 +731,21 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
         fx_emit_linear(r, t, run, x0, x1);
 }
 
+/* Rows [row0, row1) between the walks: each row's span, then every walk and plane one
+ * row on. */
 static void fx_scan(const fx_raster *r, fx_tri *t, int32_t row0, int32_t row1)
 {
-    int32_t y, k;
+    int32_t y;
+    uint32_t k;
     for (y = row0; y < row1; y++) {
-        int32_t x0 = r->clip_x0, x1 = r->clip_x1;
-        int row_ok = 1;
-        for (k = 0; k < 3; k++) {
-            const fx_edge *e = &t->e[k];
-            if (e->kind > 0) {
-                if (e->walk.value > x0) x0 = (int32_t)e->walk.value;
-            } else if (e->kind < 0) {
-                if (e->walk.value < x1) x1 = (int32_t)e->walk.value;
-            } else if (!fx_edge_admits_row(e)) {
-                row_ok = 0;
-            }
-        }
-        if (row_ok && x0 < x1)
+        int32_t x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
+        int32_t x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+        if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1);
-        for (k = 0; k < 3; k++) {
-            fx_edge *e = &t->e[k];
-            e->b += e->db;
-            if (e->kind != 0)
-                fx_walk_step(&e->walk);
-        }
-        for (k = 0; k < FX_PL_COUNT; k++)
-            if (t->planes & (1u << k))
-                t->plane[k].row += t->plane[k].gy;
+        fx_walk_step(&t->left);
+        fx_walk_step(&t->right);
+        for (k = 0; k < t->nactive; k++)
+            t->plane[t->active[k]].row += t->plane[t->active[k]].gy;
     }
 }
 
@@ -798,6 +797,41 @@ static void fx_dirty_triangle(const fx_raster *r, const int32_t X[3], int32_t ro
         fx_dirty_add(r->dirty, x0, r->height - row1, x1, r->height - row0);
 }
 
+/* The two halves of a counter-clockwise triangle with snapped vertices X, Y, rows
+ * [row0, row1): below the middle vertex the long edge and the lower short one bound the
+ * spans, above it the long edge and the upper one.  A horizontal short edge leaves its
+ * half empty: a bottom edge's row of centres belongs to the upper half, and a top edge
+ * excludes its row (GL's rule). */
+static void fx_scan_halves(const fx_raster *r, fx_tri *t, const int32_t X[3], const int32_t Y[3],
+                           int32_t row0, int32_t row1)
+{
+    int32_t lo = 0, mid = 1, hi = 2, rowm, s;
+    fx_walk *longw, *shortw;
+    if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; }
+    if (Y[mid] > Y[hi]) { s = mid; mid = hi; hi = s; }
+    if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; }
+    /* the middle vertex left of the line lo -> hi: the long edge bounds on the right */
+    if (((int64_t)X[hi] - X[lo]) * ((int64_t)Y[mid] - Y[lo]) -
+            ((int64_t)Y[hi] - Y[lo]) * ((int64_t)X[mid] - X[lo]) > 0) {
+        longw = &t->right;
+        shortw = &t->left;
+    } else {
+        longw = &t->left;
+        shortw = &t->right;
+    }
+    rowm = fx_shr32(Y[mid] - 128 + 255, FX_SUBPIXEL_BITS);
+    rowm = rowm < row0 ? row0 : (rowm > row1 ? row1 : rowm);
+    fx_walk_init(longw, X[lo], Y[lo], X[hi], Y[hi], row0);
+    if (row0 < rowm && Y[mid] > Y[lo]) {
+        fx_walk_init(shortw, X[lo], Y[lo], X[mid], Y[mid], row0);
+        fx_scan(r, t, row0, rowm);
+    }
+    if (rowm < row1 && Y[hi] > Y[mid]) {
+        fx_walk_init(shortw, X[mid], Y[mid], X[hi], Y[hi], rowm);
+        fx_scan(r, t, rowm, row1);
+    }
+}
+
 void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
                         const fx_vtx *v2)
 {
@@ -806,7 +840,7 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
     int32_t X[3], Y[3], k;
     int64_t area2;
     int ccw;
-    int32_t row0, row1, yc;
+    int32_t row0, row1;
     if (r->rec) {
         fx_record_triangle(r, v0, v1, v2);
         return;
@@ -845,13 +879,9 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
     if (row0 >= row1)
         return;
     fx_dirty_triangle(r, X, row0, row1);
-    yc = 256 * row0 + 128;
-    fx_edge_init(&t->e[0], X[1], Y[1], X[2], Y[2], yc);
-    fx_edge_init(&t->e[1], X[2], Y[2], X[0], Y[0], yc);
-    fx_edge_init(&t->e[2], X[0], Y[0], X[1], Y[1], yc);
     t->back = (uint8_t)(ccw != r->front_ccw);
     t->r = r;
     fx_tri_setup(t, v, X, Y, r->offset ? fx_offset(r, v, X, Y, area2) : 0,
                  r->smooth ? NULL : v2, row0);
-    fx_scan(r, t, row0, row1);
+    fx_scan_halves(r, t, X, Y, row0, row1);
 }
