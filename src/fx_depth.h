@@ -11,15 +11,14 @@ static inline uint32_t fx_frag_depth(uint32_t z)
 }
 
 /* Depth test of the fragment at pixel x of depth row drow with z (buffer units,
- * FX_Z_FRAC fraction bits) against a `bits`-bit buffer by comparison `func`, writing on
- * a pass when `write`; 1 if the fragment passes.  A span whose stores could alias the
- * raster passes func and write as locals. */
+ * FX_Z_FRAC fraction bits, within [0, 2^bits - 1] (the rasterizer cuts runs where
+ * polygon offset takes the plane outside: fx_span_run) against a `bits`-bit buffer by
+ * comparison `func`, writing on a pass when `write`; 1 if the fragment passes.  A span
+ * whose stores could alias the raster passes func and write as locals. */
 static FX_ALWAYS_INLINE int fx_depth_test(uint8_t *drow, int32_t x, uint32_t z, uint32_t bits,
                                           uint8_t func, uint8_t write)
 {
-    /* polygon offset may take the plane outside [0, 1]: GL clamps the fragment */
-    int32_t zs = (int32_t)z, top = (int32_t)((((uint32_t)1 << bits) - 1u) << FX_Z_FRAC);
-    uint32_t frag = fx_frag_depth((uint32_t)(zs < 0 ? 0 : (zs > top ? top : zs)));
+    uint32_t frag = fx_frag_depth(z);
     if (bits == 16) {
         uint16_t *d = (uint16_t *)(void *)drow + x;
         if (!fx_compare(func, frag, *d))

@@ -24,6 +24,25 @@ static inline uint32_t fx_bytes_per_pixel(fx_format f)
     return (f == FX_RGB565 || f == FX_RGB565_BE) ? 2u : 4u;
 }
 
+/* The 565 format whose byte order is this machine's: a whole pixel of it, or of the
+ * other one byte-swapped, is one 16-bit access (the buffers are 2-aligned, fixel.h).
+ * Elsewhere (byte order unknown) pixels are accessed byte by byte: the same bytes. */
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__) && defined(__GNUC__)
+#if __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#define FX_NATIVE_565 FX_RGB565
+#elif __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+#define FX_NATIVE_565 FX_RGB565_BE
+#endif
+#endif
+#ifdef FX_NATIVE_565
+typedef uint16_t fx_half __attribute__((__may_alias__));
+
+static inline uint32_t fx_native565(fx_format f, uint32_t v)
+{
+    return f == FX_NATIVE_565 ? v : ((v >> 8) | (v << 8)) & 0xFFFFu;
+}
+#endif
+
 /* Stores rgba at pixel x of a row, channel by channel under mask (bit 0 R .. bit 3 A).
  * Formats without alpha ignore A; XRGB8888's X byte is written 0xFF. */
 static inline void fx_pixel_store_masked(fx_format f, uint8_t *row, int32_t x,
@@ -44,8 +63,14 @@ static inline void fx_pixel_store_masked(fx_format f, uint8_t *row, int32_t x,
         p[3] = 0xFF;
         break;
     default: {
-        uint32_t lo = f == FX_RGB565 ? 0u : 1u;
-        uint32_t old = (uint32_t)p[lo] | (uint32_t)p[lo ^ 1u] << 8;
+        uint32_t lo = f == FX_RGB565 ? 0u : 1u, old;
+#ifdef FX_NATIVE_565
+        if (mask == 0xF) {
+            *(fx_half *)(void *)p = (uint16_t)fx_native565(f, fx_pack565(rgba));
+            break;
+        }
+#endif
+        old = (uint32_t)p[lo] | (uint32_t)p[lo ^ 1u] << 8;
         uint32_t keep = (mask & 1 ? 0u : 0xF800u) | (mask & 2 ? 0u : 0x07E0u) |
                         (mask & 4 ? 0u : 0x001Fu);
         uint32_t v = (old & keep) | (fx_pack565(rgba) & ~keep);
@@ -68,8 +93,12 @@ static inline void fx_pixel_load(fx_format f, const uint8_t *row, int32_t x, uin
         rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = 255;
         break;
     default: {
+#ifdef FX_NATIVE_565
+        uint32_t v = fx_native565(f, *(const fx_half *)(const void *)p);
+#else
         uint32_t lo = f == FX_RGB565 ? 0u : 1u;
         uint32_t v = (uint32_t)p[lo] | (uint32_t)p[lo ^ 1u] << 8;
+#endif
         rgba[0] = fx_from5(v >> 11);
         rgba[1] = fx_from6((v >> 5) & 63u);
         rgba[2] = fx_from5(v & 31u);
