@@ -83,7 +83,7 @@ TOOLS_MK := tools/tools.mk
 deps:
 	@sh tools/setup-deps.sh
 
-test: deps check-core unit unit-san unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e
+test: deps check-core unit unit-san unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits
 
 clean:
 	rm -rf $(OUT)

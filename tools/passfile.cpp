@@ -587,6 +587,18 @@ uint32_t channel_of(uint32_t v, const Channel &c) { return (v >> c.shift) & ((1u
 
 const size_t kMaxCommands = 4000000;
 const uint32_t kMaxVertices = 65536;
+// Memory is bounded by bytes, not by counts alone (issue 17, T2): the input, each
+// logical line (continuations joined) and an estimate of what parsing builds from it
+// (commands with their index lists, vertex blocks, texture levels) each have a limit,
+// and going over one fails at once with file:line instead of ending in bad_alloc.
+const size_t kMaxFileBytes = size_t(64) << 20;
+const size_t kMaxLineBytes = size_t(1) << 20;
+const size_t kMaxParsedBytes = size_t(512) << 20;
+
+size_t command_bytes(const Command &c) {
+    return sizeof(Command) + c.a.size() * sizeof(Arg) + c.idx8.size() + 2 * c.idx16.size() +
+           4 * c.idx.size();
+}
 
 class Parser {
 public:
@@ -599,6 +611,18 @@ private:
         err_ = path_ + ":" + std::to_string(line) + ": " + msg;
         return false;
     }
+    // Counts n more bytes of parsed data against kMaxParsedBytes (multiplied by `times`
+    // copies, without overflow); false after fail() when they do not fit.
+    bool charge(int line, size_t n, size_t times, const char *what) {
+        size_t room = kMaxParsedBytes - parsed_bytes_;
+        if (n != 0 && (times > room / n || n * times > room))
+            return fail(line, "the parsed data would pass the parser's " +
+                                  std::to_string(kMaxParsedBytes >> 20) + " MiB limit (" +
+                                  what + ")");
+        parsed_bytes_ += n * times;
+        return true;
+    }
+    size_t parsed_bytes_ = 0;
     bool line(int ln, const std::vector<std::string> &tok);
     bool parse_args(int ln, const Compiled &c, const std::vector<std::string> &tok, Parsed &p);
     bool vertex(int ln, const std::vector<std::string> &tok);
@@ -768,6 +792,9 @@ bool Parser::vertex(int ln, const std::vector<std::string> &tok) {
     }
     if (b.verts.size() >= kMaxVertices)
         return fail(ln, "too many vertices in one block (at most 65536)");
+    // the vertex, then its copies in the block's arrays (positions, colours, 2 texture
+    // units in doubles and S15.16) and the window vertices a renderer builds
+    if (!charge(ln, 4 * sizeof v, 1, "vertex blocks")) return false;
     b.verts.push_back(v);
     return true;
 }
@@ -919,6 +946,7 @@ bool Parser::emit_draw(int ln, const char *name, int array, Sym mode,
         c.first = first;
         c.count = count;
     }
+    if (!charge(ln, command_bytes(c), 1, "draw commands")) return false;
     f_.cmds.push_back(c);
     return true;
 }
@@ -935,6 +963,12 @@ bool Parser::finish_block(int ln) {
         }
         if (f_.cmds.size() + body * (b.times - 1) > kMaxCommands)
             return fail(b.line, "repeat unrolls to more than 4000000 commands");
+        size_t body_bytes = 0;
+        for (size_t k = 0; k < body; k++) body_bytes += command_bytes(f_.cmds[b.cmd_start + k]);
+        if (!charge(b.line, body_bytes, b.times - 1, "the repeat unrolled")) {
+            f_.cmds.resize(b.cmd_start);
+            return false;
+        }
         for (uint32_t t = 1; t < b.times; t++)
             for (size_t k = 0; k < body; k++) f_.cmds.push_back(f_.cmds[b.cmd_start + k]);
         return true;
@@ -1126,6 +1160,10 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
         int64_t w = p.a[2].i, h = p.a[3].i;
         if (w < 1 || h < 1 || w > 2048 || h > 2048)
             return fail(ln, "texture size must be 1..2048 in each dimension");
+        // the packed levels of a whole chain (4/3 of level 0), and the renderers' bytes
+        if (!charge(ln, static_cast<size_t>(w) * static_cast<size_t>(h) * 4u * 2u, 1,
+                    "textures"))
+            return false;
         Block b;
         b.kind = Kind::TextureDecl;
         b.line = ln;
@@ -1169,6 +1207,7 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
             if (cmd.texture < 0)
                 return fail(ln, "no texture named '" + p.a[0].s + "' (declare it first)");
         }
+        if (!charge(ln, command_bytes(cmd), 1, "commands")) return false;
         f_.cmds.push_back(cmd);
         header_open_ = false;
         return true;
@@ -1200,6 +1239,7 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
         cmd.line = ln;
         cmd.name = c.spec->name;
         cmd.a = p.a;
+        if (!charge(ln, command_bytes(cmd), 1, "commands")) return false;
         f_.cmds.push_back(cmd);
         header_open_ = false;
         return true;
@@ -1403,6 +1443,12 @@ bool Parser::run(const std::string &text, std::string &err) {
         while (!raw.empty() && (raw.back() == ' ' || raw.back() == '\t' || raw.back() == '\r'))
             raw.pop_back();
         if (joined.empty()) start_ln = ln;
+        if (joined.size() + raw.size() > kMaxLineBytes) {
+            fail(start_ln, "line longer than " + std::to_string(kMaxLineBytes) +
+                               " bytes (continuations included)");
+            err = err_;
+            return false;
+        }
         if (!raw.empty() && raw.back() == '\\') {
             raw.pop_back();
             joined += raw + " ";
@@ -1536,6 +1582,11 @@ const char *driver_name(int d) { return d == DRIVER_SOFTPIPE ? "softpipe" : "llv
 bool parse_text(const std::string &path, const std::string &text, File &out, std::string &err) {
     out = File();
     out.path = path;
+    if (text.size() > kMaxFileBytes) {
+        err = path + ": " + std::to_string(text.size()) + " bytes, more than the " +
+              std::to_string(kMaxFileBytes >> 20) + " MiB a pass file may have";
+        return false;
+    }
     Parser p(path, out);
     return p.run(text, err);
 }
@@ -1546,9 +1597,18 @@ bool parse_file(const std::string &path, File &out, std::string &err) {
         err = path + ": cannot open: " + std::strerror(errno);
         return false;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse_text(path, ss.str(), out, err);
+    // read at most one byte past the limit: a huge file fails without being loaded
+    std::string text;
+    char buf[65536];
+    while (in && text.size() <= kMaxFileBytes) {
+        in.read(buf, sizeof buf);
+        text.append(buf, static_cast<size_t>(in.gcount()));
+    }
+    if (in.bad()) {
+        err = path + ": cannot read: " + std::strerror(errno);
+        return false;
+    }
+    return parse_text(path, text, out, err);
 }
 
 }  // namespace pf

@@ -364,6 +364,41 @@ bool FixelRenderer::setup(std::string &err) {
     return true;
 }
 
+bool FixelRenderer::over_limit(const pf::Command &c, std::string &err) {
+    if (max_seconds_ <= 0) return false;
+    double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (t <= max_seconds_) return false;
+    err = f_.path + ":" + std::to_string(c.line) + ": work limit: rendering took more than " +
+          std::to_string(static_cast<long>(max_seconds_)) + " s, stopped at '" + c.name +
+          "' (raise it with --max-seconds)";
+    return true;
+}
+
+// A draw of a triangle list or strip in parts of kDrawChunk triangles, the work limit
+// checked between them; strips restart at even triangles, so every part keeps the
+// winding and the provoking vertex the whole draw gives each triangle.  wv: the
+// window vertices of a window array's draw (drawn from, not the arrays).
+bool FixelRenderer::draw_parts(const pf::Command &c, fx_enum mode, const fx_window_vertex *wv,
+                               std::string &err) {
+    fx_context *ctx = ctx_.get();
+    bool strip = mode == FX_TRIANGLE_STRIP;
+    uint32_t tris = strip ? (c.count >= 3 ? c.count - 2 : 0) : c.count / 3;
+    for (uint32_t t0 = 0; t0 < tris; t0 += kDrawChunk) {
+        uint32_t n = std::min<uint32_t>(kDrawChunk, tris - t0);
+        uint32_t at = strip ? t0 : 3 * t0, verts = strip ? n + 2 : 3 * n;
+        if (wv)
+            fx_draw_window(ctx, mode, wv + at, verts);
+        else if (c.op == pf::Op::DrawArrays)
+            fx_draw_arrays(ctx, mode, c.first + at, verts);
+        else if (c.itype == pf::Sym::Ubyte)
+            fx_draw_elements(ctx, mode, verts, FX_UNSIGNED_BYTE, c.idx8.data() + at);
+        else
+            fx_draw_elements(ctx, mode, verts, FX_UNSIGNED_SHORT, c.idx16.data() + at);
+        if (!check(&c, "", err) || over_limit(c, err)) return false;
+    }
+    return true;
+}
+
 bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
     fx_context *ctx = ctx_.get();
     const pf::Array &a = f_.arrays[static_cast<size_t>(c.array)];
@@ -381,11 +416,14 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
             for (fx_window_vertex &v : wv)
                 for (int k = 0; k < 4; k++) v.tex[u][k] = current_tc_[u][k];
         }
+        bool parts = max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN;
         if (c.op == pf::Op::DrawArrays) {
+            if (parts) return draw_parts(c, mode, wv.data() + c.first, err);
             fx_draw_window(ctx, mode, wv.data() + c.first, c.count);
         } else {
             scratch_.clear();
             for (uint32_t i : c.idx) scratch_.push_back(wv[i]);
+            if (parts) return draw_parts(c, mode, scratch_.data(), err);
             fx_draw_window(ctx, mode, scratch_.data(), static_cast<uint32_t>(scratch_.size()));
         }
         return check(&c, "", err);
@@ -408,6 +446,8 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
             fx_texcoord_array(ctx, u, 4, FX_FIXED_TYPE, 0, 0, FX_ONE, nullptr);
     }
     if (!check(&c, "", err)) return false;
+    if (max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN)
+        return draw_parts(c, mode, nullptr, err);
     if (c.op == pf::Op::DrawArrays) {
         fx_draw_arrays(ctx, mode, c.first, c.count);
     } else if (c.itype == pf::Sym::Ubyte) {
@@ -479,8 +519,10 @@ bool FixelRenderer::end_frame(std::string &err) {
 bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
     fx_context *ctx = ctx_.get();
     using pf::Op;
+    start_ = std::chrono::steady_clock::now();
     if (band_rows_ > 0 && !begin_frame(err)) return false;
     for (const pf::Command &c : f_.cmds) {
+        if (over_limit(c, err)) return false;
         const std::vector<pf::Arg> &a = c.a;
         switch (c.op) {
         case Op::Viewport:

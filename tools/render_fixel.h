@@ -2,6 +2,7 @@
 #ifndef FIXEL_TOOLS_RENDER_FIXEL_H
 #define FIXEL_TOOLS_RENDER_FIXEL_H
 
+#include <chrono>
 #include <memory>
 #include <set>
 #include <tuple>
@@ -31,6 +32,13 @@ public:
     // Every draw through the general span (fx_force_general_spans; the file's own
     // force_general_spans commands are then ignored), set before setup.
     void set_force_general(bool on) { force_general_ = on; }
+    // A work limit for run() (issue 17, T3): past `seconds` of rendering (0: none) it
+    // stops with "file:line: work limit ..." at the command (or the part of a large draw)
+    // that crossed it.  Draws of more than kDrawChunk triangles are then drawn in parts
+    // of that many (triangle lists and strips; the same triangles in the same order, so
+    // the same bytes) so that even one enormous draw stops on time.
+    void set_work_limit(double seconds) { max_seconds_ = seconds; }
+    static constexpr uint32_t kDrawChunk = 256;
     // The spans the draws of the last run chose: (span kind, fast case, colour format)
     // as the state key picked them (fixel_work.h's fx_raster, read after each draw).
     const std::set<std::tuple<int, int, int>> &spans_used() const { return spans_; }
@@ -40,6 +48,9 @@ public:
 
 private:
     bool check(const pf::Command *c, const char *what, std::string &err);
+    bool over_limit(const pf::Command &c, std::string &err);
+    bool draw_parts(const pf::Command &c, fx_enum mode, const fx_window_vertex *wv,
+                    std::string &err);
     bool draw(const pf::Command &c, std::string &err);
     bool begin_frame(std::string &err);
     bool end_frame(std::string &err);
@@ -52,6 +63,8 @@ private:
     fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};
     // Band mode: band buffers (the attached ones), the arena, the next band expected.
     bool force_general_ = false;
+    double max_seconds_ = 0;
+    std::chrono::steady_clock::time_point start_;
     std::set<std::tuple<int, int, int>> spans_;
     int band_rows_ = 0;
     bool frame_per_pass_ = true;

@@ -50,6 +50,12 @@ mipmap-test: $(OUT)/fixel-mipmap $(LIB) tests/mipmap/test_mipmap.c
 	$(CC) $(HOST_CFLAGS) -I$(MIPMAP_T) tests/mipmap/test_mipmap.c $(LIB) -o $(MIPMAP_T)/test_mipmap
 	$(MIPMAP_T)/test_mipmap
 
+# Issue 17 (T1-T4, L1): the tools under enormous inputs, endless work and failing or
+# full disks (tests/tools/test-tool-limits; about a minute): each case must fail fast,
+# non-zero, with file:line or path: reason, within 3 GiB, keeping earlier outputs.
+tool-limits: $(OUT)/fixel-sim $(OUT)/fixel-lightmap $(OUT)/fixel-panel
+	$(PYTHON) tests/tools/test-tool-limits --bin $(OUT) --out $(OUT)/tool-limits
+
 # fixel-sim last: the OSMesa side still builds while the core does not.
 TOOLS_BIN := $(OUT)/fixel-ref $(OUT)/fixel-compare $(OUT)/fixel-sim
 
