@@ -52,7 +52,15 @@
 /* The fast spans (span.c's fx_span_fast), per colour format:
  * X(case name, depth bits, blend class, stencil test, extras).  depth bits 0: no depth
  * test; extras: the alpha test or fog on, with depth, stencil and blend read at run time
- * (one instance per format). */
+ * (one instance per format).  The size builds (FX_CFG_FAST_SPANS 1) keep the 2D and
+ * 16-bit depth cases without additive blending. */
+#if FX_CFG_FAST_SPANS == 1
+#define FX_FAST_PLAIN_CASES(X) \
+    X(FX_FAST_OPAQUE, 0, FX_BLEND_NONE, 0, 0) \
+    X(FX_FAST_BLEND, 0, FX_BLEND_ALPHA, 0, 0) \
+    X(FX_FAST_D16, 16, FX_BLEND_NONE, 0, 0) \
+    X(FX_FAST_D16_BLEND, 16, FX_BLEND_ALPHA, 0, 0)
+#else
 #define FX_FAST_PLAIN_CASES(X) \
     X(FX_FAST_OPAQUE, 0, FX_BLEND_NONE, 0, 0) \
     X(FX_FAST_BLEND, 0, FX_BLEND_ALPHA, 0, 0) \
@@ -63,7 +71,10 @@
     X(FX_FAST_D24, 24, FX_BLEND_NONE, 0, 0) \
     X(FX_FAST_D24_BLEND, 24, FX_BLEND_ALPHA, 0, 0) \
     X(FX_FAST_D24_ADD, 24, FX_BLEND_ADDITIVE, 0, 0)
-#if FX_CFG_STENCIL
+#endif
+#if FX_CFG_STENCIL && FX_CFG_FAST_SPANS == 1
+#define FX_FAST_STENCIL_CASES(X) X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0)
+#elif FX_CFG_STENCIL
 #define FX_FAST_STENCIL_CASES(X) \
     X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0) \
     X(FX_FAST_D24_STENCIL, 24, FX_BLEND_NONE, 1, 0)

@@ -593,68 +593,43 @@ static void fx_run_depth(fx_frag_run *run, int32_t x0, int32_t z0, int32_t dz)
     run->dz = dz;
 }
 
-/* The run moved k pixels on (its values stepped k times, texel coordinates modulo 2^32
- * as the spans step them). */
-static void fx_run_advance(fx_frag_run *run, int32_t k)
+/* The run moved one pixel on (its values stepped once, texel coordinates modulo 2^32 as
+ * the spans step them). */
+static void fx_run_advance(fx_frag_run *run)
 {
     uint32_t i;
-    run->x += k;
-    run->n -= k;
-    run->z = (int32_t)((uint32_t)run->z + (uint32_t)k * (uint32_t)run->dz);
+    run->x++;
+    run->n--;
+    run->z += run->dz;
     for (i = 0; i < 4; i++)
-        run->c[i] += k * run->dc[i];
+        run->c[i] += run->dc[i];
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
-        run->u[i] = (int32_t)((uint32_t)run->u[i] + (uint32_t)k * (uint32_t)run->du[i]);
-        run->v[i] = (int32_t)((uint32_t)run->v[i] + (uint32_t)k * (uint32_t)run->dv[i]);
-        run->lod[i] += k * run->dlod[i];
+        run->u[i] = (int32_t)((uint32_t)run->u[i] + (uint32_t)run->du[i]);
+        run->v[i] = (int32_t)((uint32_t)run->v[i] + (uint32_t)run->dv[i]);
+        run->lod[i] += run->dlod[i];
     }
-    run->fog += k * run->dfog;
+    run->fog += run->dfog;
 }
 
-/* Pixels of the run before the first whose depth z + k dz has crossed bound (moving by
- * dz != 0 towards or away from it), 0..n. */
-static int32_t fx_run_until(int64_t z, int64_t dz, int64_t bound, int32_t n, int below)
-{
-    int64_t k;
-    /* below: pixels while z + k dz < bound; else while z + k dz > bound */
-    if (below ? z >= bound : z <= bound) return 0;
-    if (below ? dz <= 0 : dz >= 0) return n;
-    k = below ? (bound - z + dz - 1) / dz : (z - bound + (-dz) - 1) / (-dz);
-    return k < n ? (int32_t)k : n;
-}
-
-/* Hands a run to the span function with its depth within the buffer's range: where
- * polygon offset takes the plane outside [0, 1] the fragments clamp (GL 3.5.5), so the
- * run is cut there and the outer parts get the clamped depth as a constant. */
+/* Hands a run to the span function with its depth within the buffer's range.  Where
+ * polygon offset takes the plane outside [0, 1] the fragments clamp (GL 3.5.5): such a
+ * run (rare) goes pixel by pixel with each depth clamped, so no span needs the clamp. */
 static void fx_span_run(const fx_raster *r, fx_frag_run *run)
 {
     const int64_t top = (int64_t)((((uint32_t)1 << r->depth_bits) - 1u) << FX_Z_FRAC);
-    int64_t z = run->z, dz = run->dz, last = z + dz * (run->n - 1);
-    int32_t dz0 = run->dz, k;
+    int64_t z = run->z, last = z + (int64_t)run->dz * (run->n - 1);
     if (!r->depth_test || (z >= 0 && z <= top && last >= 0 && last <= top)) {
         fx_span(r, run);
         return;
     }
     while (run->n > 0) {
-        int64_t zc = run->z;
-        int32_t n = run->n;
-        if (zc < 0 || zc > top) {
-            /* an outer part: clamped depth, as a constant */
-            k = zc < 0 ? fx_run_until(zc, dz, 0, n, 1) : fx_run_until(zc, dz, top, n, 0);
-            run->n = k;
-            run->z = zc < 0 ? 0 : (int32_t)top;
-            run->dz = 0;
-        } else {
-            /* the inner part: until it leaves through either end */
-            int32_t a = fx_run_until(zc, dz, -1, n, 0), b = fx_run_until(zc, dz, top + 1, n, 1);
-            k = a < b ? a : b;
-            run->n = k;
-        }
+        int32_t n = run->n, zc = run->z;
+        run->n = 1;
+        run->z = fx_clamp32(zc, 0, (int32_t)top);
         fx_span(r, run);
-        run->z = (int32_t)zc;
-        run->dz = dz0;
         run->n = n;
-        fx_run_advance(run, k);
+        run->z = zc;
+        fx_run_advance(run);
     }
 }
 
