@@ -19,7 +19,7 @@ EMB_SCR  := embedded/scripts
 # name: compiler prefix, architecture flags.  mcu targets get the stack and FPU checks.
 EMB_MCU    := m0plus m3 m4f m7 rv32imc
 EMB_LINUX  := armhf aarch64
-EMB_CORE_TARGETS := $(EMB_MCU) $(EMB_LINUX)
+EMB_CORE_TARGETS := $(EMB_MCU) m4f-speed $(EMB_LINUX)
 
 m0plus_PREFIX  := arm-none-eabi-
 m0plus_ARCH    := -mcpu=cortex-m0plus -mthumb -mfloat-abi=soft
@@ -36,10 +36,16 @@ armhf_ARCH     := -mgeneral-regs-only
 aarch64_PREFIX := aarch64-linux-gnu-
 aarch64_ARCH   := -mgeneral-regs-only
 # The hard-float builds whose objects are scanned for FPU instructions (nm cannot see them).
-EMB_FPU_SCAN   := m4f m7
+EMB_FPU_SCAN   := m4f m7 m4f-speed
+# GCC 12 uses VFP d-registers as 64-bit scratch in integer code on hard-float builds
+# (vldr of a 64-bit literal, vpush/vpop spills: seen in fx_rotate at -Os and in the
+# rasterizer at -O2); the core does no floating point, so its objects are compiled with
+# -mgeneral-regs-only (the ABI stays hard-float): firmware need not enable or save the FPU
+# for it.  The FPU scan then checks the flag holds.
+EMB_CORE_GRO   := $(EMB_FPU_SCAN)
 # Where the stack bound must stay within budget (SPEC.md 4: Cortex-M4 -Os); the other
 # mcu targets are measured and reported.
-EMB_STACK_TARGETS ?= m4f
+EMB_STACK_TARGETS ?= m4f m4f-speed
 EMB_STACK_BUDGET  ?= 1024
 # Core functions whose indirect calls go to a callback the caller supplies (fx_band_fn):
 # the callback runs on the caller's stack budget, so the bound leaves it out (reported).
@@ -47,11 +53,27 @@ EMB_STACK_CALLBACKS ?= fx_frame_end
 EMB_FLASH_TARGET  := m4f
 EMB_FLASH_BUDGET  ?= 32768
 
-EMB_CORE_OPT_mcu   := -Os -ffunction-sections -fdata-sections
+# The two flash profiles (docs/embedded.md section 3): "size" is what every
+# microcontroller build uses (-Os, the RGB565_BE fast spans only), "speed" the -O2 build
+# with every fast and textured span.  Both are gates on Cortex-M4: flash within
+# EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
+EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1
+EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=2
+EMB_CORE_OPT_mcu   := $(EMB_PROFILE_size) -ffunction-sections -fdata-sections
+EMB_CORE_OPT_speed := $(EMB_PROFILE_speed) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_linux := -O2 -ffunction-sections -fdata-sections
 EMB_CORE_CFLAGS = $(CORE_WARN) -ffreestanding -fno-builtin -Iinclude -fstack-usage -fcallgraph-info=su
 
-emb_kind = $(if $(filter $(1),$(EMB_MCU)),mcu,linux)
+# Speed-profile builds "<target>-speed": m4f-speed is checked and sized in make embedded;
+# the m0plus and rv32imc ones are built for make embedded-bench only.
+EMB_SPEED_BASES   := m4f m0plus rv32imc
+EMB_SPEED_TARGETS := $(addsuffix -speed,$(EMB_SPEED_BASES))
+$(foreach t,$(EMB_SPEED_BASES),$(eval $(t)-speed_PREFIX := $($(t)_PREFIX))$(eval $(t)-speed_ARCH := $($(t)_ARCH)))
+EMB_SPEED_FLASH_TARGET := m4f-speed
+EMB_SPEED_FLASH_BUDGET ?= 65536
+
+emb_kind = $(if $(filter $(1),$(EMB_MCU)),mcu,$(if $(filter $(1),$(EMB_SPEED_TARGETS)),mcu,linux))
+emb_opt  = $(if $(filter $(1),$(EMB_SPEED_TARGETS)),$(EMB_CORE_OPT_speed),$(EMB_CORE_OPT_$(call emb_kind,$(1))))
 emb_objs = $(patsubst src/%.c,$(EMB)/$(1)/core/%.o,$(CORE_SRC))
 
 # ---- core cross builds -----------------------------------------------------------------
@@ -59,7 +81,7 @@ define EMB_CORE_TEMPLATE
 $(EMB)/$(1)/core/%.o: src/%.c $$(wildcard src/*.h) $(wildcard include/*.h)
 	@mkdir -p $$(dir $$@)
 	@echo "  CC [$(1)] $$<"
-	@$$($(1)_PREFIX)gcc $$(EMB_CORE_CFLAGS) $$(EMB_CORE_OPT_$(call emb_kind,$(1))) $$($(1)_ARCH) $$(EMB_CFG) -c $$< -o $$@
+	@$$($(1)_PREFIX)gcc $$(EMB_CORE_CFLAGS) $$(call emb_opt,$(1)) $$($(1)_ARCH) $(if $(filter $(1),$(EMB_CORE_GRO)),-mgeneral-regs-only) $$(EMB_CFG) -c $$< -o $$@
 
 $(EMB)/$(1)/libfixel.a: $(call emb_objs,$(1))
 	rm -f $$@
@@ -78,7 +100,7 @@ $(EMB)/$(1)/mem.o: embedded/fw/mem.c
 	@mkdir -p $$(dir $$@)
 	$$($(1)_PREFIX)gcc $$(EMB_FW_CFLAGS) -Os $$($(1)_ARCH) -fstack-usage -fcallgraph-info=su -c $$< -o $$@
 endef
-$(foreach t,$(EMB_CORE_TARGETS),$(eval $(call EMB_CORE_TEMPLATE,$(t))))
+$(foreach t,$(EMB_CORE_TARGETS) m0plus-speed rv32imc-speed,$(eval $(call EMB_CORE_TEMPLATE,$(t))))
 
 # ---- the 16-bit-int target: built and reported, not (yet) a gate ----------------------
 EMB_AVR_CC   ?= avr-gcc
@@ -98,7 +120,7 @@ define EMB_CFG_TEMPLATE
 $(EMB)/cfg-$(1)/core/%.o: src/%.c $$(wildcard src/*.h) $(wildcard include/*.h)
 	@mkdir -p $$(dir $$@)
 	@echo "  CC [$(EMB_FLASH_TARGET) $(1)=0] $$<"
-	@$$($(EMB_FLASH_TARGET)_PREFIX)gcc $$(EMB_CORE_CFLAGS) $$(EMB_CORE_OPT_mcu) $$($(EMB_FLASH_TARGET)_ARCH) -D$(1)=0 -c $$< -o $$@
+	@$$($(EMB_FLASH_TARGET)_PREFIX)gcc $$(EMB_CORE_CFLAGS) $$(EMB_CORE_OPT_mcu) $$($(EMB_FLASH_TARGET)_ARCH) -mgeneral-regs-only -D$(1)=0 -c $$< -o $$@
 $(EMB)/cfg-$(1)/built: $(patsubst src/%.c,$(EMB)/cfg-$(1)/core/%.o,$(CORE_SRC))
 	@touch $$@
 endef
@@ -108,7 +130,8 @@ $(EMB)/sizes.md: $(foreach t,$(EMB_CORE_TARGETS),$(EMB)/$(t)/libfixel.a) \
                  $(foreach o,$(EMB_CFG_HONOURED),$(EMB)/cfg-$(o)/built) $(EMB_SCR)/sizes.py
 	$(EMB_PY) $(EMB_SCR)/sizes.py --emb $(EMB) --targets "$(EMB_CORE_TARGETS)" \
 	    --size-tool arm-none-eabi-size --flash-target $(EMB_FLASH_TARGET) \
-	    --flash-budget $(EMB_FLASH_BUDGET) --options "$(EMB_CFG_OPTIONS)" \
+	    --flash-budget $(EMB_FLASH_BUDGET) --budget $(EMB_SPEED_FLASH_TARGET)=$(EMB_SPEED_FLASH_BUDGET) \
+	    --options "$(EMB_CFG_OPTIONS)" \
 	    --honoured "$(EMB_CFG_HONOURED)" --out $@.tmp && mv $@.tmp $@ || { cat $@.tmp; exit 1; }
 
 # ---- scene tables: pass files recorded on the host --------------------------------------
@@ -177,7 +200,13 @@ $(EMB)/host/run-%.txt: $(EMB)/host/player-%
 
 # Bare-metal firmware: one image per machine (core objects of the matching target).
 # machine: core target, linker script, startup, arena bytes, scene set, qemu command.
-EMB_MACHINES := an385 an386 an500 microbit virt32
+EMB_MACHINES := an385 an386 an386speed an500 microbit virt32
+# an386speed: the Cortex-M4 image with the speed-profile core (-O2, FX_CFG_FAST_SPANS 2)
+an386speed_CORE  := m4f-speed
+an386speed_LD    := embedded/fw/mps2.ld
+an386speed_START := embedded/fw/startup_cm.c
+an386speed_ARENA := 2097152
+an386speed_SET   := full
 an385_CORE    := m3
 an386_CORE    := m4f
 an500_CORE    := m7
@@ -207,6 +236,7 @@ virt32_FWFLAGS := -Wa,-march=rv32imc_zicsr
 EMB_SEMI := -semihosting-config enable=on,target=native -nographic -monitor none -serial none
 an385_QEMU    := qemu-system-arm -M mps2-an385 $(EMB_SEMI)
 an386_QEMU    := qemu-system-arm -M mps2-an386 $(EMB_SEMI)
+an386speed_QEMU := $(an386_QEMU)
 an500_QEMU    := qemu-system-arm -M mps2-an500 $(EMB_SEMI)
 microbit_QEMU := qemu-system-arm -M microbit $(EMB_SEMI)
 virt32_QEMU   := qemu-system-riscv32 -M virt -bios none $(EMB_SEMI)
@@ -289,6 +319,72 @@ $(EMB)/bench-m4f/ipp.md: $(EMB)/bench-m4f/bench.elf $(EMB_PLUGIN) $(EMB_SCR)/ipp
 	$(EMB_PY) $(EMB_SCR)/ipp.py --elf $< --plugin $(EMB_PLUGIN) --prefix $(m4f_PREFIX) \
 	    --lib $(EMB)/m4f/libfixel.a --qemu "$(an386_QEMU)" --host-bin $(EMB)/bench-host/bench --out $@
 
+# ---- peer scenes (issue 15): instructions per written pixel on M4, M0+ and rv32imc ---------
+# The five scenes of embedded/fw/peer_scenes.c (and d75/d50 for the set-up fit) at 320x240
+# RGB565_BE + D16, one image per core and profile: size (-Os core and firmware) and speed
+# (-O2).  M0+ code (ARMv6-M: no divide instruction) runs on mps2-an385, whose Cortex-M3
+# executes it as is and has the RAM the frame needs (the micro:bit's 16 KB do not hold it).
+EMB_PEER_SRC  := embedded/fw/peer_bench.c embedded/fw/peer_scenes.c embedded/fxp_fmt.c embedded/fw/semihost.c
+EMB_PEER_DEP  := $(EMB_PEER_SRC) embedded/fw/peer_scenes.h embedded/fxp_fmt.h embedded/fxp_hash.h \
+                 embedded/fw/semihost.h embedded/fw/mem_fast.c
+# run: core build, firmware optimisation, machine whose linker script, start-up and qemu it uses
+EMB_PEER_RUNS := m4f-Os m4f-O2 m0plus-Os m0plus-O2 rv32imc-Os rv32imc-O2
+m4f-Os_CORE     := m4f
+m4f-O2_CORE     := m4f-speed
+m0plus-Os_CORE  := m0plus
+m0plus-O2_CORE  := m0plus-speed
+rv32imc-Os_CORE := rv32imc
+rv32imc-O2_CORE := rv32imc-speed
+m4f-Os_MACHINE     := an386
+m4f-O2_MACHINE     := an386
+m0plus-Os_MACHINE  := an385
+m0plus-O2_MACHINE  := an385
+rv32imc-Os_MACHINE := virt32
+rv32imc-O2_MACHINE := virt32
+# RISC-V runs from one RAM region (code and data: the linker's RWX warning is expected)
+EMB_PEER_LDFLAGS_virt32 := -Wl,--no-warn-rwx-segments
+emb_peer_arch = $($(patsubst %-speed,%,$($(1)_CORE))_ARCH)
+emb_peer_prefix = $($($(1)_CORE)_PREFIX)
+define EMB_PEER_TEMPLATE
+$(EMB)/peer-$(1)/peer.elf: $(EMB_PEER_DEP) $$($$($(1)_MACHINE)_START) $$($$($(1)_MACHINE)_LD) $(EMB)/$$($(1)_CORE)/libfixel.a
+	@mkdir -p $$(dir $$@)
+	$$(call emb_peer_prefix,$(1))gcc $$(EMB_FW_CFLAGS) -Werror -fno-strict-aliasing -$(lastword $(subst -, ,$(1))) -g \
+	    $$(call emb_peer_arch,$(1)) $$($$($(1)_MACHINE)_FWFLAGS) -Iembedded/fw -nostdlib -nostartfiles -Lembedded/fw \
+	    -T $$($$($(1)_MACHINE)_LD) -Wl,--gc-sections $$(EMB_PEER_LDFLAGS_$$($(1)_MACHINE)) $(EMB_PEER_SRC) embedded/fw/mem_fast.c $$($$($(1)_MACHINE)_START) \
+	    $(EMB)/$$($(1)_CORE)/libfixel.a -lgcc -o $$@
+endef
+$(foreach r,$(EMB_PEER_RUNS),$(eval $(call EMB_PEER_TEMPLATE,$(r))))
+
+$(EMB)/peer/peer.md: $(foreach r,$(EMB_PEER_RUNS),$(EMB)/peer-$(r)/peer.elf) $(EMB_PLUGIN) $(EMB_SCR)/peer_ipp.py $(EMB_SCR)/ipp.py
+	@mkdir -p $(dir $@)
+	$(EMB_PY) $(EMB_SCR)/peer_ipp.py --plugin $(EMB_PLUGIN) --out $@ --json $(EMB)/peer/peer.json \
+	    --profile m4f-O2 --profile m4f-Os \
+	    $(foreach r,$(EMB_PEER_RUNS),--run "$(r)|$(EMB)/peer-$(r)/peer.elf|$(call emb_peer_prefix,$(r))|$(EMB)/$($(r)_CORE)/libfixel.a|$($($(r)_MACHINE)_QEMU)")
+
+# ---- whole frames: the band firmware counted (issue 15 part 6) ---------------------------------
+# The band firmware built with -DBAND_BENCH marks the start and end of each frame
+# (fx_frame_begin .. fx_frame_end) and the entry and exit of its band callback, whose
+# work (hashing the band: what sends it to the panel) is not the renderer's.
+EMB_BAND_BENCH := Os O2
+band-Os_CORE := m4f
+band-O2_CORE := m4f-speed
+define EMB_BAND_BENCH_TEMPLATE
+$(EMB)/band-bench-$(1)/band.elf: $(EMB_BAND_DEP) embedded/fw/semihost.c embedded/fw/semihost.h $(an386_START) $(an386_LD) \
+                                $(EMB)/$$(band-$(1)_CORE)/libfixel.a embedded/fw/mem_fast.c
+	@mkdir -p $$(dir $$@)
+	$(m4f_PREFIX)gcc $$(EMB_FW_CFLAGS) -Werror -fno-strict-aliasing -$(1) -g $(m4f_ARCH) -DBAND_BENCH -Iembedded/band -Iembedded/fw \
+	    -nostdlib -nostartfiles -Lembedded/fw -T $(an386_LD) -Wl,--gc-sections \
+	    $(EMB_BAND_SRC) embedded/fw/semihost.c $(an386_START) embedded/fw/mem_fast.c \
+	    $(EMB)/$$(band-$(1)_CORE)/libfixel.a -lgcc -o $$@
+endef
+$(foreach o,$(EMB_BAND_BENCH),$(eval $(call EMB_BAND_BENCH_TEMPLATE,$(o))))
+
+$(EMB)/band-bench/frames.md: $(foreach o,$(EMB_BAND_BENCH),$(EMB)/band-bench-$(o)/band.elf) $(EMB_PLUGIN) $(EMB_SCR)/frame_ipp.py \
+                             $(EMB)/band-host/run.txt
+	@mkdir -p $(dir $@)
+	$(EMB_PY) $(EMB_SCR)/frame_ipp.py --plugin $(EMB_PLUGIN) --qemu "$(an386_QEMU)" --host-run $(EMB)/band-host/run.txt \
+	    --out $@ $(foreach o,$(EMB_BAND_BENCH),--run "$(o)|$(EMB)/band-bench-$(o)/band.elf|$(EMB)/$(band-$(o)_CORE)/libfixel.a")
+
 # ---- install and pkg-config (make install is in the top-level part below) -----------------
 PREFIX  ?= /usr/local
 DESTDIR ?=
@@ -319,8 +415,15 @@ embedded-checks: $(EMB_CHECKS)
 	@cat $(EMB_CHECKS) | grep -E '^(check|stack|size)' || true
 embedded-runs: $(EMB)/compare.txt $(EMB)/band-compare.txt $(EMB_UNITS)
 
-embedded: embedded-checks $(EMB)/sizes.md $(EMB)/avr/report.txt embedded-runs embedded-install-test
+$(EMB)/profiles.md: $(EMB)/m4f/check.txt $(EMB)/m4f-speed/check.txt $(EMB_SCR)/profiles.py
+	$(EMB_PY) $(EMB_SCR)/profiles.py --emb $(EMB) --stack-budget $(EMB_STACK_BUDGET) --out $@.tmp \
+	    --profile "size:m4f:$(EMB_PROFILE_size):$(EMB_FLASH_BUDGET)" \
+	    --profile "speed:m4f-speed:$(EMB_PROFILE_speed):$(EMB_SPEED_FLASH_BUDGET)" \
+	    && mv $@.tmp $@ || { cat $@.tmp; exit 1; }
+
+embedded: embedded-checks $(EMB)/sizes.md $(EMB)/profiles.md $(EMB)/avr/report.txt embedded-runs embedded-install-test
 	@cat $(EMB)/sizes.md
+	@cat $(EMB)/profiles.md
 	@sed -n '1,3p' $(EMB)/avr/report.txt
 	@echo "embedded: all checks passed"
 
@@ -330,5 +433,9 @@ embedded-report:
 	@cat $(EMB)/sizes.md 2>/dev/null || true
 	@cat $(EMB)/avr/report.txt 2>/dev/null || true
 
-embedded-bench: $(EMB)/bench-m4f/ipp.md
-	@cat $<
+embedded-bench: $(EMB)/bench-m4f/ipp.md $(EMB)/peer/peer.md $(EMB)/band-bench/frames.md
+	@cat $(EMB)/bench-m4f/ipp.md
+	@echo
+	@cat $(EMB)/peer/peer.md
+	@echo
+	@cat $(EMB)/band-bench/frames.md

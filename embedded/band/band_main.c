@@ -30,6 +30,22 @@ static void out(const char *s) { fputs(s, stdout); }
 static void out(const char *s) { sh_puts(s); }
 #endif
 
+/* -DBAND_BENCH (make embedded-bench, embedded/scripts/frame_ipp.py): bench_mark() at the
+ * start and end of each frame and at the entry and exit of the band callback; the qemu
+ * plugin records its instruction counters at each, so a frame's cost is its interval
+ * less the callback's (the application's work on a finished band). */
+#ifdef BAND_BENCH
+volatile uint32_t bench_sink;
+void bench_mark(uint32_t id);
+__attribute__((noinline)) void bench_mark(uint32_t id)
+{
+    bench_sink = id;
+}
+#define BENCH_MARK(id) bench_mark(id)
+#else
+#define BENCH_MARK(id) ((void)0)
+#endif
+
 static fx_context ctx;
 static uint16_t band_color[W * BAND_ROWS];
 static uint16_t band_depth[W * BAND_ROWS];
@@ -40,12 +56,14 @@ static uint64_t arena[BAND_ARENA / 8];
 typedef struct frame_hash {
     uint32_t color, depth;
     uint32_t next_row;
+    uint32_t bands;
 } frame_hash;
 
 static void hash_start(frame_hash *h)
 {
     h->color = h->depth = FXP_FNV_BASIS;
     h->next_row = 0;
+    h->bands = 0;
 }
 
 /* fx_band_fn: bands arrive top first; a gap would make the hash meaningless. */
@@ -53,11 +71,14 @@ static int hash_band(void *user, const fx_context *c, uint16_t first_row, uint16
 {
     frame_hash *h = (frame_hash *)user;
     (void)c;
+    BENCH_MARK(2);
     if (first_row != h->next_row)
         return 1;
     h->color = fxp_fnv_bytes(h->color, (const uint8_t *)band_color, (uint32_t)rows * W * 2u);
     h->depth = fxp_fnv_bytes(h->depth, (const uint8_t *)band_depth, (uint32_t)rows * W * 2u);
     h->next_row += rows;
+    h->bands++;
+    BENCH_MARK(3);
     return 0;
 }
 
@@ -98,11 +119,13 @@ static fx_error draw_in_bands(const scene *s, frame_hash *h, uint32_t *arena_use
     for (k = 0; k < sizeof arena; k++)
         a[k] = ARENA_PAINT;
     hash_start(h);
+    BENCH_MARK(1);
     e = fx_frame_begin(&ctx, arena, sizeof arena, H, BAND_ROWS);
     if (e == FX_NO_ERROR) {
         s->draw(&ctx);
         e = fx_frame_end(&ctx, hash_band, h);
     }
+    BENCH_MARK(4);
     if (e == FX_NO_ERROR)
         e = fx_get_error(&ctx);
     for (k = 0; k < sizeof arena; k++)
@@ -155,6 +178,15 @@ int main(void)
         p = fxp_fmt_str(p, "\n");
         *p = 0;
         out(line);
+#ifdef BAND_BENCH
+        p = fxp_fmt_str(line, "bench frame ");
+        p = fxp_fmt_str(p, s->name);
+        p = fxp_fmt_str(p, " bands ");
+        p = fxp_fmt_dec(p, h.bands);
+        p = fxp_fmt_str(p, "\n");
+        *p = 0;
+        out(line);
+#endif
         stencil_bytes = fx_buffer_bytes((fx_format)(FX_STENCIL1 + s->planes - 1), W, BAND_ROWS);
         total = (uint32_t)sizeof band_color + (uint32_t)sizeof band_depth + stencil_bytes +
                 (uint32_t)sizeof ctx + used;

@@ -54,6 +54,8 @@ def main():
     ap.add_argument("--flash-budget", type=int, default=32768)
     ap.add_argument("--options", default="")
     ap.add_argument("--honoured", default="")
+    ap.add_argument("--budget", action="append", default=[],
+                    help="TARGET=BYTES: a further flash budget (the speed profile's)")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     targets = a.targets.split()
@@ -81,7 +83,8 @@ def main():
 
     L = []
     L.append("Flash bytes (text + rodata + data) of the core, per feature and target; -Os on the")
-    L.append("microcontrollers, -O2 on the Linux boards.  Saving: the full %s core minus the core" % ft)
+    L.append("microcontrollers (the size profile), -O2 on the Linux boards and the -speed columns")
+    L.append("(the speed profile, FX_CFG_FAST_SPANS 2).  Saving: the full %s core minus the core" % ft)
     L.append("built with that option = 0.")
     L.append("")
     L.append("| feature | files | " + " | ".join(targets) + " | saved by option=0 (%s) |" % ft)
@@ -110,6 +113,13 @@ def main():
     ok = full <= a.flash_budget
     L.append("size %s: full core %d bytes of flash, budget %d: %s" % (ft, full, a.flash_budget,
                                                                      "ok" if ok else "OVER BUDGET"))
+    for b in a.budget:
+        t, n = b.split("=")
+        v = sum(sizes.get(t, {}).values())
+        good = t in sizes and v <= int(n)
+        ok = ok and good
+        L.append("size %s: full core %d bytes of flash, budget %s: %s" % (t, v, n,
+                                                                        "ok" if good else "OVER BUDGET"))
     with open(a.out, "w") as f:
         f.write("\n".join(L) + "\n")
     return 0 if ok else 1
