@@ -13,12 +13,13 @@ bad() { fail=$((fail + 1)); echo "cli_test: FAIL: $*"; }
 # expect RC PATTERN ARGS...: exit status RC and PATTERN in stdout+stderr
 expect() {
     want=$1; pat=$2; shift 2
-    out=$("$P" "$@" 2>&1); rc=$?
+    out=$(timeout 20 "$P" "$@" 2>&1); rc=$?
     if [ "$rc" -ne "$want" ]; then bad "$* -> rc $rc (want $want): $out"; return; fi
     if [ -n "$pat" ] && ! printf '%s' "$out" | grep -q -- "$pat"; then bad "$* -> no '$pat' in: $out"; return; fi
     ok
 }
 E="--emulate --quiet-frames"
+# (each run bounded: a wrong build may loop, "--frames 0" once meant forever)
 expect 2 "whole number" $E --frames -3
 expect 2 "whole number" $E --frames 0
 expect 2 "whole number" $E --rotation x
