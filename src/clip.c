@@ -251,71 +251,127 @@ void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3])
 }
 
 /* Clip-space vertex v to window coordinates, colour taken from `colour`; x, y, z from
- * win when given.  w below FX_CLIP_W_MIN (rounding of a cut on that plane) is raised to
- * it. */
+ * xyz when given, else from v's position with w below FX_CLIP_W_MIN (rounding of a cut
+ * on that plane) raised to it; w as given (the triangle's scale), at least 1. */
 static void map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
-                       const fx_clip_vertex *colour, const int32_t *win, fx_vtx *out)
+                       const fx_clip_vertex *colour, const int32_t *xyz, int64_t w,
+                       fx_vtx *out)
 {
     const int32_t *p = &v->a[FX_ATTR_POS];
-    int32_t w = p[3] < FX_CLIP_W_MIN ? FX_CLIP_W_MIN : p[3];
-    int32_t xyz[3];
+    int32_t mapped[3];
     uint8_t k;
-    if (win == NULL) {
-        const int64_t c[4] = { p[0], p[1], p[2], w };
-        fx_window_xyz(m, c, xyz);
-        win = xyz;
+    if (xyz == NULL) {
+        const int64_t c[4] = { p[0], p[1], p[2], p[3] < FX_CLIP_W_MIN ? FX_CLIP_W_MIN : p[3] };
+        fx_window_xyz(m, c, mapped);
+        xyz = mapped;
     }
-    out->x = win[0];
-    out->y = win[1];
-    out->z = win[2];
-    out->w = w;
+    out->x = xyz[0];
+    out->y = xyz[1];
+    out->z = xyz[2];
+    out->w = w < 1 ? 1 : fx_sat32(w);
     for (k = 0; k < 4; k++) out->rgba[k] = fx_clamp32(colour->a[FX_ATTR_RGBA + k], 0, FX_C_MAX);
     memcpy(out->tex, &v->a[FX_ATTR_TEX], sizeof out->tex);
     out->fog = v->a[FX_ATTR_FOG];
 }
 
-/* Polygon vertex b of tri to window coordinates; an original vertex (weight one) takes
- * its x, y, z from win when given. */
+/* The scale of a triangle's w: FX_W_FRAC - s fraction bits, s the smallest shift that
+ * brings the largest original w below 2^30 (every w of its clipped polygon is a convex
+ * combination of those); S15.16 (s = 14) without precise positions. */
+static unsigned w_shift(const fx_win_pos *win)
+{
+    int64_t big = 0;
+    unsigned s = 0;
+    uint8_t k;
+    if (win == NULL) return FX_W_FRAC - 16;
+    for (k = 0; k < 3; k++)
+        if (win[k].c[3] > big) big = win[k].c[3];
+    while ((big >> s) >= ((int64_t)1 << 30)) s++;
+    return s;
+}
+
+/* v / 2^s rounded (half up); s < 0 multiplies. */
+static int64_t round_shift(int64_t v, int s)
+{
+    if (s <= 0) return v * ((int64_t)1 << -s);
+    return fx_shr64(v + ((int64_t)1 << (s - 1)), (unsigned)s);
+}
+
+/* Polygon vertex b of tri to window coordinates, w with FX_W_FRAC - ws fraction bits.
+ * With win, an original vertex (weight one) takes x, y, z and w from it, and a cut
+ * vertex its position from the precise clip positions of the vertices it weighs: those
+ * are shifted down together until they fit int32 (a shift that depends only on them, so
+ * a cut on an edge two triangles share comes out the same in both), weighed like every
+ * attribute (below 3 * 2^61) and mapped. */
 static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
-                           const fx_bary *b, int flat, const int32_t (*win)[3], fx_vtx *out)
+                           const fx_bary *b, int flat, const fx_win_pos *win, unsigned ws,
+                           fx_vtx *out)
 {
     fx_clip_vertex v;
     const int32_t *xyz = NULL;
-    uint8_t k;
-    for (k = 0; k < 3 && win != NULL; k++)
-        if (b->b[k] == FX_BARY_ONE) xyz = win[k];
+    int32_t cut_xyz[3];
+    int64_t w = 0;
+    uint8_t k, j;
     bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
-    map_vertex(map, &v, flat ? &tri[2] : &v, xyz, out);
+    for (k = 0; k < 3; k++) w += (int64_t)b->b[k] * tri[k].a[FX_ATTR_POS + 3];
+    w = round_shift(w, 16 + (int)ws);
+    if (win != NULL) {
+        int64_t big = 0, c[4] = { 0, 0, 0, 0 };
+        unsigned sc = 0;
+        for (k = 0; k < 3; k++) {
+            if (b->b[k] == FX_BARY_ONE) {
+                xyz = win[k].xyz;
+                w = round_shift(win[k].c[3], (int)ws);
+            }
+            for (j = 0; j < 4 && b->b[k] != 0; j++) {
+                int64_t a = win[k].c[j] < 0 ? -win[k].c[j] : win[k].c[j];
+                if (a > big) big = a;
+            }
+        }
+        if (xyz == NULL) {
+            while ((big >> sc) > INT32_MAX) sc++;
+            for (j = 0; j < 4; j++)
+                for (k = 0; k < 3; k++) c[j] += (int64_t)b->b[k] * fx_shr64(win[k].c[j], sc);
+            if (c[3] > 0) {
+                fx_window_xyz(map, c, cut_xyz);
+                xyz = cut_xyz;
+                w = round_shift(c[3], FX_W_FRAC - (int)sc + (int)ws);
+            }
+        }
+    }
+    map_vertex(map, &v, flat ? &tri[2] : &v, xyz, w, out);
 }
 
 void fx_clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3], const fx_bary *b,
                        int flat, fx_vtx *out)
 {
-    clip_to_window(map, tri, b, flat, NULL, out);
+    clip_to_window(map, tri, b, flat, NULL, FX_W_FRAC - 16, out);
 }
 
 /* ---- to the rasterizer ------------------------------------------------------------- */
 
 static void raster_unclipped(const fx_raster *r, const fx_viewmap *m,
-                             const fx_clip_vertex tri[3], const int32_t (*win)[3],
-                             fx_vtx v[3])
+                             const fx_clip_vertex tri[3], const fx_win_pos *win, fx_vtx v[3])
 {
+    unsigned ws = w_shift(win);
     uint8_t k;
-    for (k = 0; k < 3; k++) map_vertex(m, &tri[k], &tri[k], win ? win[k] : NULL, &v[k]);
+    for (k = 0; k < 3; k++)
+        map_vertex(m, &tri[k], &tri[k], win ? win[k].xyz : NULL,
+                   win ? round_shift(win[k].c[3], (int)ws) : tri[k].a[FX_ATTR_POS + 3], &v[k]);
     fx_raster_triangle(r, &v[0], &v[1], &v[2]);
 }
 
 /* The polygon as a fan from its first vertex, in its winding, through window vertices
  * v[3].  Slots 1 and 2 alternate as the fan's previous and current vertex. */
 static void raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_vertex tri[3],
-                       const fx_bary *poly, uint8_t n, const int32_t (*win)[3], fx_vtx v[3])
+                       const fx_bary *poly, uint8_t n, const fx_win_pos *win, fx_vtx v[3])
 {
     int flat = !r->smooth;
+    unsigned ws = w_shift(win);
     uint8_t k, prev = 1, cur = 2;
-    clip_to_window(m, tri, &poly[0], flat, win, &v[0]);
-    clip_to_window(m, tri, &poly[1], flat, win, &v[1]);
+    clip_to_window(m, tri, &poly[0], flat, win, ws, &v[0]);
+    clip_to_window(m, tri, &poly[1], flat, win, ws, &v[1]);
     for (k = 2; k < n; k++) {
-        clip_to_window(m, tri, &poly[k], flat, win, &v[cur]);
+        clip_to_window(m, tri, &poly[k], flat, win, ws, &v[cur]);
         fx_raster_triangle(r, &v[0], &v[prev], &v[cur]);
         prev = cur;
         cur = (uint8_t)(3u - cur);
@@ -326,7 +382,7 @@ static void raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_ve
  * the rasterizer share memory with the clipper's second polygon, dead once clipping is
  * done. */
 void fx_clip_triangle_at(const fx_raster *r, const fx_viewmap *map,
-                         const fx_clip_vertex tri[3], const int32_t win[3][3])
+                         const fx_clip_vertex tri[3], const fx_win_pos win[3])
 {
     fx_bary *poly = r->work->poly;
     fx_bary *scratch_poly = r->work->clip_scratch.poly;

@@ -12,9 +12,21 @@ void fx_pmat_mul(const fx_fixed a[16], const int8_t ash[4], const fx_fixed b[16]
                  const int8_t bsh[4], fx_fixed out[16], int8_t osh[4]);
 
 /* (m, sh) * v: out in S15.16 rounded once; precise (may be NULL) the same four values
- * with 16 + min(sh) fraction bits, exact but for the shifts of finer columns. */
-void fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4],
-                   fx_fixed out[4], int64_t precise[4]);
+ * with 16 + min(sh) fraction bits, exact but for the shifts of finer columns.  Returns
+ * that number of fraction bits. */
+int fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4],
+                  fx_fixed out[4], int64_t precise[4]);
+
+/* An original vertex of a triangle: its window x, y (1/2^FX_VTX_FRAC pixel) and z
+ * (FX_Z units) as its precise clip position maps it, and that clip position with
+ * FX_W_FRAC fraction bits, from which the clipper builds its cut vertices' positions
+ * and every triangle's w (the rasterizer takes w only as ratios within a triangle, so
+ * it gets w at a common scale with as many bits as fit). */
+#define FX_W_FRAC 30
+typedef struct fx_win_pos {
+    int32_t xyz[3];
+    int64_t c[4];
+} fx_win_pos;
 
 /* The current modelview rounded to S15.16. */
 void fx_modelview_fixed(const fx_context *ctx, fx_fixed out[16]);
@@ -26,6 +38,6 @@ void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3]);
 /* fx_clip_triangle with the window x, y, z of the three original vertices given (from
  * their precise clip positions); NULL maps them from tri like every clipped vertex. */
 void fx_clip_triangle_at(const fx_raster *r, const fx_viewmap *map,
-                         const fx_clip_vertex tri[3], const int32_t win[3][3]);
+                         const fx_clip_vertex tri[3], const fx_win_pos win[3]);
 
 #endif

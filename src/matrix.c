@@ -181,8 +181,9 @@ static void pmat_mul(const fx_fixed a[16], const int8_t ash[4], const fx_fixed b
             v[r].hi = 0;
             v[r].lo = 0;
             for (k = 0; k < 4; k++)
-                acc_add(&v[r], fx_shr64((int64_t)a[4 * k + r] * b[4 * c + k],
-                                        (unsigned)(ash[k] - lo)));
+                if (b[4 * c + k] != 0)
+                    acc_add(&v[r], fx_shr64((int64_t)a[4 * k + r] * b[4 * c + k],
+                                            (unsigned)(ash[k] - lo)));
         }
         set_column(&out[4 * c], &osh[c], v, 32 + lo + bsh[c], nearest);
     }
@@ -197,8 +198,8 @@ void fx_pmat_mul(const fx_fixed a[16], const int8_t ash[4], const fx_fixed b[16]
 /* (m, sh) times v (S15.16): out in S15.16, rounded once; when precise != NULL also
  * the four values with 16 + min(sh) fraction bits (floor), the clip position the
  * window mapping divides. */
-void fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4],
-                   fx_fixed out[4], int64_t precise[4])
+int fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4],
+                  fx_fixed out[4], int64_t precise[4])
 {
     int lo = sh[0];
     uint8_t r, k;
@@ -216,6 +217,7 @@ void fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4]
         out[r] = fx_sat32(q);
         if (precise != NULL) precise[r] = a.hi + (int64_t)(a.lo >> 16);
     }
+    return 16 + lo;
 }
 
 /* The S15.16 matrix of (m, sh), rounded (half up) and saturated. */

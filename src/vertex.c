@@ -138,17 +138,23 @@ static void fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4]
  * the vertex's window x, y, z (win): both from the object position, so a panel's ortho
  * or a near frustum keeps its precision to the window. */
 static void load_vertex(const vertex_source *src, uint32_t element, fx_clip_vertex *out,
-                        int32_t win[3])
+                        fx_win_pos *win)
 {
     const fx_context *ctx = src->ctx;
     fx_fixed object[4], eye[4];
     int64_t clip[4];
     const fx_matrix_stack *mv = &ctx->modelview;
     uint32_t u;
+    int frac;
     fetch_position(&ctx->vertex_array, element, object);
     fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], object, eye, NULL);
-    fx_pmat_apply(src->mvp, src->mvp_shift, object, &out->a[FX_ATTR_POS], clip);
-    fx_window_xyz(&src->map, clip, win);
+    frac = fx_pmat_apply(src->mvp, src->mvp_shift, object, &out->a[FX_ATTR_POS], clip);
+    fx_window_xyz(&src->map, clip, win->xyz);
+    /* the clip position with FX_W_FRAC bits (the precise one has 16 to 56, and below
+     * 2^47 at 16) */
+    for (u = 0; u < 4; u++)
+        win->c[u] = frac >= FX_W_FRAC ? fx_shr64(clip[u], (unsigned)(frac - FX_W_FRAC))
+                                      : clip[u] * ((int64_t)1 << (FX_W_FRAC - frac));
     fetch_color(ctx, element, &out->a[FX_ATTR_RGBA]);
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
         fx_vertex_texcoord(ctx, u, element, object, eye, &out->a[FX_ATTR_TEX + 4 * u]);
@@ -204,11 +210,11 @@ static void draw_array_triangle(const vertex_source *src, uint32_t i0, uint32_t 
                                 uint32_t i2)
 {
     fx_clip_vertex *tri = src->raster->work->clip;
-    int32_t win[3][3];
-    load_vertex(src, source_element(src, i0), &tri[0], win[0]);
-    load_vertex(src, source_element(src, i1), &tri[1], win[1]);
-    load_vertex(src, source_element(src, i2), &tri[2], win[2]);
-    fx_clip_triangle_at(src->raster, &src->map, tri, (const int32_t (*)[3])win);
+    fx_win_pos win[3];
+    load_vertex(src, source_element(src, i0), &tri[0], &win[0]);
+    load_vertex(src, source_element(src, i1), &tri[1], &win[1]);
+    load_vertex(src, source_element(src, i2), &tri[2], &win[2]);
+    fx_clip_triangle_at(src->raster, &src->map, tri, win);
 }
 
 /* One triangle of the draw, its vertices given by draw position, the last provoking. */

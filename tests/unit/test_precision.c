@@ -6,7 +6,10 @@
  * fixel's side is the draw path's own seams: projection * modelview in the stacks'
  * precise format, the vertex transform and the window mapping (vertex.c load_vertex).
  * Every vertex lies inside the viewport and between the near and far planes.  The
- * worst error is printed per kind of set-up; the test fails above 2^-12 pixel. */
+ * worst error is printed per kind of set-up; the test fails above 2^-12 pixel.
+ * Then the draw path end to end: a jittered mesh through a frustum, reaching behind the
+ * eye and past the guard band (cut vertices from the precise clip positions), covers
+ * every pixel exactly once. */
 #include <math.h>
 #include <string.h>
 #include "fixel.h"
@@ -272,6 +275,62 @@ static int pick_vertex(const setup *s, const double mvp[16], const double inv[16
     return 1;
 }
 
+/* A tilted wall z = -2 + x / 2 seen through a 90-degree frustum covers the whole view;
+ * its grid reaches behind the eye (x > 4) and past the guard band, interior vertices
+ * jittered.  Drawn with additive blending: every pixel must be hit exactly once. */
+#define GRID 14
+static uint8_t mesh_pixels[320 * 240 * 4];
+static void test_mesh_once(void)
+{
+    static fx_context ctx;
+    static fx_fixed pos[GRID * GRID][3];
+    static uint16_t idx[(GRID - 1) * (GRID - 1) * 6];
+    fx_buffer color;
+    int i, j, n = 0, wrong = 0, k, round_;
+    for (round_ = 0; round_ < 8; round_++) {
+        fx_init(&ctx);
+        fx_buffer_init(&color, FX_RGBA8888, 320, 240, mesh_pixels, sizeof mesh_pixels);
+        fx_attach(&ctx, FX_COLOR_BACK, &color);
+        fx_viewport(&ctx, 0, 0, 320, 240);
+        fx_matrix_mode(&ctx, FX_PROJECTION);
+        fx_frustum(&ctx, -FX_ONE / 4, FX_ONE / 4, -3 * FX_ONE / 16, 3 * FX_ONE / 16, FX_ONE / 4,
+                   FX_FIXED(100));
+        fx_matrix_mode(&ctx, FX_MODELVIEW);
+        fx_rotate(&ctx, fx(uniform(-3, 3)), 0, 0, FX_ONE);
+        fx_enable(&ctx, FX_BLEND);
+        fx_blend_func(&ctx, FX_FACTOR_ONE, FX_FACTOR_ONE);
+        fx_color(&ctx, FX_ONE / 255, FX_ONE / 255, FX_ONE / 255, FX_ONE);
+        fx_clear(&ctx, FX_COLOR_BUFFER_BIT);
+        for (j = 0; j < GRID; j++)
+            for (i = 0; i < GRID; i++) {
+                double x = -40 + 80.0 * i / (GRID - 1), y = -30 + 60.0 * j / (GRID - 1);
+                if (i > 0 && i < GRID - 1 && j > 0 && j < GRID - 1) {
+                    x += uniform(-2, 2);
+                    y += uniform(-2, 2);
+                }
+                pos[j * GRID + i][0] = fx(x);
+                pos[j * GRID + i][1] = fx(y);
+                pos[j * GRID + i][2] = fx(-2 + x / 2 + uniform(-0.25, 0.25));
+            }
+        n = 0;
+        for (j = 0; j + 1 < GRID; j++)
+            for (i = 0; i + 1 < GRID; i++) {
+                uint16_t a = (uint16_t)(j * GRID + i), b = (uint16_t)(a + 1);
+                uint16_t c = (uint16_t)(a + GRID), d = (uint16_t)(c + 1);
+                idx[n++] = a; idx[n++] = b; idx[n++] = d;
+                idx[n++] = a; idx[n++] = d; idx[n++] = c;
+            }
+        fx_vertex_array(&ctx, 3, FX_FIXED_TYPE, 0, GRID * GRID, 0, pos);
+        fx_draw_elements(&ctx, FX_TRIANGLES, (uint32_t)n, FX_UNSIGNED_SHORT, idx);
+        CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
+        for (k = 0; k < 320 * 240; k++)
+            if (mesh_pixels[4 * k] != 1) wrong++;
+    }
+    printf("mesh through the near plane and the guard band: %d of %d pixels not hit once\n",
+           wrong, 8 * 320 * 240);
+    CHECK_EQ(wrong, 0);
+}
+
 int main(void)
 {
     static setup s;
@@ -327,5 +386,6 @@ int main(void)
     }
     printf("worst window error %.3g px, limit 2^-12 = %.3g px\n", worst_all, LIMIT);
     CHECK(worst_all <= LIMIT);
+    test_mesh_once();
     return UNIT_END();
 }
