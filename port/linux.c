@@ -8,6 +8,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -60,6 +61,15 @@ struct fxp_linux {
     /* PWM backlight: the channel's directory and period */
     char pwm_dir[360];
     uint32_t pwm_period;
+    /* background transfers (data_start): one sender thread, one job at a time */
+    pthread_t sender;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int sender_up, job, job_stop, job_rc;
+    const uint8_t *job_p;
+    size_t job_n;
+    uint32_t job_hz;
+    uint8_t job_bpw;
     char err[256];
 };
 
@@ -418,6 +428,77 @@ static int xfer(fxp_linux *l, const uint8_t *p, size_t n, uint32_t hz, uint8_t b
     return 0;
 }
 
+/* ---- background transfers: bands go out while the next one renders ------------------- */
+static void *sender_main(void *arg)
+{
+    fxp_linux *l = (fxp_linux *)arg;
+    pthread_mutex_lock(&l->mu);
+    for (;;) {
+        int rc;
+        while (!l->job && !l->job_stop) pthread_cond_wait(&l->cv, &l->mu);
+        if (!l->job) break;
+        pthread_mutex_unlock(&l->mu);
+        rc = xfer(l, l->job_p, l->job_n, l->job_hz, l->job_bpw);
+        pthread_mutex_lock(&l->mu);
+        l->job_rc = rc;
+        l->job = 0;
+        pthread_cond_broadcast(&l->cv);
+    }
+    pthread_mutex_unlock(&l->mu);
+    return NULL;
+}
+
+/* Waits for the job in flight; its status. */
+static int lx_data_wait(void *user)
+{
+    fxp_linux *l = (fxp_linux *)user;
+    int rc;
+    if (!l->sender_up) return 0;
+    pthread_mutex_lock(&l->mu);
+    while (l->job) pthread_cond_wait(&l->cv, &l->mu);
+    rc = l->job_rc;
+    l->job_rc = 0;
+    pthread_mutex_unlock(&l->mu);
+    return rc;
+}
+
+static int set_dc(fxp_linux *l, int level);
+
+static int lx_data_start(void *user, const void *bytes, size_t n, unsigned flags)
+{
+    fxp_linux *l = (fxp_linux *)user;
+    int rc = lx_data_wait(l);
+    if (rc < 0) return rc;
+    if ((flags & FXP_DATA_WORDS16) && (l->bpw != 16 || (n & 1u))) {
+        setf(l->err, sizeof l->err, "16-bit words need bits_per_word 16 and an even length");
+        return FXP_EINVAL;
+    }
+    if ((rc = set_dc(l, 1)) < 0) return rc;
+    if (!l->sender_up) {
+        if (pthread_mutex_init(&l->mu, NULL) != 0) return FXP_EIO;
+        if (pthread_cond_init(&l->cv, NULL) != 0) {
+            pthread_mutex_destroy(&l->mu);
+            return FXP_EIO;
+        }
+        if (pthread_create(&l->sender, NULL, sender_main, l) != 0) {
+            pthread_cond_destroy(&l->cv);
+            pthread_mutex_destroy(&l->mu);
+            setf(l->err, sizeof l->err, "cannot start the SPI sender thread");
+            return FXP_EIO;
+        }
+        l->sender_up = 1;
+    }
+    pthread_mutex_lock(&l->mu);
+    l->job_p = (const uint8_t *)bytes;
+    l->job_n = n;
+    l->job_hz = (flags & FXP_DATA_PIXELS) ? l->pixel_hz : l->cmd_hz;
+    l->job_bpw = (flags & FXP_DATA_WORDS16) ? 16 : 8;
+    l->job = 1;
+    pthread_cond_broadcast(&l->cv);
+    pthread_mutex_unlock(&l->mu);
+    return 0;
+}
+
 static int set_dc(fxp_linux *l, int level)
 {
     int rc;
@@ -430,15 +511,19 @@ static int set_dc(fxp_linux *l, int level)
 static int lx_command(void *user, uint8_t c)
 {
     fxp_linux *l = (fxp_linux *)user;
-    int rc = set_dc(l, 0);
+    int rc = lx_data_wait(l);   /* DC must not move under a running transfer */
+    if (rc < 0) return rc;
+    rc = set_dc(l, 0);
     return rc < 0 ? rc : xfer(l, &c, 1, l->cmd_hz, 8);
 }
 
 static int lx_data(void *user, const void *bytes, size_t n, unsigned flags)
 {
     fxp_linux *l = (fxp_linux *)user;
-    int rc = set_dc(l, 1);
+    int rc = lx_data_wait(l);
     uint8_t bpw = 8;
+    if (rc < 0) return rc;
+    rc = set_dc(l, 1);
     if (rc < 0) return rc;
     if (flags & FXP_DATA_WORDS16) {
         if (l->bpw != 16 || (n & 1u)) {
@@ -723,6 +808,8 @@ fxp_linux *fxp_linux_open_sys(const fxp_linux_config *cfg, const fxp_linux_sys *
     l->t.delay_us = lx_delay;
     l->t.error = lx_error;
     l->t.set_mode = lx_set_mode;
+    l->t.data_start = lx_data_start;
+    l->t.data_wait = lx_data_wait;
     l->t.caps = l->bpw == 16 ? FXP_CAN_WORDS16 : 0;
 
     if (spi_fd >= 0) {
@@ -839,6 +926,16 @@ void fxp_linux_close(fxp_linux *l)
 {
     int i;
     if (l == NULL) return;
+    if (l->sender_up) {
+        lx_data_wait(l);
+        pthread_mutex_lock(&l->mu);
+        l->job_stop = 1;
+        pthread_cond_broadcast(&l->cv);
+        pthread_mutex_unlock(&l->mu);
+        pthread_join(l->sender, NULL);
+        pthread_cond_destroy(&l->cv);
+        pthread_mutex_destroy(&l->mu);
+    }
     for (i = 0; i < NLINES; i++) release_line(&l->lines[i]);
     if (l->own_fd && l->fd >= 0) close(l->fd);
     free(l);

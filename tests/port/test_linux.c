@@ -10,7 +10,9 @@
 #include <string.h>
 
 #include <linux/spi/spidev.h>
+#include <pthread.h>
 #include <sys/ioctl.h>
+#include <time.h>
 
 #include "fixel_port.h"
 #include "port_test.h"
@@ -31,6 +33,10 @@ typedef struct fake {
     uint8_t bpw_seen[2];
     int only8;              /* the controller takes 8-bit words only (spi-bcm2835) */
     unsigned bpw16_transfers;
+    /* hold: transfers block until released (a slow bus, to see the overlap) */
+    int hold, released, in_transfer;
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
 } fake;
 
 static int fake_ioctl(void *user, int fd, unsigned long req, void *arg)
@@ -63,6 +69,14 @@ static int fake_ioctl(void *user, int fd, unsigned long req, void *arg)
     if (req == SPI_IOC_MESSAGE(1)) {
         struct spi_ioc_transfer *tr = (struct spi_ioc_transfer *)arg;
         uint32_t n = tr->len;
+        if (f->hold) {
+            pthread_mutex_lock(&f->mu);
+            f->in_transfer = 1;
+            pthread_cond_broadcast(&f->cv);
+            while (!f->released) pthread_cond_wait(&f->cv, &f->mu);
+            f->in_transfer = 0;
+            pthread_mutex_unlock(&f->mu);
+        }
         f->calls++;
         if (tr->bits_per_word == 16) f->bpw16_transfers++;
         if (f->only8 && tr->bits_per_word != 0 && tr->bits_per_word != 8) {
@@ -413,6 +427,8 @@ static void test_pwm(const char *tmp)
     fxp_display d;
     FILE *fp;
     snprintf(root, sizeof root, "%s/sysfs-pwm", tmp);
+    snprintf(path, sizeof path, "rm -rf '%s'", root);   /* from scratch: pwm1 not exported */
+    if (system(path) != 0) printf("  %s failed\n", path);
     snprintf(path, sizeof path, "%s/class/pwm/pwmchip0", root);
     mkdirs(path);
     snprintf(path, sizeof path, "%s/class/pwm/pwmchip0/export", root);
@@ -451,6 +467,49 @@ static void test_pwm(const char *tmp)
         }
     }
     CHECK_EQ(fxp_display_backlight(&d, 0), 0);   /* no backlight line: PWM off */
+    fxp_linux_close(l);
+    free(f.got);
+}
+
+/* Bands on Linux: data_start hands the band to the sender thread and returns while the
+ * transfer runs (here: held until released), the next bus call waits for it. */
+static void test_background(void)
+{
+    fake f;
+    fxp_linux_sys sys = {fake_ioctl, NULL, NULL};
+    fxp_linux_config c = base_config();
+    fxp_linux *l;
+    fxp_transport *t;
+    static uint8_t band[320 * 16 * 2];
+    char err[256];
+    size_t i;
+    memset(&f, 0, sizeof f);
+    pthread_mutex_init(&f.mu, NULL);
+    pthread_cond_init(&f.cv, NULL);
+    sys.user = &f;
+    c.bufsiz = 65536;
+    l = fxp_linux_open_sys(&c, &sys, 99, err, sizeof err);
+    CHECK_MSG(l != NULL, "%s", err);
+    if (l == NULL) return;
+    t = fxp_linux_transport(l);
+    for (i = 0; i < sizeof band; i++) band[i] = (uint8_t)(i * 13);
+    CHECK(t->data_start != NULL && t->data_wait != NULL);
+    CHECK_EQ(t->command(t->user, FXP_CMD_RAMWR), 0);
+    pthread_mutex_lock(&f.mu);
+    f.hold = 1;
+    pthread_mutex_unlock(&f.mu);
+    CHECK_EQ(t->data_start(t->user, band, sizeof band, FXP_DATA_PIXELS), 0);
+    /* returned: the transfer is running (or about to), nothing has arrived yet */
+    pthread_mutex_lock(&f.mu);
+    while (!f.in_transfer) pthread_cond_wait(&f.cv, &f.mu);
+    CHECK_EQ(f.ngot, 1);
+    f.released = 1;
+    pthread_cond_broadcast(&f.cv);
+    pthread_mutex_unlock(&f.mu);
+    CHECK_EQ(t->data_wait(t->user), 0);
+    CHECK_EQ(f.ngot, 1 + sizeof band);
+    CHECK(memcmp(f.got + 1, band, sizeof band) == 0);
+    CHECK_EQ(f.speeds[1], 62500000);
     fxp_linux_close(l);
     free(f.got);
 }
@@ -498,6 +557,7 @@ int main(int argc, char **argv)
     test_panel_mode();
     test_real_clock(tmp);
     test_pwm(tmp);
+    test_background();
     test_gpio_errors();
     return TEST_END(fxp_linux_gpiod_api());
 }

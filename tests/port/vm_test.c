@@ -254,6 +254,23 @@ int main(int argc, char **argv)
         printf("vm-test: %u-byte frame through spidev (bufsiz %u: %u transfers) in %.2f s "
                "(spi-gpio bit-banging gpio-sim under TCG)\n", 240 * 320 * 2, bufsiz,
                (240 * 320 * 2 + bufsiz - 1) / bufsiz, t1 - t0);
+        /* a band through the sender thread: fxp_flush_band returns while spidev moves it */
+        {
+            static uint16_t bandmem[240 * 32];
+            fx_buffer band;
+            double a, b, c2;
+            fx_buffer_init(&band, FX_RGB565_BE, 240, 32, bandmem, sizeof bandmem);
+            d.stats.pixel_bytes = 0;
+            a = now_s();
+            CHECK_MSG(fxp_flush_band(&d, &band, 64, 32) == 0, "%s", fxp_display_error(&d));
+            b = now_s();
+            CHECK_MSG(fxp_display_wait(&d) == 0, "%s", fxp_display_error(&d));
+            c2 = now_s();
+            CHECK_EQ(d.stats.pixel_bytes, 240 * 32 * 2);
+            CHECK(c2 - b > 4 * (b - a));   /* most of the transfer ran after the call returned */
+            printf("vm-test: 240x32 band: fxp_flush_band returned after %.1f ms, the transfer "
+                   "ended %.1f ms later (sender thread)\n", (b - a) * 1e3, (c2 - b) * 1e3);
+        }
         CHECK_EQ(fxp_display_backlight(&d, 1), 0);
         CHECK_EQ(sim_value(2), 1);
         CHECK_EQ(sim_value(6), 1);   /* CS released after the frame */
