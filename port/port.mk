@@ -124,6 +124,8 @@ port-bench: $(OUT)/fixel-panel
 	@for p in ili9341 st7789-240x240 st7789-135x240 ili9488; do \
 	  for c in 32 62.5 80; do $(OUT)/fixel-panel --emulate --frames 60 --panel $$p --rotation 1 --clock $$c --quiet-frames || exit 1; done; done
 	@for c in 32 62.5 80; do $(OUT)/fixel-panel --emulate --frames 120 --panel ili9341 --rotation 1 --clock $$c --scene bounce --quiet-frames || exit 1; done
+	@for r in 8 16; do $(OUT)/fixel-panel --emulate --frames 60 --panel ili9341 --rotation 1 --clock 62.5 --bands $$r --quiet-frames || exit 1; done
+	@for o in 0 1000; do $(OUT)/fixel-panel --emulate --frames 60 --panel st7789-240x240 --clock 62.5 --te emu --te-offset-us $$o --quiet-frames || exit 1; done
 
 # Real kernel under qemu: gpio-sim + spi-gpio + spidev (port/vm/README in docs/port.md).
 test-vm: $(PORT_OUT)/vm-test-v1 $(PORT_OUT)/vm-test-v2

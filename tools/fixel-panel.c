@@ -45,6 +45,8 @@ static void usage(void)
            "  --scene cube|tris|bounce   what to animate (default cube; bounce: partial updates)\n"
            "  --frames N          frames to show (default 300, 1..10000000)\n"
            "  --async             flush on a second thread, double buffered\n"
+           "  --bands N           render in bands of N rows into two band buffers, each band\n"
+           "                      sent while the next renders (cube and tris)\n"
            "  --emulate           the bus-level emulator instead of hardware (virtual clock)\n"
            "  --png PATH          with --emulate: the glass after the last frame\n"
            "  --pass FILE         show every pass of a pass file (docs/passes.md), scaled to\n"
@@ -186,6 +188,25 @@ static int show_pass(void *user, const char *name, const uint8_t *rgba, int w, i
     return 0;
 }
 
+/* ---- --bands: the frame in bands through two band buffers ------------------------------ */
+typedef struct band_clock {
+    fxp_bands *bands;
+    fxp_emu *emu;
+    double last;
+} band_clock;
+
+static double now_s(void);
+
+/* fxp_bands_done, with each band's rendering put on the emulator's clock */
+static int band_cb(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows)
+{
+    band_clock *bc = (band_clock *)user;
+    double t = now_s();
+    if (bc->emu) fxp_emu_advance(bc->emu, (uint64_t)((t - bc->last) * 1e9));
+    bc->last = t;
+    return fxp_bands_done(bc->bands, ctx, first_row, rows);
+}
+
 static double now_s(void)
 {
     struct timespec ts;
@@ -298,7 +319,13 @@ int main(int argc, char **argv)
     void *async_mem = NULL;
     int rotation = 0, frames = 300, emulate = 0, use_async = 0, quiet = 0, mode = -1, i, frame;
     long n;
-    long brightness = 1000, te_offset = 0;
+    long brightness = 1000, te_offset = 0, band_rows = 0;
+    fxp_bands bands;
+    band_clock bclock;
+    void *band_mem[4] = {NULL, NULL, NULL, NULL};
+    fx_buffer band_depth;
+    uint32_t band_arena = 0;
+    uint64_t emu_t0 = 0;
     const char *write_fw = NULL, *pass_file = NULL;
     double clock_mhz = 0, cmd_mhz = 0, spi_clk_mhz = 0;
     fxp_linux_info info;
@@ -356,6 +383,9 @@ int main(int argc, char **argv)
         else if (ARG("--brightness")) {
             if (!arg_long(a, v, 0, 1000, &brightness)) return 2;
         } else if (ARG("--write-firmware")) write_fw = v;
+        else if (ARG("--bands")) {
+            if (!arg_long(a, v, 1, 4096, &band_rows)) return 2;
+        }
         else if (ARG("--scene")) {
             if (strcmp(v, "cube") && strcmp(v, "tris") && strcmp(v, "bounce")) {
                 fprintf(stderr, "fixel-panel: --scene cube, tris or bounce, not '%s'\n", v);
@@ -498,8 +528,51 @@ int main(int argc, char **argv)
             return 1;
         }
     }
+    if (band_rows) {
+        fx_memory_plan plan;
+        uint32_t cb, db;
+        if (strcmp(scene, "bounce") == 0 || use_async || pass_file || band_rows > d->height) {
+            fprintf(stderr, "fixel-panel: --bands N (N <= %u) goes with --scene cube or tris, "
+                    "without --async or --pass\n", d->height);
+            return 2;
+        }
+        int zb = strcmp(scene, "cube") == 0 ? 16 : 0;   /* tris draws without depth */
+        /* the scenes: 12 (cube) or 2 (tris) smooth triangles, a handful of state changes
+         * and clears; clipping at the edges may add a few */
+        if (fx_band_memory(&plan, fb[0].format, d->width, (uint16_t)band_rows, (uint8_t)zb, 0, 0, 0,
+                           24, 0, 8, 2) != FX_NO_ERROR) {
+            fprintf(stderr, "fixel-panel: --bands %ld: no memory plan\n", band_rows);
+            return 2;
+        }
+        cb = fx_buffer_bytes(fb[0].format, d->width, (uint16_t)band_rows);
+        db = zb ? fx_buffer_bytes(FX_DEPTH16, d->width, (uint16_t)band_rows) : 0;
+        band_arena = plan.arena;
+        band_mem[0] = calloc(1, cb);
+        band_mem[1] = calloc(1, cb);
+        band_mem[2] = calloc(1, db ? db : 1);
+        band_mem[3] = malloc(band_arena);
+        if (!band_mem[0] || !band_mem[1] || !band_mem[2] || !band_mem[3] ||
+            fxp_bands_init(&bands, d, ctx, (fx_format)fb[0].format, (uint16_t)band_rows, band_mem[0],
+                           band_mem[1], cb) < 0) {
+            fprintf(stderr, "fixel-panel: bands: %s\n", fxp_display_error(d));
+            return 1;
+        }
+        fx_attach(ctx, FX_COLOR_BACK, fxp_bands_first(&bands));
+        if (db) {
+            fx_buffer_init(&band_depth, FX_DEPTH16, d->width, (uint16_t)band_rows, band_mem[2], db);
+            fx_attach(ctx, FX_DEPTH, &band_depth);
+        } else {
+            fx_attach(ctx, FX_DEPTH, NULL);
+        }
+        fx_attach(ctx, FX_COLOR_FRONT, NULL);
+        bclock.bands = &bands;
+        bclock.emu = emu;
+        printf("bands: %ld rows, band memory 2 x %u B colour + %u B depth + %u B arena = %u B\n",
+               band_rows, cb, db, band_arena, 2 * cb + db + band_arena);
+    }
     if (emu) {
         fxp_emu_reset_stats(emu);
+        emu_t0 = fxp_emu_now_ns(emu);
     }
     bytes0 = d->stats.pixel_bytes + d->stats.cmd_bytes + d->stats.param_bytes;
     t0 = now_s();
@@ -542,6 +615,26 @@ int main(int argc, char **argv)
                 fxp_copy_rect(&ctx->color[0], &ctx->color[1], &all);
             }
             scene_bounce(ctx, frame, d->width, d->height, pos);
+        } else if (band_rows) {
+            fx_error fe;
+            fxp_bands_first(&bands);
+            ctx->color[0].data = band_mem[0];
+            fe = fx_frame_begin(ctx, band_mem[3], band_arena,
+                                d->height, (uint16_t)band_rows);
+            if (fe == FX_NO_ERROR) {
+                if (strcmp(scene, "tris") == 0) scene_tris(ctx, frame, d->width, d->height);
+                else scene_cube(ctx, frame, d->width, d->height);
+                bclock.last = now_s();
+                fe = fx_frame_end(ctx, band_cb, &bclock);
+            }
+            rc = fxp_bands_finish(&bands);
+            if (fe != FX_NO_ERROR || rc < 0) {
+                fprintf(stderr, "fixel-panel: frame %d in bands: %s (fixel error %d)\n", frame,
+                        rc < 0 ? fxp_display_error(d) : "render", (int)fe);
+                return 1;
+            }
+            t_render += now_s() - a;
+            continue;
         } else if (strcmp(scene, "tris") == 0) {
             scene_tris(ctx, frame, d->width, d->height);
         } else {
@@ -592,6 +685,11 @@ int main(int argc, char **argv)
             uint32_t writes, torn;
             fxp_emu_tearing(emu, &writes, &torn);
             printf(", bus %.3f ms/frame -> %.1f fps bus-bound", bus_ms, 1e3 / bus_ms);
+            if (band_rows) {
+                double frame_ms = (double)(fxp_emu_now_ns(emu) - emu_t0) / 1e6 / frames;
+                printf(", bands: %.3f ms/frame with rendering (%.1f%% of bus-bound)", frame_ms,
+                       100.0 * bus_ms / frame_ms);
+            }
             if (writes) printf(", %u of %u frame writes torn%s", torn, writes, d->te ? " (TE sync)" : "");
             printf("\n");
         } else {
@@ -616,6 +714,7 @@ int main(int argc, char **argv)
     fxp_emu_free(emu);
     fxp_linux_close(lx);
     for (i = 0; i < 2; i++) free(mem[i]);
+    for (i = 0; i < 4; i++) free(band_mem[i]);
     free(zmem);
     free(async_mem);
     free(d);

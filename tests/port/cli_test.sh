@@ -43,6 +43,12 @@ expect 0 "bus-bound" $E --panel-file "$T/fw.panel" --frames 3 --png "$T/fw.png"
 expect 1 "cannot write" $E --frames 1 --png "$T/no-such-dir/x.png"
 [ -e "$T/no-such-dir/x.png.tmp" ] && bad "temporary PNG left" || ok
 expect 0 "0 of 20 frame writes torn (TE sync)" $E --panel st7789-240x240 --clock 80 --te emu --frames 20
+# band streaming: the glass equals whole-frame rendering; the cube in 8-row bands fits
+# 32 KB of band memory
+expect 0 "= 21288 B" $E --panel ili9341 --rotation 1 --clock 62.5 --bands 8 --scene cube --frames 5 --png "$T/bands.png"
+expect 0 "bus-bound" $E --panel ili9341 --rotation 1 --clock 62.5 --scene cube --frames 5 --png "$T/whole.png"
+cmp -s "$T/bands.png" "$T/whole.png" && ok || bad "bands and whole frames give different glass"
+expect 2 "goes with --scene cube or tris" $E --bands 8 --scene bounce
 # pass files on the panel: every pass of a corpus file, checked on the emulated glass
 expect 0 "5 pass(es) on ili9341 320x240 rot 90, glass exact" $E --panel ili9341 --rotation 1 \
     --pass tests/passes/accum_scenes_320.pass --png "$T/pass.png"
