@@ -324,7 +324,12 @@ static uint64_t bits_ns(uint64_t bytes, uint32_t hz)
 
 uint64_t fxp_cost_window_ns(const fxp_cost *c, uint32_t w, uint32_t h)
 {
-    uint64_t px = (uint64_t)w * h * c->bytes_per_pixel;
+    uint64_t px;
+    /* a window is at most 65535 on a side (CASET/RASET are 16-bit): larger rectangles,
+     * unclipped yet, cost as much as that, and the product stays far from 2^64 */
+    if (w > 65535u) w = 65535u;
+    if (h > 65535u) h = 65535u;
+    px = (uint64_t)w * h * c->bytes_per_pixel;
     uint32_t mt = c->max_transfer ? c->max_transfer : 4096;
     uint64_t transfers = 5u + (px + mt - 1) / mt;
     return bits_ns(WINDOW_CMD_BYTES + WINDOW_PARAM_BYTES, c->cmd_hz ? c->cmd_hz : c->pixel_hz) +

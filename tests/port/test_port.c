@@ -1491,6 +1491,10 @@ static void test_rect_overflow(void)
     }
     fxp_damage_plan(&dmg, &d.cost, d.width, d.height);
     CHECK(dmg.count <= 1);
+    /* the cost of an unclipped giant is that of the largest window, not a wrapped product */
+    CHECK(fxp_cost_window_ns(&d.cost, (uint32_t)INT32_MAX, (uint32_t)INT32_MAX) ==
+          fxp_cost_window_ns(&d.cost, 65535, 65535));
+    CHECK(fxp_cost_window_ns(&d.cost, 65535, 65535) > fxp_cost_window_ns(&d.cost, 320, 240));
     CHECK_EQ(fxp_damage_diff(&dmg, &fb, &prev, &big, &d.cost), 0);
     fxp_copy_rect(&prev, &fb, &big);
     CHECK_MSG(fxp_emu_errors(e) == 0, "%s", fxp_emu_first_error(e));
