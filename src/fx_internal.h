@@ -124,6 +124,10 @@ void fx_logic(uint8_t op, const uint8_t s[4], const uint8_t d[4], uint8_t out[4]
 #define FX_WRAP_MIRRORED_REPEAT 2
 #define FX_FILTER_NEAREST 0
 #define FX_FILTER_LINEAR 1
+/* Comparison functions (fx_func_index, fx_compare); FX_CMP_RUNTIME: not a constant. */
+#define FX_CMP_LESS 1u
+#define FX_CMP_LEQUAL 3u
+#define FX_CMP_RUNTIME 8u
 
 /* Writes one run with the span the draw chose.  Every span's contract: every pixel of
  * the run lies inside the raster's clip rectangle, which lies inside every attached
@@ -160,7 +164,13 @@ int32_t fx_depth_units(uint8_t bits, int32_t z);
  * the test is one shift of the function by the outcome, with no branch on the function. */
 static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 {
-    uint32_t outcome = (uint32_t)(a >= b) + (uint32_t)(a > b);
+    uint32_t outcome;
+#if defined(__GNUC__)
+    /* a function known at compile time (an instance of a span template): one comparison */
+    if (__builtin_constant_p(func))
+        return ((func & 1u) && a < b) || ((func & 2u) && a == b) || ((func & 4u) && a > b);
+#endif
+    outcome = (uint32_t)(a >= b) + (uint32_t)(a > b);
     return (int)((func >> outcome) & 1u);
 }
 
@@ -174,8 +184,13 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 #define FX_NOINLINE
 #endif
 
-/* Floor division and floor shift of signed values, portable (C99 leaves >> of a
- * negative value implementation-defined). */
+/* Floor shift of signed values (floor division by 2^n).  C99 leaves >> of a negative
+ * value implementation-defined; GCC and Clang define it as the arithmetic shift, which
+ * is the floor, so there it is one instruction; elsewhere the portable form. */
+#if defined(__GNUC__)
+static inline int64_t fx_shr64(int64_t v, unsigned n) { return v >> n; }
+static inline int32_t fx_shr32(int32_t v, unsigned n) { return v >> n; }
+#else
 static inline int64_t fx_shr64(int64_t v, unsigned n)
 {
     return v >= 0 ? (v >> n) : -(int64_t)(((uint64_t)(-(v + 1)) >> n) + 1u);
@@ -185,6 +200,7 @@ static inline int32_t fx_shr32(int32_t v, unsigned n)
 {
     return v >= 0 ? (v >> n) : -(int32_t)(((uint32_t)(-(v + 1)) >> n) + 1u);
 }
+#endif
 
 static inline int32_t fx_clamp32(int32_t v, int32_t lo, int32_t hi)
 {

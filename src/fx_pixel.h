@@ -8,18 +8,18 @@
 
 /* round(v * 31 / 255) and round(v * 63 / 255) for v in 0..255, without a division
  * (checked for every v by tests/unit/test_pixel.c). */
-static inline uint32_t fx_to5(uint32_t v) { return (v * 249u + 1014u) >> 11; }
-static inline uint32_t fx_to6(uint32_t v) { return (v * 253u + 505u) >> 10; }
+static FX_ALWAYS_INLINE uint32_t fx_to5(uint32_t v) { return (v * 249u + 1014u) >> 11; }
+static FX_ALWAYS_INLINE uint32_t fx_to6(uint32_t v) { return (v * 253u + 505u) >> 10; }
 /* Back to 8 bits by bit replication, as GL expands a 565 buffer on read. */
 static inline uint8_t fx_from5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
 static inline uint8_t fx_from6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
 
-static inline uint32_t fx_pack565(const uint8_t rgba[4])
+static FX_ALWAYS_INLINE uint32_t fx_pack565(const uint8_t rgba[4])
 {
     return fx_to5(rgba[0]) << 11 | fx_to6(rgba[1]) << 5 | fx_to5(rgba[2]);
 }
 
-static inline uint32_t fx_bytes_per_pixel(fx_format f)
+static FX_ALWAYS_INLINE uint32_t fx_bytes_per_pixel(fx_format f)
 {
     return (f == FX_RGB565 || f == FX_RGB565_BE) ? 2u : 4u;
 }
@@ -37,14 +37,42 @@ static inline uint32_t fx_bytes_per_pixel(fx_format f)
 #ifdef FX_NATIVE_565
 typedef uint16_t fx_half __attribute__((__may_alias__));
 
-static inline uint32_t fx_native565(fx_format f, uint32_t v)
+static FX_ALWAYS_INLINE uint32_t fx_native565(fx_format f, uint32_t v)
 {
     return f == FX_NATIVE_565 ? v : ((v >> 8) | (v << 8)) & 0xFFFFu;
 }
 #endif
 
-/* Stores rgba at pixel x of a row, channel by channel under mask (bit 0 R .. bit 3 A).
- * Formats without alpha ignore A; XRGB8888's X byte is written 0xFF. */
+/* Stores rgba at pixel x of a row, every channel; forced inline, for the fast spans
+ * (the -Os builds would call it otherwise).  Formats without alpha ignore A; XRGB8888's
+ * X byte is written 0xFF. */
+static FX_ALWAYS_INLINE void fx_pixel_store(fx_format f, uint8_t *row, int32_t x,
+                                            const uint8_t rgba[4])
+{
+    uint8_t *p = row + (uint32_t)x * fx_bytes_per_pixel(f);
+    switch (f) {
+    case FX_RGBA8888:
+        p[0] = rgba[0]; p[1] = rgba[1]; p[2] = rgba[2]; p[3] = rgba[3];
+        break;
+    case FX_XRGB8888:
+        p[2] = rgba[0]; p[1] = rgba[1]; p[0] = rgba[2]; p[3] = 0xFF;
+        break;
+    default: {
+        uint32_t v = fx_pack565(rgba);
+#ifdef FX_NATIVE_565
+        *(fx_half *)(void *)p = (uint16_t)fx_native565(f, v);
+#else
+        uint32_t lo = f == FX_RGB565 ? 0u : 1u;
+        p[lo] = (uint8_t)v;
+        p[lo ^ 1u] = (uint8_t)(v >> 8);
+#endif
+        break;
+    }
+    }
+}
+
+/* Stores rgba at pixel x of a row, channel by channel under mask (bit 0 R .. bit 3 A),
+ * as fx_pixel_store does for a full mask. */
 static inline void fx_pixel_store_masked(fx_format f, uint8_t *row, int32_t x,
                                          const uint8_t rgba[4], uint8_t mask)
 {
@@ -64,12 +92,10 @@ static inline void fx_pixel_store_masked(fx_format f, uint8_t *row, int32_t x,
         break;
     default: {
         uint32_t lo = f == FX_RGB565 ? 0u : 1u, old;
-#ifdef FX_NATIVE_565
         if (mask == 0xF) {
-            *(fx_half *)(void *)p = (uint16_t)fx_native565(f, fx_pack565(rgba));
+            fx_pixel_store(f, row, x, rgba);
             break;
         }
-#endif
         old = (uint32_t)p[lo] | (uint32_t)p[lo ^ 1u] << 8;
         uint32_t keep = (mask & 1 ? 0u : 0xF800u) | (mask & 2 ? 0u : 0x07E0u) |
                         (mask & 4 ? 0u : 0x001Fu);
@@ -82,7 +108,7 @@ static inline void fx_pixel_store_masked(fx_format f, uint8_t *row, int32_t x,
 }
 
 /* Reads pixel x of a row as 8-bit RGBA; alpha is 255 on formats without it. */
-static inline void fx_pixel_load(fx_format f, const uint8_t *row, int32_t x, uint8_t rgba[4])
+static FX_ALWAYS_INLINE void fx_pixel_load(fx_format f, const uint8_t *row, int32_t x, uint8_t rgba[4])
 {
     const uint8_t *p = row + (uint32_t)x * fx_bytes_per_pixel(f);
     switch (f) {

@@ -701,19 +701,23 @@ static void fx_emit_knots(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     }
 }
 
-/* Colour c of a linear span [x0, x0 + n): the plane's value and step, or, where an end
- * lies outside [0, 1] (centres the snapped edges admit beyond the exact ones), the chord
- * between the clamped ends. */
+/* Colour c of a linear span [x0, x0 + n): the plane's value and step, unless a value
+ * the span would step to lies outside [0, 1] (centres the snapped edges admit beyond the
+ * exact ones): then the chord between the clamped ends. */
 static void fx_linear_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n)
 {
     int64_t s = fx_plane_at(t, FX_PL_C + c, x0);
-    int64_t e = n > 1 ? fx_plane_at(t, FX_PL_C + c, x0 + n - 1) : s;
-    int32_t cs = fx_clamp64(s, 0, FX_C_MAX), ce = fx_clamp64(e, 0, FX_C_MAX);
-    run->c[c] = cs;
-    if (cs == s && ce == e)
-        run->dc[c] = fx_plane_step(t, FX_PL_C + c);
-    else
+    int32_t dc = fx_plane_step(t, FX_PL_C + c);
+    int64_t e = s + (int64_t)dc * (n - 1);
+    if (s >= 0 && s <= FX_C_MAX && e >= 0 && e <= FX_C_MAX) {
+        run->c[c] = (int32_t)s;
+        run->dc[c] = dc;
+    } else {
+        int32_t cs = fx_clamp64(s, 0, FX_C_MAX);
+        int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), 0, FX_C_MAX);
+        run->c[c] = cs;
         run->dc[c] = n > 1 ? (ce - cs) / (n - 1) : 0;
+    }
 }
 
 /* A linear span: one run straight from the planes. */

@@ -16,7 +16,7 @@ static uint8_t *fx_color_row(const fx_raster *r, int32_t y)
     return r->color + (uint32_t)(r->height - 1 - y) * r->color_stride;
 }
 
-static void fx_rgba8_of(const int32_t c[4], uint8_t out[4])
+static FX_ALWAYS_INLINE void fx_rgba8_of(const int32_t c[4], uint8_t out[4])
 {
     out[0] = (uint8_t)((uint32_t)(c[0] + 0x8000) >> 16);
     out[1] = (uint8_t)((uint32_t)(c[1] + 0x8000) >> 16);
@@ -185,7 +185,7 @@ static FX_ALWAYS_INLINE void fx_fog_fast(const fx_raster *r, const int32_t c[4],
 #endif
 
 #if FX_CFG_FAST_SPANS >= 1
-static uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32_t a, uint32_t d)
+static FX_ALWAYS_INLINE uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32_t a, uint32_t d)
 {
     uint32_t t;
     if (blend == FX_BLEND_ADDITIVE)
@@ -197,9 +197,12 @@ static uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32_t a, uint32_t d)
 #endif
 
 #if FX_CFG_FAST_SPANS >= 1
-static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run *run, fx_format f,
-                                uint32_t depth_bits, uint32_t blend, uint32_t stencil,
-                                uint32_t extras)
+/* func: a depth function as a constant (FX_CMP_*, with write the depth write mask), or
+ * FX_CMP_RUNTIME to read both from the raster once per run. */
+static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag_run *run,
+                                               fx_format f, uint32_t depth_bits, uint32_t blend,
+                                               uint32_t stencil, uint32_t extras, uint32_t func,
+                                               uint32_t write)
 {
     uint32_t row = (uint32_t)(r->height - 1 - run->y);
     uint8_t *crow = r->color + row * r->color_stride;
@@ -207,7 +210,8 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
     /* locals: the stores below could alias the run as far as the compiler knows */
     uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
     int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog;
-    uint8_t depth_func = r->depth_func, depth_write = r->depth_write;
+    uint8_t depth_func = func == FX_CMP_RUNTIME ? r->depth_func : (uint8_t)func;
+    uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
     uint8_t rgba[4];
     for (k = 0; k < 4; k++) {
         c[k] = run->c[k];
@@ -240,7 +244,7 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
                 rgba[2] = fx_blend_fast(blend, rgba[2], rgba[3], dst[2]);
                 rgba[3] = fx_blend_fast(blend, rgba[3], rgba[3], dst[3]);
             }
-            fx_pixel_store_masked(f, crow, x, rgba, 0xF);
+            fx_pixel_store(f, crow, x, rgba);
         }
         z += dz;
         c[0] += dc[0];
@@ -250,6 +254,25 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
         if (extras)
             fog += run->dfog;
     }
+}
+
+/* The template's instances: the plain depth cases also get the two usual depth tests,
+ * LESS and LEQUAL with writes, with the comparison folded into the loop. */
+static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run *run, fx_format f,
+                                          uint32_t depth_bits, uint32_t blend, uint32_t stencil,
+                                          uint32_t extras)
+{
+    if (depth_bits != 0 && !stencil && !extras && r->depth_write) {
+        if (r->depth_func == FX_CMP_LESS) {
+            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1);
+            return;
+        }
+        if (r->depth_func == FX_CMP_LEQUAL) {
+            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LEQUAL, 1);
+            return;
+        }
+    }
+    fx_span_fast_loop(r, run, f, depth_bits, blend, stencil, extras, FX_CMP_RUNTIME, 0);
 }
 
 #if FX_FAST_EXTRAS

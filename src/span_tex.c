@@ -124,7 +124,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         /* the alpha test first: a fragment it rejects leaves the depth buffer alone */
         if ((!alpha_test || fx_compare(alpha_func, rgba[3], alpha_ref)) &&
             (depth_bits == 0 || fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write)))
-            fx_pixel_store_masked(f, crow, x, rgba, 0xF);
+            fx_pixel_store(f, crow, x, rgba);
         z += dz;
         u += du;
         v += dv;
