@@ -306,6 +306,7 @@ int fxp_display_close(fxp_display *d)
     int rc;
     if (d == NULL || !d->on) return FXP_EINVAL;
     if (wired(d, FXP_LINE_BACKLIGHT)) d->bus->line(d->bus->user, FXP_LINE_BACKLIGHT, 0);
+    else if (d->bus->backlight_level) d->bus->backlight_level(d->bus->user, 0);
     if ((rc = cmd(d, FXP_CMD_DISPOFF, NULL, 0)) < 0) return rc;
     rc = fxp_display_sleep(d, 1);
     d->on = 0;
