@@ -41,6 +41,12 @@ printf 'base ili9341\nfirmware ilitek,ili9341.bin\n' > "$T/fw.panel"
 expect 0 "bus-bound" $E --panel-file "$T/fw.panel" --frames 3 --png "$T/fw.png"
 [ -s "$T/fw.png" ] && ok || bad "no $T/fw.png"
 expect 1 "cannot write" $E --frames 1 --png "$T/no-such-dir/x.png"
+# a full disk, played by a file-size limit (writes fail with EFBIG): exit 1 with the
+# reason, and the PNG that was there before is left as it was
+cp "$T/fw.png" "$T/keep.png"
+out=$( (trap '' XFSZ; ulimit -f 8; timeout 20 "$P" $E --frames 1 --png "$T/keep.png") 2>&1); rc=$?
+if [ "$rc" -eq 1 ] && printf '%s' "$out" | grep -q "cannot write.*too large"; then ok; else bad "png on a full disk: rc $rc: $out"; fi
+cmp -s "$T/fw.png" "$T/keep.png" && ok || bad "the earlier PNG was replaced by a failed write"
 [ -e "$T/no-such-dir/x.png.tmp" ] && bad "temporary PNG left" || ok
 expect 0 "0 of 20 frame writes torn (TE sync)" $E --panel st7789-240x240 --clock 80 --te emu --frames 20
 # band streaming: the glass equals whole-frame rendering; the cube in 8-row bands fits
