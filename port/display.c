@@ -690,9 +690,10 @@ static int check_fb(fxp_display *d, const fx_buffer *fb)
     if (fb == NULL || fb->data == NULL)
         return fail(d, FXP_EINVAL, "flush: NULL framebuffer");
     if (fb->width != d->width || fb->height != d->height)
-        return fail(d, FXP_EINVAL, "flush: framebuffer %ux%u, panel %s at rotation %u is %ux%u",
+        return fail(d, FXP_EINVAL, "flush: framebuffer %ux%u, panel %s at rotation %u is %ux%u%s",
                     fb->width, fb->height, d->panel->name, d->rotation * 90u, d->width,
-                    d->height);
+                    d->height, fb->width == d->width && fb->height < d->height
+                                   ? " (a band buffer: fxp_flush_band / fxp_bands_done)" : "");
     if (format_bpp((fx_format)fb->format) == 0)
         return fail(d, FXP_EFORMAT, "flush: framebuffer format %d is not a colour format",
                     (int)fb->format);

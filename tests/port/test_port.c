@@ -1665,6 +1665,8 @@ static void test_bands(void)
             CHECK_EQ(fxp_flush_band(d, &narrow, 0, ROWS), FXP_EINVAL);
             CHECK_EQ(fxp_flush_band(d, &b.s.buf[0], H - 8, ROWS), FXP_EINVAL);
             CHECK(has(fxp_display_error(d), "do not fit"));
+            CHECK_EQ(fxp_flush_full(d, &b.s.buf[0]), FXP_EINVAL);   /* a band to the frame call */
+            CHECK(has(fxp_display_error(d), "fxp_flush_band"));
             free(narrow.data);
         }
         free(ctx);
