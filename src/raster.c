@@ -135,7 +135,7 @@ static int fx_tri_nonlinear(const fx_tri *t)
 #define FX_DELTA_BITS 23
 
 typedef struct fx_plane_geom {
-    int64_t dx1, dy1, dx2, dy2;   /* vertices 1, 2 minus vertex 0, below 2^23 */
+    int32_t dx1, dy1, dx2, dy2;   /* vertices 1, 2 minus vertex 0, below 2^23 */
     uint32_t recip;               /* floor((2^63 - 1) / (area >> e)), area >> e in [2^31, 2^32) */
     int32_t sh;                   /* N * recip >> sh is N / area per pixel, FX_PLANE_FRAC bits */
     int32_t ox, oy;               /* the reference pixel's centre minus vertex 0 */
@@ -166,36 +166,36 @@ static int64_t fx_abs64(int64_t v)
 }
 
 /* The plane geometry of a counter-clockwise triangle from positions px, py (FX_VTX_FRAC
- * bits); 0 when its area there is not positive (the snapped triangle's is). */
-static int fx_geom_init(fx_plane_geom *g, const int64_t px[3], const int64_t py[3], int32_t row0)
+ * bits, within the guard band: differences below 2^31); 0 when its area there is not
+ * positive (the snapped triangle's is). */
+static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[3])
 {
-    int64_t m, area;
-    int32_t s, e, bits;
+    int32_t d[4], s, e, k, bits;
+    uint32_t m = 0;
+    int64_t area;
     uint64_t mant;
-    int64_t ri;
-    g->dx1 = px[1] - px[0];
-    g->dy1 = py[1] - py[0];
-    g->dx2 = px[2] - px[0];
-    g->dy2 = py[2] - py[0];
-    m = fx_abs64(g->dx1) | fx_abs64(g->dy1) | fx_abs64(g->dx2) | fx_abs64(g->dy2);
-    bits = fx_bit_length64(m);
+    d[0] = px[1] - px[0];
+    d[1] = py[1] - py[0];
+    d[2] = px[2] - px[0];
+    d[3] = py[2] - py[0];
+    for (k = 0; k < 4; k++)
+        m |= d[k] < 0 ? (uint32_t)-d[k] : (uint32_t)d[k];
+    bits = fx_bit_length64((int64_t)m);
     s = bits > FX_DELTA_BITS ? bits - FX_DELTA_BITS : 0;
-    g->dx1 = fx_shr64(g->dx1, (unsigned)s);
-    g->dy1 = fx_shr64(g->dy1, (unsigned)s);
-    g->dx2 = fx_shr64(g->dx2, (unsigned)s);
-    g->dy2 = fx_shr64(g->dy2, (unsigned)s);
-    area = g->dx1 * g->dy2 - g->dx2 * g->dy1;
+    g->dx1 = fx_shr32(d[0], (unsigned)s);
+    g->dy1 = fx_shr32(d[1], (unsigned)s);
+    g->dx2 = fx_shr32(d[2], (unsigned)s);
+    g->dy2 = fx_shr32(d[3], (unsigned)s);
+    area = (int64_t)g->dx1 * g->dy2 - (int64_t)g->dx2 * g->dy1;
     if (area <= 0)
         return 0;
     e = fx_bit_length64(area) - 32;
     mant = e >= 0 ? (uint64_t)area >> e : (uint64_t)area << -e;
     g->recip = (uint32_t)((((uint64_t)1 << 63) - 1u) / mant);
     g->sh = 47 + e + s - FX_PLANE_FRAC;
-    ri = fx_shr64(px[0], FX_VTX_FRAC);
-    g->rj = (int32_t)fx_shr64(py[0], FX_VTX_FRAC);
-    g->ox = (int32_t)((ri << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - px[0]);
-    g->oy = (int32_t)(((int64_t)g->rj << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - py[0]);
-    (void)row0;
+    g->rj = fx_shr32(py[0], FX_VTX_FRAC);
+    g->ox = (fx_shr32(px[0], FX_VTX_FRAC) << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - px[0];
+    g->oy = (g->rj << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - py[0];
     return 1;
 }
 
@@ -295,7 +295,7 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
 {
     const fx_raster *r = t->r;
     fx_plane_geom g;
-    int64_t px[3], py[3];
+    int32_t px[3], py[3];
     int32_t wmin = v[0]->w;
     uint32_t k;
     for (k = 0; k < 3; k++) {
@@ -305,14 +305,14 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         py[k] = v[k]->y;
         if (v[k]->w < wmin) wmin = v[k]->w;
     }
-    if (!fx_geom_init(&g, px, py, row0)) {
+    if (!fx_geom_init(&g, px, py)) {
         for (k = 0; k < 3; k++) {
-            px[k] = (int64_t)X[k] << (FX_VTX_FRAC - FX_SUBPIXEL_BITS);
-            py[k] = (int64_t)Y[k] << (FX_VTX_FRAC - FX_SUBPIXEL_BITS);
+            px[k] = X[k] * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
+            py[k] = Y[k] * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
         }
-        (void)fx_geom_init(&g, px, py, row0);   /* the snapped area is positive */
+        (void)fx_geom_init(&g, px, py);   /* the snapped area is positive */
     }
-    t->ri = (int32_t)fx_shr64(px[0], FX_VTX_FRAC);
+    t->ri = fx_shr32(px[0], FX_VTX_FRAC);
     t->planes = 0;
     t->nactive = 0;
     t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
@@ -849,14 +849,14 @@ static void fx_dirty_triangle(const fx_raster *r, const int32_t X[3], int32_t ro
 static void fx_scan_halves(const fx_raster *r, fx_tri *t, const int32_t X[3], const int32_t Y[3],
                            int32_t row0, int32_t row1)
 {
-    int32_t lo = 0, mid = 1, hi = 2, rowm, s;
+    int32_t lo = 0, mid = 1, hi = 2, rowm, s, swaps = 0;
     fx_walk *longw, *shortw;
-    if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; }
-    if (Y[mid] > Y[hi]) { s = mid; mid = hi; hi = s; }
-    if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; }
-    /* the middle vertex left of the line lo -> hi: the long edge bounds on the right */
-    if (((int64_t)X[hi] - X[lo]) * ((int64_t)Y[mid] - Y[lo]) -
-            ((int64_t)Y[hi] - Y[lo]) * ((int64_t)X[mid] - X[lo]) > 0) {
+    if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; swaps++; }
+    if (Y[mid] > Y[hi]) { s = mid; mid = hi; hi = s; swaps++; }
+    if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; swaps++; }
+    /* lo, mid, hi still counter-clockwise (an even permutation) puts the middle vertex
+     * right of the line lo -> hi: the long edge bounds on the left */
+    if (swaps & 1) {
         longw = &t->right;
         shortw = &t->left;
     } else {
