@@ -523,6 +523,9 @@ typedef struct fxp_linux_info {
     uint8_t exact;
     uint8_t bits_per_word;
     uint8_t words16_refused;
+    /* measured: pixel transfers of 256 bytes or more, their bytes and the time their ioctls
+     * took (bytes * 8e9 / ns is the rate the bus really moves, gaps included) */
+    uint64_t measured_bytes, measured_ns;
 } fxp_linux_info;
 void fxp_linux_get_info(const fxp_linux *l, fxp_linux_info *info);
 /* The SCK spi-bcm2835 makes of `hz` from a controller clock: clk / cdiv, cdiv the even

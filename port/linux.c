@@ -405,7 +405,18 @@ static int xfer(fxp_linux *l, const uint8_t *p, size_t n, uint32_t hz, uint8_t b
         tr.len = (uint32_t)chunk;
         tr.speed_hz = hz;
         tr.bits_per_word = bpw;
-        rc = sys_ioctl(l, SPI_IOC_MESSAGE(1), &tr);
+        {
+            struct timespec a, b;
+            int timed = hz == l->pixel_hz && chunk >= 256;
+            if (timed) clock_gettime(CLOCK_MONOTONIC, &a);
+            rc = sys_ioctl(l, SPI_IOC_MESSAGE(1), &tr);
+            if (timed && rc > 0) {
+                clock_gettime(CLOCK_MONOTONIC, &b);
+                l->info.measured_bytes += (uint64_t)rc;
+                l->info.measured_ns += (uint64_t)((int64_t)(b.tv_sec - a.tv_sec) * 1000000000 +
+                                                  (b.tv_nsec - a.tv_nsec));
+            }
+        }
         if (rc < 0) {
             int e = errno;
             if (e == EINTR) continue;   /* interrupted before anything moved: again */

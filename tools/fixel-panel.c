@@ -694,8 +694,13 @@ int main(int argc, char **argv)
             printf("\n");
         } else {
             double ceiling = per * 8 / wire_hz;
-            printf(", %.1f fps, bus use %.0f%% of %.3f MHz\n", frames / wall,
+            fxp_linux_get_info(lx, &info);
+            printf(", %.1f fps, bus use %.0f%% of %.3f MHz", frames / wall,
                    100.0 * ceiling * frames / wall, wire_hz / 1e6);
+            if (info.measured_ns)
+                printf(", pixels moved at %.2f Mbit/s (ioctl time)",
+                       (double)info.measured_bytes * 8e3 / (double)info.measured_ns);
+            printf("\n");
         }
         (void)bus_ns0;
     }

@@ -163,6 +163,12 @@ static void test_chunking(void)
         CHECK_EQ(f.speeds[1], 62500000);   /* pixels at the pixel clock */
         CHECK_EQ(f.bpw_seen[1], 8);
         CHECK(f.transfers >= 1 + (sizeof frame + bufsizes[k] - 1) / bufsizes[k]);
+        {
+            fxp_linux_info info;
+            fxp_linux_get_info(l, &info);
+            /* the pixel bytes timed once each (pieces under 256 bytes are not) */
+            CHECK(info.measured_bytes <= sizeof frame && info.measured_bytes >= sizeof frame * 99 / 100);
+        }
         fxp_linux_close(l);
         free(f.got);
     }

@@ -251,6 +251,19 @@ int main(int argc, char **argv)
         t1 = now_s();
         CHECK_EQ(d.stats.pixel_bytes, 240 * 320 * 2);
         CHECK(240u * 320 * 2 > bufsiz);
+        {
+            /* what the bus really moved: spi-gpio bit-bangs as fast as the CPU toggles
+             * (its per-bit delay is empty), whatever speed_hz says: the measurement, not
+             * the request, is what the cost model should believe */
+            fxp_linux_info info;
+            double mbps;
+            fxp_linux_get_info(l, &info);
+            CHECK(info.measured_bytes >= 240u * 320 * 2);
+            mbps = info.measured_ns ? (double)info.measured_bytes * 8e3 / (double)info.measured_ns : 0;
+            CHECK(mbps > 0.01);
+            CHECK_EQ(info.exact, 0);   /* spi-gpio: the clock is not known exactly */
+            printf("vm-test: pixels measured at %.3f Mbit/s on spi-gpio (1 MHz asked)\n", mbps);
+        }
         printf("vm-test: %u-byte frame through spidev (bufsiz %u: %u transfers) in %.2f s "
                "(spi-gpio bit-banging gpio-sim under TCG)\n", 240 * 320 * 2, bufsiz,
                (240 * 320 * 2 + bufsiz - 1) / bufsiz, t1 - t0);
