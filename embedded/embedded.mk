@@ -431,6 +431,9 @@ embedded-report:
 	-@$(MAKE) --no-print-directory -k $(EMB_CHECKS) $(EMB)/sizes.md $(EMB)/avr/report.txt >/dev/null 2>&1
 	@for t in $(EMB_CORE_TARGETS); do cat $(EMB)/$$t/report.txt 2>/dev/null; echo; done
 	@cat $(EMB)/sizes.md 2>/dev/null || true
+	-@$(EMB_PY) $(EMB_SCR)/profiles.py --emb $(EMB) --stack-budget $(EMB_STACK_BUDGET) --out $(EMB)/profiles-report.md \
+	    --profile "size:m4f:$(EMB_PROFILE_size):$(EMB_FLASH_BUDGET)" \
+	    --profile "speed:m4f-speed:$(EMB_PROFILE_speed):$(EMB_SPEED_FLASH_BUDGET)"; cat $(EMB)/profiles-report.md
 	@cat $(EMB)/avr/report.txt 2>/dev/null || true
 
 embedded-bench: $(EMB)/bench-m4f/ipp.md $(EMB)/peer/peer.md $(EMB)/band-bench/frames.md
