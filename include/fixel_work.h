@@ -172,6 +172,7 @@ typedef struct fx_tri {
     uint8_t fill[4];   /* the fill span's pixel, in the colour format's bytes */
     int32_t lod[FX_TEXTURE_UNITS];   /* linear triangles: constant level of detail */
     uint8_t affine;    /* all w equal: no perspective correction */
+    uint8_t q_one;     /* bit u: unit u's q is 1 at every vertex (no projective division) */
     uint8_t nonlinear; /* some value needs the chord test (fx_tri_nonlinear) */
     uint8_t back;      /* faces backwards after the front-face winding */
     int32_t q[3];      /* w_min / w_k, 0.30 */

@@ -316,6 +316,10 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
     t->planes = 0;
     t->nactive = 0;
     t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
+    t->q_one = 0;
+    for (k = 0; k < FX_TEXTURE_UNITS; k++)
+        if (v[0]->tex[k][3] == FX_ONE && v[1]->tex[k][3] == FX_ONE && v[2]->tex[k][3] == FX_ONE)
+            t->q_one = (uint8_t)(t->q_one | (1u << k));
     for (k = 0; k < 3; k++)
         t->q[k] = (int32_t)(((int64_t)wmin << 30) / v[k]->w);
     if (r->depth_test) {
@@ -421,8 +425,15 @@ static void fx_texcoord_at(const fx_tri *t, const fx_weights *w, uint32_t u, int
     const fx_texture *tex = &t->r->st->unit[u].tex;
     int64_t s = fx_attr(w, t->v[0]->tex[u][0], t->v[1]->tex[u][0], t->v[2]->tex[u][0]);
     int64_t tt = fx_attr(w, t->v[0]->tex[u][1], t->v[1]->tex[u][1], t->v[2]->tex[u][1]);
-    int64_t q = fx_attr(w, t->v[0]->tex[u][3], t->v[1]->tex[u][3], t->v[2]->tex[u][3]);
+    int64_t q;
     const int64_t lim = (int64_t)1 << 56;
+    if (t->q_one & (1u << u)) {
+        /* q = 1 at every vertex: s and t are the coordinates (|s| < 2^34, size <= 2^11) */
+        *pu = s * tex->width;
+        *pv = tt * tex->height;
+        return;
+    }
+    q = fx_attr(w, t->v[0]->tex[u][3], t->v[1]->tex[u][3], t->v[2]->tex[u][3]);
     if (q == 0) {
         *pu = *pv = 0;
         return;
@@ -501,8 +512,9 @@ static void fx_knot_eval(const fx_tri *t, int32_t i, fx_knot *k)
     uint32_t c;
     fx_weights_at(t, l1, l2, &w);
     for (c = 0; c < 4; c++)
-        k->c[c] = fx_clamp64(fx_attr(&w, t->rgba[0][c], t->rgba[1][c], t->rgba[2][c]), 0,
-                             FX_C_MAX);
+        k->c[c] = r->smooth ? fx_clamp64(fx_attr(&w, t->rgba[0][c], t->rgba[1][c], t->rgba[2][c]),
+                                         0, FX_C_MAX)
+                            : t->rgba[0][c];
     for (c = 0; c < FX_TEXTURE_UNITS; c++) {
         if (!(r->texturing & (1u << c)))
             continue;
@@ -534,17 +546,19 @@ static void fx_knot_eval(const fx_tri *t, int32_t i, fx_knot *k)
  * perspective-correct value peaks near the midpoint. */
 #define FX_CHORD_ERROR ((int64_t)1 << (FX_C_FRAC - 6))
 
+/* |m - (a + (b - a) k / n)| <= tol, multiplied through by n (no division): |a|, |b|,
+ * |m| < 2^57 and n <= FX_RUN keep every product below 2^62. */
 static int fx_near_chord(int64_t a, int64_t b, int64_t m, int32_t k, int32_t n, int64_t tol)
 {
-    int64_t d = m - (a + (b - a) * k / n);
-    return d <= tol && d >= -tol;
+    int64_t d = (m - a) * n - (b - a) * k;
+    return d <= tol * n && d >= -tol * n;
 }
 
 static int fx_chord_fits(const fx_raster *r, const fx_knot *a, const fx_knot *b,
                          const fx_knot *m, int32_t k, int32_t n)
 {
     uint32_t i;
-    for (i = 0; i < 4; i++)
+    for (i = 0; i < 4 && r->smooth; i++)
         if (!fx_near_chord(a->c[i], b->c[i], m->c[i], k, n, FX_CHORD_ERROR))
             return 0;
     for (i = 0; i < FX_TEXTURE_UNITS; i++)
@@ -580,6 +594,8 @@ static int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size)
     int64_t period = ((int64_t)size << FX_UV_FRAC) * (wrap == FX_WRAP_MIRRORED_REPEAT ? 2 : 1);
     if (wrap == FX_WRAP_CLAMP_TO_EDGE)
         return fx_clamp64(u, -((int32_t)1 << 29), (int32_t)1 << 29);
+    if ((size & (size - 1u)) == 0)   /* a power of two: the remainder is a mask */
+        return (int32_t)(u & (period - 1));
     u %= period;
     return (int32_t)(u < 0 ? u + period : u);
 }
