@@ -299,6 +299,8 @@ typedef struct fx_matrix_stack {
     fx_fixed m[FX_MATRIX_STACK_DEPTH][16];   /* column-major, as GL */
     int8_t shift[FX_MATRIX_STACK_DEPTH][4];
     uint8_t top;
+    int8_t mvp_shift[4];
+    fx_fixed mvp[16];       /* the draw's projection * modelview (scratch of a draw) */
 } fx_matrix_stack;
 
 typedef struct fx_matrix_stack_short {

@@ -251,20 +251,17 @@ void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3])
 }
 
 /* Clip-space vertex v to window coordinates, colour taken from `colour`; x, y, z from
- * xyz when given, else from v's position with w below FX_CLIP_W_MIN (rounding of a cut
- * on that plane) raised to it; w as given (the triangle's scale), at least 1. */
+ * the precise clip position c when given, else from v's position with w below
+ * FX_CLIP_W_MIN (rounding of a cut on that plane) raised to it; w as given (the
+ * triangle's scale), at least 1. */
 static void map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
-                       const fx_clip_vertex *colour, const int32_t *xyz, int64_t w,
-                       fx_vtx *out)
+                       const fx_clip_vertex *colour, const int64_t *c, int64_t w, fx_vtx *out)
 {
     const int32_t *p = &v->a[FX_ATTR_POS];
-    int32_t mapped[3];
+    const int64_t c16[4] = { p[0], p[1], p[2], p[3] < FX_CLIP_W_MIN ? FX_CLIP_W_MIN : p[3] };
+    int32_t xyz[3];
     uint8_t k;
-    if (xyz == NULL) {
-        const int64_t c[4] = { p[0], p[1], p[2], p[3] < FX_CLIP_W_MIN ? FX_CLIP_W_MIN : p[3] };
-        fx_window_xyz(m, c, mapped);
-        xyz = mapped;
-    }
+    fx_window_xyz(m, c != NULL ? c : c16, xyz);
     out->x = xyz[0];
     out->y = xyz[1];
     out->z = xyz[2];
@@ -297,48 +294,41 @@ static int64_t round_shift(int64_t v, int s)
 }
 
 /* Polygon vertex b of tri to window coordinates, w with FX_W_FRAC - ws fraction bits.
- * With win, an original vertex (weight one) takes x, y, z and w from it, and a cut
- * vertex its position from the precise clip positions of the vertices it weighs: those
- * are shifted down together until they fit int32 (a shift that depends only on them, so
- * a cut on an edge two triangles share comes out the same in both), weighed like every
- * attribute (below 3 * 2^61) and mapped. */
+ * With win, its position comes from the precise clip positions of the vertices it
+ * weighs: those are shifted down together until they fit int32 (a shift that depends
+ * only on them, so a cut on an edge two triangles share comes out the same in both),
+ * weighed like every attribute (below 3 * 2^61) and mapped; an original vertex is mapped
+ * from its own position. */
 static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
                            const fx_bary *b, int flat, const fx_win_pos *win, unsigned ws,
                            fx_vtx *out)
 {
     fx_clip_vertex v;
-    const int32_t *xyz = NULL;
-    int32_t cut_xyz[3];
-    int64_t w = 0;
+    int64_t c[4] = { 0, 0, 0, 0 }, w = 0, big = 0;
+    const int64_t *pc = NULL;
+    unsigned sc = 0;
     uint8_t k, j;
     bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
     for (k = 0; k < 3; k++) w += (int64_t)b->b[k] * tri[k].a[FX_ATTR_POS + 3];
     w = round_shift(w, 16 + (int)ws);
-    if (win != NULL) {
-        int64_t big = 0, c[4] = { 0, 0, 0, 0 };
-        unsigned sc = 0;
-        for (k = 0; k < 3; k++) {
-            if (b->b[k] == FX_BARY_ONE) {
-                xyz = win[k].xyz;
-                w = round_shift(win[k].c[3], (int)ws);
-            }
-            for (j = 0; j < 4 && b->b[k] != 0; j++) {
-                int64_t a = win[k].c[j] < 0 ? -win[k].c[j] : win[k].c[j];
-                if (a > big) big = a;
-            }
+    for (k = 0; k < 3 && win != NULL; k++)
+        for (j = 0; j < 4 && b->b[k] != 0; j++) {
+            int64_t a = win[k].c[j] < 0 ? -win[k].c[j] : win[k].c[j];
+            if (a > big) big = a;
         }
-        if (xyz == NULL) {
-            while ((big >> sc) > INT32_MAX) sc++;
-            for (j = 0; j < 4; j++)
-                for (k = 0; k < 3; k++) c[j] += (int64_t)b->b[k] * fx_shr64(win[k].c[j], sc);
-            if (c[3] > 0) {
-                fx_window_xyz(map, c, cut_xyz);
-                xyz = cut_xyz;
-                w = round_shift(c[3], FX_W_FRAC - (int)sc + (int)ws);
-            }
-        }
+    while ((big >> sc) > INT32_MAX) sc++;
+    for (j = 0; j < 4 && win != NULL; j++)
+        for (k = 0; k < 3; k++) c[j] += (int64_t)b->b[k] * fx_shr64(win[k].c[j], sc);
+    if (c[3] > 0) {
+        pc = c;
+        w = round_shift(c[3], FX_W_FRAC - (int)sc + (int)ws);
     }
-    map_vertex(map, &v, flat ? &tri[2] : &v, xyz, w, out);
+    for (k = 0; k < 3 && win != NULL; k++)
+        if (b->b[k] == FX_BARY_ONE) {       /* an original vertex: its own position */
+            pc = win[k].c;
+            w = round_shift(pc[3], (int)ws);
+        }
+    map_vertex(map, &v, flat ? &tri[2] : &v, pc, w, out);
 }
 
 void fx_clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3], const fx_bary *b,
@@ -355,7 +345,7 @@ static void raster_unclipped(const fx_raster *r, const fx_viewmap *m,
     unsigned ws = w_shift(win);
     uint8_t k;
     for (k = 0; k < 3; k++)
-        map_vertex(m, &tri[k], &tri[k], win ? win[k].xyz : NULL,
+        map_vertex(m, &tri[k], &tri[k], win ? win[k].c : NULL,
                    win ? round_shift(win[k].c[3], (int)ws) : tri[k].a[FX_ATTR_POS + 3], &v[k]);
     fx_raster_triangle(r, &v[0], &v[1], &v[2]);
 }

@@ -21,8 +21,6 @@ typedef struct vertex_source {
     uint8_t index_bytes;        /* 1 or 2 */
     uint32_t first;
     fx_viewmap map;
-    fx_fixed mvp[16];           /* projection * modelview, the stacks' precise format */
-    int8_t mvp_shift[4];
 } vertex_source;
 
 /* ---- arrays and the current colour --------------------------------------------------- */
@@ -134,9 +132,9 @@ static void fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4]
 }
 
 /* Array element to clip space: eye = modelview * object (S15.16: fog, texgen, user
- * planes) and clip = (projection * modelview) * object, whose precise value also gives
- * the vertex's window x, y, z (win): both from the object position, so a panel's ortho
- * or a near frustum keeps its precision to the window. */
+ * planes) and clip = (projection * modelview) * object (the draw's product, kept in the
+ * modelview stack), whose precise value (win) the clipper maps: both from the object
+ * position, so a panel's ortho or a near frustum keeps its precision to the window. */
 static void load_vertex(const vertex_source *src, uint32_t element, fx_clip_vertex *out,
                         fx_win_pos *win)
 {
@@ -148,8 +146,7 @@ static void load_vertex(const vertex_source *src, uint32_t element, fx_clip_vert
     int frac;
     fetch_position(&ctx->vertex_array, element, object);
     fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], object, eye, NULL);
-    frac = fx_pmat_apply(src->mvp, src->mvp_shift, object, &out->a[FX_ATTR_POS], clip);
-    fx_window_xyz(&src->map, clip, win->xyz);
+    frac = fx_pmat_apply(mv->mvp, mv->mvp_shift, object, &out->a[FX_ATTR_POS], clip);
     /* the clip position with FX_W_FRAC bits (the precise one has 16 to 56, and below
      * 2^47 at 16) */
     for (u = 0; u < 4; u++)
@@ -274,10 +271,10 @@ static int begin_draw(fx_context *ctx, vertex_source *src, fx_raster *raster)
     fx_viewmap_init(&src->map, &ctx->state);
     src->map.user_planes = ctx->clip_enables;
     if (transformed) {
-        const fx_matrix_stack *mv = &ctx->modelview;
+        fx_matrix_stack *mv = &ctx->modelview;
         const fx_matrix_stack_short *pr = &ctx->projection;
         fx_pmat_mul(pr->m[pr->top], pr->shift[pr->top], mv->m[mv->top], mv->shift[mv->top],
-                    src->mvp, src->mvp_shift);
+                    mv->mvp, mv->mvp_shift);
     }
     return !transformed || (src->map.w > 0 && src->map.h > 0);
 }

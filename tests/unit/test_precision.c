@@ -361,7 +361,7 @@ int main(void)
                 int64_t clip[4];
                 int32_t win[3];
                 double o[4], c[4], ex, ey, err;
-                int r, k;
+                int r, k, frac;
                 if (!pick_vertex(&s, mvp, inv, obj)) continue;
                 for (r = 0; r < 4; r++) o[r] = dbl(obj[r]);
                 for (r = 0; r < 4; r++) {
@@ -370,7 +370,12 @@ int main(void)
                 }
                 ex = s.vx + (c[0] / c[3] + 1) * s.vw / 2;
                 ey = s.vy + (c[1] / c[3] + 1) * s.vh / 2;
-                fx_pmat_apply(pmat, psh, obj, clip16, clip);
+                /* vertex.c: the clip position with FX_W_FRAC fraction bits, which the
+                 * clipper maps (clip.c map_vertex) */
+                frac = fx_pmat_apply(pmat, psh, obj, clip16, clip);
+                for (r = 0; r < 4; r++)
+                    clip[r] = frac >= FX_W_FRAC ? clip[r] >> (frac - FX_W_FRAC)
+                                                : clip[r] * ((int64_t)1 << (FX_W_FRAC - frac));
                 fx_window_xyz(&map, clip, win);
                 err = fabs((double)win[0] / (1 << FX_VTX_FRAC) - ex);
                 if (fabs((double)win[1] / (1 << FX_VTX_FRAC) - ey) > err)
