@@ -270,13 +270,17 @@ static int begin_draw(fx_context *ctx, vertex_source *src, fx_raster *raster)
     src->raster = raster;
     fx_viewmap_init(&src->map, &ctx->state);
     src->map.user_planes = ctx->clip_enables;
-    if (transformed) {
+    if (!transformed) return 1;
+    if (src->map.w <= 0 || src->map.h <= 0) return 0;
+    /* the draw's projection * modelview (only for a draw that draws: one that does
+     * nothing leaves the context as it was) */
+    {
         fx_matrix_stack *mv = &ctx->modelview;
         const fx_matrix_stack_short *pr = &ctx->projection;
         fx_pmat_mul(pr->m[pr->top], pr->shift[pr->top], mv->m[mv->top], mv->shift[mv->top],
                     mv->mvp, mv->mvp_shift);
     }
-    return !transformed || (src->map.w > 0 && src->map.h > 0);
+    return 1;
 }
 
 static void source_init(vertex_source *src)
