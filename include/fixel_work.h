@@ -150,12 +150,13 @@ typedef struct fx_walk {
 /* Fraction bits a plane keeps below its attribute's own units. */
 #define FX_PLANE_FRAC 16
 
-/* A plane on the current row: the value at pixel i is row + gx (i - ri) (FX_PLANE_FRAC
- * extra fraction bits); row steps by gy.  Every value is an exact integer function of
- * the triangle and the pixel, so cutting spans into runs or frames into bands changes
- * nothing. */
+/* An attribute plane: the value at pixel i of window row j is base + gx (i - ri) +
+ * gy (j - rj) (FX_PLANE_FRAC extra fraction bits), step its gx in the attribute's units.
+ * Every value is an exact integer function of the triangle and the pixel, so cutting
+ * spans into runs or frames into bands changes nothing. */
 typedef struct fx_plane {
-    int64_t row, gx, gy;
+    int64_t base, gx, gy;
+    int32_t step;
 } fx_plane;
 
 /* Everything span emission needs of a triangle. */
@@ -165,10 +166,9 @@ typedef struct fx_tri {
     const struct fx_raster *r;
     const int32_t *rgba[3];  /* per vertex, or all the provoking vertex's (flat) */
     fx_plane plane[FX_PL_COUNT];
-    int32_t ri;        /* the planes' reference column */
+    int32_t ri, rj;    /* the planes' reference pixel */
+    int32_t dj;        /* the current row minus rj */
     uint32_t planes;   /* bit k: plane k is set up */
-    uint8_t active[FX_PL_COUNT];   /* the planes set up, in order: stepped every row */
-    uint8_t nactive;
     uint8_t fill[4];   /* the fill span's pixel, in the colour format's bytes */
     int32_t lod[FX_TEXTURE_UNITS];   /* linear triangles: constant level of detail */
     uint8_t affine;    /* all w equal: no perspective correction */

@@ -199,9 +199,16 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
     return 1;
 }
 
-/* Plane k through a0, a1, a2 (|a1 - a0|, |a2 - a0| < 2^32, |a| < 2^46), on row row0. */
+/* v (FX_PLANE_FRAC extra bits) in the attribute's units, rounded to nearest: values the
+ * vertices give exactly come out exactly, whichever way the reciprocal erred. */
+static int64_t fx_plane_round(int64_t v)
+{
+    return fx_shr64(v + ((int64_t)1 << (FX_PLANE_FRAC - 1)), FX_PLANE_FRAC);
+}
+
+/* Plane k through a0, a1, a2 (|a1 - a0|, |a2 - a0| < 2^32, |a| < 2^46). */
 static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0, int64_t a1,
-                          int64_t a2, int32_t row0)
+                          int64_t a2)
 {
     fx_plane *p = &t->plane[k];
     int64_t da1 = a1 - a0, da2 = a2 - a0;
@@ -210,29 +217,17 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
     p->gy = fx_grad(da2 * g->dx1 - da1 * g->dx2, g->recip, g->sh);
     /* |g o| < 2^61 each */
     at_ref = a0 * ((int64_t)1 << FX_PLANE_FRAC) + fx_shr64(p->gx * g->ox + p->gy * g->oy, FX_VTX_FRAC);
-    p->row = at_ref + p->gy * (row0 - g->rj);
+    p->base = at_ref;
+    p->step = fx_clamp64(fx_plane_round(p->gx), -((int32_t)1 << 26), (int32_t)1 << 26);
     t->planes |= 1u << k;
-    t->active[t->nactive++] = (uint8_t)k;
 }
 
-/* v (FX_PLANE_FRAC extra bits) in the attribute's units, rounded to nearest: values the
- * vertices give exactly come out exactly, whichever way the reciprocal erred. */
-static int64_t fx_plane_round(int64_t v)
-{
-    return fx_shr64(v + ((int64_t)1 << (FX_PLANE_FRAC - 1)), FX_PLANE_FRAC);
-}
-
-/* Plane k's value at pixel i of the current row, in the attribute's units. */
+/* Plane k's value at pixel i of the current row (t->dj rows above the reference), in
+ * the attribute's units: |g d| < 2^60 for distances within the guard band. */
 static int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
 {
     const fx_plane *p = &t->plane[k];
-    return fx_plane_round(p->row + p->gx * (int64_t)(i - t->ri));
-}
-
-/* Plane k's step per pixel in the attribute's units, held to +-2^26. */
-static int32_t fx_plane_step(const fx_tri *t, uint32_t k)
-{
-    return fx_clamp64(fx_plane_round(t->plane[k].gx), -((int32_t)1 << 26), (int32_t)1 << 26);
+    return fx_plane_round(p->base + p->gx * (int64_t)(i - t->ri) + p->gy * (int64_t)t->dj);
 }
 
 /* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
@@ -246,7 +241,7 @@ static int64_t fx_vertex_texel(const fx_vtx *v, uint32_t u, uint32_t axis, uint1
 
 /* Texel coordinate planes of a linear triangle; 0 (nothing set) if some difference
  * between vertices reaches 2^31, which the knots handle in 64 bits. */
-static int fx_texel_planes(fx_tri *t, const fx_plane_geom *g, int32_t row0)
+static int fx_texel_planes(fx_tri *t, const fx_plane_geom *g)
 {
     const fx_raster *r = t->r;
     int64_t val[FX_TEXTURE_UNITS][2][3];
@@ -268,7 +263,7 @@ static int fx_texel_planes(fx_tri *t, const fx_plane_geom *g, int32_t row0)
         if (r->texturing & (1u << u))
             for (axis = 0; axis < 2; axis++)
                 fx_plane_init(t, g, FX_PL_U + 2 * u + axis, val[u][axis][0], val[u][axis][1],
-                              val[u][axis][2], row0);
+                              val[u][axis][2]);
     return 1;
 }
 
@@ -291,7 +286,7 @@ static void fx_linear_lod(fx_tri *t)
  * the snapped positions (1/256 pixel), the fallback when the full-precision triangle
  * degenerates. */
 static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], const int32_t Y[3],
-                         int64_t zoff, const fx_vtx *provoking, int32_t row0)
+                         int64_t zoff, const fx_vtx *provoking)
 {
     const fx_raster *r = t->r;
     fx_plane_geom g;
@@ -313,8 +308,8 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         (void)fx_geom_init(&g, px, py);   /* the snapped area is positive */
     }
     t->ri = fx_shr32(px[0], FX_VTX_FRAC);
+    t->rj = g.rj;
     t->planes = 0;
-    t->nactive = 0;
     t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
     t->q_one = 0;
     for (k = 0; k < FX_TEXTURE_UNITS; k++)
@@ -326,7 +321,7 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         int64_t z[3];
         for (k = 0; k < 3; k++)
             z[k] = fx_depth_units(r->depth_bits, (int32_t)fx_offset_z(v[k]->z, zoff));
-        fx_plane_init(t, &g, FX_PL_Z, z[0], z[1], z[2], row0);
+        fx_plane_init(t, &g, FX_PL_Z, z[0], z[1], z[2]);
     }
     if (r->span_kind == FX_SPAN_FILL) {   /* a constant colour: no plane is needed */
         uint8_t rgba[4];
@@ -335,16 +330,16 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         fx_pixel_store_masked(r->color_format, t->fill, 0, rgba, 0xF);
     }
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
-    if (!t->nonlinear && r->texturing && !fx_texel_planes(t, &g, row0))
+    if (!t->nonlinear && r->texturing && !fx_texel_planes(t, &g))
         t->nonlinear = 1;
     if (t->nonlinear) {
-        fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0, row0);
-        fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30, row0);
+        fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
+        fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
         return;
     }
     if (r->smooth)
         for (k = 0; k < 4; k++)
-            fx_plane_init(t, &g, FX_PL_C + k, t->rgba[0][k], t->rgba[1][k], t->rgba[2][k], row0);
+            fx_plane_init(t, &g, FX_PL_C + k, t->rgba[0][k], t->rgba[1][k], t->rgba[2][k]);
     if (r->texturing)
         fx_linear_lod(t);
 }
@@ -723,9 +718,9 @@ static void fx_emit_knots(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
 static void fx_linear_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n)
 {
     int64_t s = fx_plane_at(t, FX_PL_C + c, x0);
-    int32_t dc = fx_plane_step(t, FX_PL_C + c);
+    int32_t dc = t->plane[FX_PL_C + c].step;
     int64_t e = s + (int64_t)dc * (n - 1);
-    if (s >= 0 && s <= FX_C_MAX && e >= 0 && e <= FX_C_MAX) {
+    if ((uint64_t)s <= (uint64_t)FX_C_MAX && (uint64_t)e <= (uint64_t)FX_C_MAX) {
         run->c[c] = (int32_t)s;
         run->dc[c] = dc;
     } else {
@@ -759,8 +754,8 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
         run->u[i] = fx_run_texcoord(fx_plane_at(t, FX_PL_U + 2 * i, x0), tex->wrap_s, tex->width);
         run->v[i] = fx_run_texcoord(fx_plane_at(t, FX_PL_U + 2 * i + 1, x0), tex->wrap_t,
                                     tex->height);
-        run->du[i] = fx_plane_step(t, FX_PL_U + 2 * i);
-        run->dv[i] = fx_plane_step(t, FX_PL_U + 2 * i + 1);
+        run->du[i] = t->plane[FX_PL_U + 2 * i].step;
+        run->dv[i] = t->plane[FX_PL_U + 2 * i + 1].step;
         run->lod[i] = t->lod[i];
         run->dlod[i] = 0;
     }
@@ -781,7 +776,7 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
     run->back = t->back;
     if (t->planes & (1u << FX_PL_Z)) {
         z0 = (int32_t)fx_plane_at(t, FX_PL_Z, x0);
-        dz = fx_plane_step(t, FX_PL_Z);
+        dz = t->plane[FX_PL_Z].step;
     }
     run->z = z0;
     run->dz = dz;
@@ -791,21 +786,18 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
         fx_emit_linear(r, t, run, x0, x1);
 }
 
-/* Rows [row0, row1) between the walks: each row's span, then every walk and plane one
- * row on. */
+/* Rows [row0, row1) between the walks: each row's span, then both walks one row on. */
 static void fx_scan(const fx_raster *r, fx_tri *t, int32_t row0, int32_t row1)
 {
     int32_t y;
-    uint32_t k;
     for (y = row0; y < row1; y++) {
         int32_t x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
         int32_t x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+        t->dj = y - t->rj;
         if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1);
         fx_walk_step(&t->left);
         fx_walk_step(&t->right);
-        for (k = 0; k < t->nactive; k++)
-            t->plane[t->active[k]].row += t->plane[t->active[k]].gy;
     }
 }
 
@@ -942,6 +934,6 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
     t->back = (uint8_t)(ccw != r->front_ccw);
     t->r = r;
     fx_tri_setup(t, v, X, Y, r->offset ? fx_offset(r, v, X, Y, area2) : 0,
-                 r->smooth ? NULL : v2, row0);
+                 r->smooth ? NULL : v2);
     fx_scan_halves(r, t, X, Y, row0, row1);
 }
