@@ -56,6 +56,8 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
     /* textured: unit 0 alone with no other fragment operation but the depth test */
     if ((key & (FX_FAST_MASK | FX_KEY_STENCIL | FX_KEY_BLEND)) ==
         (FX_KEY_TEXTURE | FX_KEY_FULL_MASK)) {
+        if (!fx_fast_format(key & FX_KEY_FORMAT_MASK))
+            return;
         fx_choose(r, FX_SPAN_TEXTURED, fx_textured_case(r));
         return;
     }

@@ -47,7 +47,7 @@
  * builds keep the RGB565_BE fast spans only, the speed builds every format, the alpha
  * test and fog case, and the textured spans. */
 #define FX_FAST_EXTRAS (FX_CFG_FAST_SPANS >= 2)
-#define FX_FAST_TEXTURED (FX_CFG_FAST_SPANS >= 2 && FX_CFG_TEXTURE)
+#define FX_FAST_TEXTURED (FX_CFG_FAST_SPANS >= 1 && FX_CFG_TEXTURE)
 
 /* The fast spans (span.c's fx_span_fast), per colour format:
  * X(case name, depth bits, blend class, stencil test, extras).  depth bits 0: no depth
@@ -101,20 +101,26 @@ enum fx_fast_case { FX_FAST_CASES(FX_CASE_NAME) FX_FAST_CASE_COUNT };
 #endif
 
 /* The textured spans (span_tex.c's fx_span_tex), per colour format:
- * X(case name, texture format, filter). */
+ * X(case name, texture format, filter).  The size builds keep RGB565 textures only. */
 #define FX_TEX_RGBA8888 0u
 #define FX_TEX_RGB565 1u
+#if FX_CFG_FAST_SPANS == 1
+#define FX_TEXTURED_CASES(X) \
+    X(FX_TEXTURED_565_NEAREST, FX_TEX_RGB565, 0) \
+    X(FX_TEXTURED_565_LINEAR, FX_TEX_RGB565, 1)
+#else
 #define FX_TEXTURED_CASES(X) \
     X(FX_TEXTURED_8888_NEAREST, FX_TEX_RGBA8888, 0) \
     X(FX_TEXTURED_8888_LINEAR, FX_TEX_RGBA8888, 1) \
     X(FX_TEXTURED_565_NEAREST, FX_TEX_RGB565, 0) \
     X(FX_TEXTURED_565_LINEAR, FX_TEX_RGB565, 1)
+#endif
 #define FX_TEX_CASE_NAME(name, f, l) name,
 enum fx_textured_case { FX_TEXTURED_CASES(FX_TEX_CASE_NAME) FX_TEXTURED_CASE_COUNT };
 
 /* The number of specialised span instances in this build: stated here only. */
 #define FX_SPAN_INSTANCES \
-    (FX_FAST_FORMATS * FX_FAST_CASE_COUNT + (FX_FAST_TEXTURED ? 4 * FX_TEXTURED_CASE_COUNT : 0))
+    (FX_FAST_FORMATS * (FX_FAST_CASE_COUNT + (FX_FAST_TEXTURED ? FX_TEXTURED_CASE_COUNT : 0)))
 
 #if FX_FAST_TEXTURED
 /* span_tex.c: the textured case for the draw's texturing, or -1 when none handles it

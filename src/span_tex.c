@@ -147,11 +147,12 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         default: break; \
         } \
     }
-#define FX_SPAN_FORMAT FX_RGB565
-FX_TEX_FORMAT_FUNCTION(fx_span_tex_565)
-#undef FX_SPAN_FORMAT
 #define FX_SPAN_FORMAT FX_RGB565_BE
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_565be)
+#undef FX_SPAN_FORMAT
+#if FX_FAST_FORMATS == 4
+#define FX_SPAN_FORMAT FX_RGB565
+FX_TEX_FORMAT_FUNCTION(fx_span_tex_565)
 #undef FX_SPAN_FORMAT
 #define FX_SPAN_FORMAT FX_RGBA8888
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_8888)
@@ -159,14 +160,17 @@ FX_TEX_FORMAT_FUNCTION(fx_span_tex_8888)
 #define FX_SPAN_FORMAT FX_XRGB8888
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_x888)
 #undef FX_SPAN_FORMAT
+#endif
 
 void fx_span_textured(const fx_raster *r, const fx_frag_run *run)
 {
     switch (r->color_format) {
+#if FX_FAST_FORMATS == 4
     case FX_RGB565: fx_span_tex_565(r, run); break;
-    case FX_RGB565_BE: fx_span_tex_565be(r, run); break;
     case FX_RGBA8888: fx_span_tex_8888(r, run); break;
-    default: fx_span_tex_x888(r, run); break;
+    case FX_XRGB8888: fx_span_tex_x888(r, run); break;
+#endif
+    default: fx_span_tex_565be(r, run); break;
     }
 }
 
