@@ -245,8 +245,8 @@ void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3])
         v[j] = fx_shr64(c[j], k);
         if (j < 3) v[j] = v[j] < -big ? -big : (v[j] > big ? big : v[j]);
     }
-    out[0] = map_axis(map->x0, v[0] + v[3], v[3], map->w);
-    out[1] = map_axis(map->y0, v[1] + v[3], v[3], map->h);
+    for (j = 0; j < 2; j++)
+        out[j] = map_axis(j ? map->y0 : map->x0, v[j] + v[3], v[3], j ? map->h : map->w);
     out[2] = map_depth(map, v[2] + v[3], v[3]);
 }
 
