@@ -41,6 +41,10 @@ typedef struct fx_vtx {
 typedef struct fx_frag_run {
     int32_t x, y, n;
     uint8_t back;           /* the triangle faces backwards (two-sided stencil) */
+    /* persp: c (smooth colour), u and v hold the values times q (FX_PERSP_SHIFT, src/
+     * fx_internal.h), which steps by dq, and each pixel divides (fx_persp_recip) */
+    uint8_t persp;
+    uint32_t q, dq;
     int32_t z, dz;
     int32_t c[4], dc[4];
     int32_t u[FX_TEXTURE_UNITS], du[FX_TEXTURE_UNITS];
@@ -138,15 +142,17 @@ typedef struct fx_walk {
 } fx_walk;
 
 /* Attribute planes of a triangle (fx_tri.plane): depth in the buffer's units, the four
- * colours, the barycentric weights of vertices 1 and 2 (0.30, for triangles whose values
- * are not linear in window space), and the texel coordinates u, v of each unit (linear
- * triangles). */
+ * colours, the barycentric weights of vertices 1 and 2 (0.30, for the knots of triangles
+ * whose values are not linear in window space), the texel coordinates u, v of each unit
+ * (linear triangles), and for perspective divided per pixel q = w_min / w with the
+ * colours and coordinates times q in the colour and coordinate planes. */
 #define FX_PL_Z 0
 #define FX_PL_C 1
 #define FX_PL_L1 5
 #define FX_PL_L2 6
 #define FX_PL_U 7           /* 2 per unit: u then v */
-#define FX_PL_COUNT (FX_PL_U + 2 * FX_TEXTURE_UNITS)
+#define FX_PL_Q (FX_PL_U + 2 * FX_TEXTURE_UNITS)   /* perspective: w_min / w, 0.30 */
+#define FX_PL_COUNT (FX_PL_Q + 1)
 /* Fraction bits a plane keeps below its attribute's own units. */
 #define FX_PLANE_FRAC 16
 
@@ -173,6 +179,7 @@ typedef struct fx_tri {
     int32_t lod[FX_TEXTURE_UNITS];   /* linear triangles: constant level of detail */
     uint8_t affine;    /* all w equal: no perspective correction */
     uint8_t q_one;     /* bit u: unit u's q is 1 at every vertex (no projective division) */
+    uint8_t persp;     /* perspective divided per pixel (fx_persp_planes) */
     uint8_t nonlinear; /* some value needs the chord test (fx_tri_nonlinear) */
     uint8_t back;      /* faces backwards after the front-face winding */
     int32_t q[3];      /* w_min / w_k, 0.30 */

@@ -304,4 +304,21 @@ void fx_clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3], const
  * (flat colour from tri[2] when r is not smooth). */
 void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex tri[3]);
 
+/* Perspective divided per pixel: a run's colours and texel coordinates a come as
+ * a q >> FX_PERSP_SHIFT with q = w_min / w in (2^24, 2^30] (0.30, w ratios up to 64), so
+ * a = (a q >> FX_PERSP_SHIFT) * r >> FX_PERSP_SHIFT with r = 2^56 / q < 2^32 (relative
+ * error below 2^-26; |a| < 2^29 keeps the product in int64). */
+#define FX_PERSP_SHIFT 28
+#define FX_PERSP_Q_MIN ((uint32_t)1 << 24)
+
+static inline uint32_t fx_persp_recip(uint32_t q)
+{
+    return (uint32_t)(((uint64_t)1 << (2 * FX_PERSP_SHIFT)) / q);
+}
+
+static inline int32_t fx_persp_value(int32_t aq, uint32_t r)
+{
+    return (int32_t)fx_shr64((int64_t)aq * r, FX_PERSP_SHIFT);
+}
+
 #endif

@@ -282,6 +282,43 @@ static void fx_linear_lod(fx_tri *t)
     }
 }
 
+/* Perspective divided per pixel: planes of q = w_min / w and of every value times q,
+ * for triangles with no fog, no projective coordinates and no level of detail (those
+ * keep their knots), w ratios below 2^5 and texel coordinates below 2^13 texels
+ * (FX_PERSP_SHIFT); 0 when the triangle is not one. */
+static int fx_persp_planes(fx_tri *t, const fx_plane_geom *g)
+{
+    const fx_raster *r = t->r;
+    int64_t val[FX_TEXTURE_UNITS][2][3];
+    uint32_t u, axis, k;
+    if (r->fog || r->tex_lod || (r->texturing & ~t->q_one) != 0)
+        return 0;
+    for (k = 0; k < 3; k++)
+        if ((uint32_t)t->q[k] <= 2u * FX_PERSP_Q_MIN)
+            return 0;
+    for (u = 0; u < FX_TEXTURE_UNITS; u++)
+        for (axis = 0; axis < 2 && (r->texturing & (1u << u)); axis++)
+            for (k = 0; k < 3; k++) {
+                const fx_texture *tex = &r->st->unit[u].tex;
+                val[u][axis][k] = fx_vertex_texel(t->v[k], u, axis, axis ? tex->height : tex->width);
+                if (fx_abs64(val[u][axis][k]) >= ((int64_t)1 << 29))
+                    return 0;
+            }
+    fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
+    for (k = 0; k < 4 && r->smooth; k++)
+        fx_plane_init(t, g, FX_PL_C + k, fx_shr64((int64_t)t->rgba[0][k] * t->q[0], FX_PERSP_SHIFT),
+                      fx_shr64((int64_t)t->rgba[1][k] * t->q[1], FX_PERSP_SHIFT),
+                      fx_shr64((int64_t)t->rgba[2][k] * t->q[2], FX_PERSP_SHIFT));
+    for (u = 0; u < FX_TEXTURE_UNITS; u++)
+        for (axis = 0; axis < 2 && (r->texturing & (1u << u)); axis++)
+            fx_plane_init(t, g, FX_PL_U + 2 * u + axis,
+                          fx_shr64(val[u][axis][0] * t->q[0], FX_PERSP_SHIFT),
+                          fx_shr64(val[u][axis][1] * t->q[1], FX_PERSP_SHIFT),
+                          fx_shr64(val[u][axis][2] * t->q[2], FX_PERSP_SHIFT));
+    t->persp = 1;
+    return 1;
+}
+
 /* provoking: the vertex whose colour a flat triangle takes, or NULL when smooth.  X, Y:
  * the snapped positions (1/256 pixel), the fallback when the full-precision triangle
  * degenerates. */
@@ -332,6 +369,9 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
     if (!t->nonlinear && r->texturing && !fx_texel_planes(t, &g))
         t->nonlinear = 1;
+    t->persp = 0;
+    if (t->nonlinear && fx_persp_planes(t, &g))
+        return;
     if (t->nonlinear) {
         fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
         fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
@@ -612,6 +652,7 @@ static void fx_run_advance(fx_frag_run *run)
     run->x++;
     run->n--;
     run->z += run->dz;
+    run->q += run->dq;
     for (i = 0; i < 4; i++)
         run->c[i] += run->dc[i];
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
@@ -762,6 +803,32 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
     fx_span_run(r, run);
 }
 
+/* A span of a triangle divided per pixel: one run of the planes' values times q. */
+static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run, int32_t x0,
+                          int32_t x1)
+{
+    uint32_t i;
+    run->x = x0;
+    run->n = x1 - x0;
+    run->persp = 1;
+    run->q = (uint32_t)fx_plane_at(t, FX_PL_Q, x0);
+    run->dq = (uint32_t)t->plane[FX_PL_Q].step;
+    for (i = 0; i < 4; i++) {
+        run->c[i] = r->smooth ? (int32_t)fx_plane_at(t, FX_PL_C + i, x0) : t->rgba[0][i];
+        run->dc[i] = r->smooth ? t->plane[FX_PL_C + i].step : 0;
+    }
+    for (i = 0; i < FX_TEXTURE_UNITS; i++) {
+        if (!(r->texturing & (1u << i)))
+            continue;
+        run->u[i] = (int32_t)fx_plane_at(t, FX_PL_U + 2 * i, x0);
+        run->v[i] = (int32_t)fx_plane_at(t, FX_PL_U + 2 * i + 1, x0);
+        run->du[i] = t->plane[FX_PL_U + 2 * i].step;
+        run->dv[i] = t->plane[FX_PL_U + 2 * i + 1].step;
+        run->lod[i] = run->dlod[i] = 0;
+    }
+    fx_span_run(r, run);
+}
+
 /* Hands the span [x0, x1) of window row y to the span function. */
 static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t x0, int32_t x1)
 {
@@ -780,7 +847,10 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
     }
     run->z = z0;
     run->dz = dz;
-    if (t->nonlinear)
+    run->persp = 0;
+    if (t->persp)
+        fx_emit_persp(r, t, run, x0, x1);
+    else if (t->nonlinear)
         fx_emit_knots(r, t, run, x0, x1, z0, dz);
     else
         fx_emit_linear(r, t, run, x0, x1);

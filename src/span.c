@@ -133,12 +133,30 @@ static void fx_span_general(const fx_raster *r, const fx_frag_run *run)
         v[k] = (uint32_t)run->v[k];
         lod[k] = run->lod[k];
     }
+    uint32_t q = run->q;
     for (i = 0; i < run->n; i++) {
-        if (r->texturing || r->fog)
+        if (run->persp) {
+            /* the values of this pixel: the stepped ones over q */
+            uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+            int32_t pc[4];
+            uint32_t pu[FX_TEXTURE_UNITS], pv[FX_TEXTURE_UNITS];
+            for (k = 0; k < 4; k++)
+                pc[k] = r->smooth ? fx_persp_value(c[k], rq) : c[k];
+            for (k = 0; k < FX_TEXTURE_UNITS; k++) {
+                pu[k] = (uint32_t)fx_persp_value((int32_t)u[k], rq);
+                pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
+            }
+            if (r->texturing || r->fog)
+                fx_shade(r, pc, pu, pv, lod, fog, rgba);
+            else
+                fx_rgba8_of(pc, rgba);
+        } else if (r->texturing || r->fog) {
             fx_shade(r, c, u, v, lod, fog, rgba);
-        else
+        } else {
             fx_rgba8_of(c, rgba);
+        }
         fx_fragment(r, row, run->x + i, z, run->back, rgba);
+        q += run->dq;
         z += (uint32_t)run->dz;
         for (k = 0; k < 4; k++)
             c[k] += run->dc[k];
@@ -328,6 +346,11 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
 
 void fx_span(const fx_raster *r, const fx_frag_run *run)
 {
+    /* divided per pixel: the textured spans of flat triangles, else the general span */
+    if (run->persp && (r->span_kind != FX_SPAN_TEXTURED || r->smooth)) {
+        fx_span_general(r, run);
+        return;
+    }
     switch (r->span_kind) {
     case FX_SPAN_FILL: fx_span_fill(r, run); break;
 #if FX_CFG_FAST_SPANS >= 1

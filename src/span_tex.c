@@ -92,6 +92,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     uint8_t alpha_test = r->alpha_test, alpha_func = r->st->alpha_func;
     uint8_t alpha_ref = r->st->alpha_ref, fogged = r->fog;
     uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
+    uint32_t q = run->q, dq = run->dq, persp = run->persp;
     uint32_t u = (uint32_t)run->u[0], du = (uint32_t)run->du[0];
     uint32_t v = (uint32_t)run->v[0], dv = (uint32_t)run->dv[0];
     int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog, dfog = run->dfog;
@@ -106,7 +107,13 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     for (; x < end; x++) {
         uint32_t texel[4], out[4];
         uint8_t rgba[4];
-        fx_sample_fast(&lv, u, v, tex_format, linear, texel);
+        if (persp) {
+            uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+            fx_sample_fast(&lv, (uint32_t)fx_persp_value((int32_t)u, rq),
+                           (uint32_t)fx_persp_value((int32_t)v, rq), tex_format, linear, texel);
+        } else {
+            fx_sample_fast(&lv, u, v, tex_format, linear, texel);
+        }
         for (k = 0; k < 3; k++) {
             uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
             out[k] = modulate ? fx_mul88(primary, texel[k]) : texel[k];
@@ -126,6 +133,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
             (depth_bits == 0 || fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write)))
             fx_pixel_store(f, crow, x, rgba);
         z += dz;
+        q += dq;
         u += du;
         v += dv;
         fog += dfog;

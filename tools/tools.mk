@@ -6,7 +6,8 @@ OSMESA_LIBS   := $(shell pkg-config --libs osmesa 2>/dev/null || echo -lOSMesa)
 PYTHON        ?= python3
 
 TOOLS_OBJ_DIR := $(OUT)/tools
-TOOLS_HDR     := $(wildcard tools/*.h) include/fixel.h
+# include/*.h: fixel_work.h sets sizeof(fx_context), which every tool object embeds
+TOOLS_HDR     := $(wildcard tools/*.h) $(wildcard include/*.h)
 tool_obj       = $(patsubst %,$(TOOLS_OBJ_DIR)/%.o,$(1))
 
 TOOLS_COMMON  := $(call tool_obj,passfile pixels)
