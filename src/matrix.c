@@ -347,22 +347,23 @@ static int unit_axis(fx_fixed x, fx_fixed y, fx_fixed z, int32_t n[3])
 }
 
 /* GL's glRotate matrix for unit axis n and sine/cosine s, c (all S1.30), with
- * BUILD_FRAC fraction bits. */
+ * BUILD_FRAC fraction bits: entry (row r, column j) is n_r n_j (1 - c), plus c on the
+ * diagonal, plus or minus n_k s off it (k the third index; plus below the diagonal in
+ * the cyclic order x, y, z). */
 static void rotation_matrix(const int32_t n[3], int32_t s, int32_t c, int64_t m[16])
 {
     int64_t omc = (int64_t)FX_BARY_ONE - c;     /* 1 - cos */
-    int64_t xs = mul30(n[0], s), ys = mul30(n[1], s), zs = mul30(n[2], s);
-    int64_t xy = mul30(mul30(n[0], n[1]), omc);
-    int64_t yz = mul30(mul30(n[1], n[2]), omc);
-    int64_t xz = mul30(mul30(n[0], n[2]), omc);
-    const int64_t e[16] = {
-        mul30(mul30(n[0], n[0]), omc) + c, xy + zs, xz - ys, 0,
-        xy - zs, mul30(mul30(n[1], n[1]), omc) + c, yz + xs, 0,
-        xz + ys, yz - xs, mul30(mul30(n[2], n[2]), omc) + c, 0,
-        0, 0, 0, FX_BARY_ONE
-    };
-    uint8_t k;
-    for (k = 0; k < 16; k++) m[k] = e[k] * ((int64_t)1 << (BUILD_FRAC - 30));
+    uint8_t j, r;
+    memset(m, 0, 16 * sizeof m[0]);
+    m[15] = (int64_t)FX_BARY_ONE << (BUILD_FRAC - 30);
+    for (j = 0; j < 3; j++)
+        for (r = 0; r < 3; r++) {
+            int64_t v = mul30(mul30(n[r], n[j]), omc);
+            if (r == j) v += c;
+            else if (r == (j + 1) % 3) v += mul30(n[3 - r - j], s);
+            else v -= mul30(n[3 - r - j], s);
+            m[4 * j + r] = v * ((int64_t)1 << (BUILD_FRAC - 30));
+        }
 }
 
 /* ---- the current stack ------------------------------------------------------------ */
