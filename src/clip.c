@@ -304,13 +304,12 @@ static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
                            fx_vtx *out)
 {
     fx_clip_vertex v;
-    int64_t c[4] = { 0, 0, 0, 0 }, w = 0, big = 0;
+    int64_t c[4] = { 0, 0, 0, 0 }, w, big = 0;
     const int64_t *pc = NULL;
     unsigned sc = 0;
     uint8_t k, j;
     bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
-    for (k = 0; k < 3; k++) w += (int64_t)b->b[k] * tri[k].a[FX_ATTR_POS + 3];
-    w = round_shift(w, 16 + (int)ws);
+    w = round_shift(v.a[FX_ATTR_POS + 3], (int)ws - (FX_W_FRAC - 16));
     for (k = 0; k < 3 && win != NULL; k++)
         for (j = 0; j < 4 && b->b[k] != 0; j++) {
             int64_t a = win[k].c[j] < 0 ? -win[k].c[j] : win[k].c[j];
