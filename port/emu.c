@@ -28,8 +28,9 @@
  * SLPOUT and SLPIN, serial write cycle 100 ns for commands).  Where the glass sits and
  * how it is mounted is a property of the module, written down here independently of the
  * profiles' offsets and MADCTL tables, which the tests check against it. */
-/* Vendor registers with the parameter counts of the datasheets (ILI9341 V1.11 ch. 8.3,
- * ST7789V V1.6 ch. 9.2, ST7735R V2.1 ch. 10.2): (command, count) pairs, 0-terminated. */
+/* Vendor registers and their parameter counts, (command, count) pairs, 0-terminated: the
+ * counts the kernel's drivers send (drm/tiny/ili9341.c, st7735r.c, staging/fbtft
+ * fb_ili9341.c, fb_st7789v.c) and TFT_eSPI's ST7789 table, which agree with each other. */
 static const uint8_t ili9341_params[] = {
     0xB1, 2, 0xB6, 4, 0xB7, 1, 0xC0, 1, 0xC1, 1, 0xC5, 2, 0xC7, 1, 0xCB, 5, 0xCF, 3,
     0xE0, 15, 0xE1, 15, 0xE8, 3, 0xEA, 2, 0xED, 4, 0xF2, 1, 0xF7, 1, 0x26, 1, 0};
