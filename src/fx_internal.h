@@ -307,13 +307,42 @@ void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
 /* Perspective divided per pixel: a run's colours and texel coordinates a come as
  * a q >> FX_PERSP_SHIFT with q = w_min / w in (2^24, 2^30] (0.30, w ratios up to 64), so
  * a = (a q >> FX_PERSP_SHIFT) * r >> FX_PERSP_SHIFT with r = 2^56 / q < 2^32 (relative
- * error below 2^-26; |a| < 2^29 keeps the product in int64). */
+ * error below 2^-24, r >= 2^25 being an integer: 1/4096 texel at 8192 texels; |a| <
+ * 2^29 keeps the product in int64).  tests/unit/test_raster.c measures r over q. */
 #define FX_PERSP_SHIFT 28
 #define FX_PERSP_Q_MIN ((uint32_t)1 << 24)
 
+/* The number of significant bits of v. */
+static inline unsigned fx_bits32(uint32_t v)
+{
+#if defined(__GNUC__)
+    return v == 0 ? 0u : 32u - (unsigned)__builtin_clz(v);
+#else
+    unsigned n = 0;
+    while (v != 0) {
+        v >>= 1;
+        n++;
+    }
+    return n;
+#endif
+}
+
+/* r = 2^56 / q for q in [2^24, 2^31), held below 2^32, without a 64-bit division: q
+ * normalised to qn in [2^31, 2^32), a 17-bit estimate of 2^63 / qn by one 32-bit
+ * division (within 2^-15, from above), one Newton step R (2 - qn R / 2^63) in 64-bit
+ * products (within 2^-29), shifted back (to r's integer resolution, 2^-25 at worst).
+ * Exact integers: every target gets the same r. */
 static inline uint32_t fx_persp_recip(uint32_t q)
 {
-    return (uint32_t)(((uint64_t)1 << (2 * FX_PERSP_SHIFT)) / q);
+    unsigned sh = 32u - fx_bits32(q);                     /* 1..8 */
+    uint32_t qn = q << sh;
+    uint64_t est = (uint64_t)(0xFFFFFFFFu / (qn >> 16)) << 15;   /* <= 2^32 */
+    /* e = 2^63 - qn est, |e| < 2^49; e / 2^20 times est stays below 2^62 */
+    uint64_t p = (uint64_t)qn * est, half = (uint64_t)1 << 63;
+    int64_t e = p >= half ? -(int64_t)(p - half) : (int64_t)(half - p);
+    int64_t rn = (int64_t)est + fx_shr64(fx_shr64(e, 20) * (int64_t)est, 43);
+    uint64_t r = (uint64_t)rn >> (7u - sh);   /* q >= 2^24: sh <= 7 */
+    return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
 }
 
 static inline int32_t fx_persp_value(int32_t aq, uint32_t r)

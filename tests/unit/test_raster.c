@@ -1,5 +1,6 @@
 /* Rasterizer: fill rule against a brute-force edge-function reference, watertight
  * meshes, attribute interpolation, depth invariance, fast span == general span. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include "fixel.h"
@@ -296,8 +297,30 @@ static void test_depth16_units(void)
     CHECK_EQ(bad, 0);
 }
 
+/* fx_persp_recip against the exact quotient floor(2^56 / q) over q in [2^24, 2^31):
+ * within 2^-24 relative (docs/raster.md), never above 2^32 - 1. */
+static void test_persp_recip(void)
+{
+    uint64_t worst_num = 0, worst_den = 1;
+    uint32_t q;
+    for (q = (uint32_t)1 << 24; q < ((uint32_t)1 << 31) - 4093u; q += 4093u) {
+        uint64_t exact = ((uint64_t)1 << 56) / q, r = fx_persp_recip(q);
+        uint64_t err = r > exact ? r - exact : exact - r;
+        if (exact > 0xFFFFFFFFu) exact = 0xFFFFFFFFu;
+        CHECK(r <= 0xFFFFFFFFu);
+        if (err * worst_den > worst_num * exact) {
+            worst_num = err;
+            worst_den = exact;
+        }
+    }
+    printf("fx_persp_recip worst relative error %.3g (limit 2^-24 = %.3g)\n",
+           (double)worst_num / (double)worst_den, 1.0 / 16777216.0);
+    CHECK(worst_num * 16777216u <= worst_den);
+}
+
 int main(void)
 {
+    test_persp_recip();
     test_fill_rule_random();
     test_watertight_mesh();
     test_smooth_and_flat();
