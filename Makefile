@@ -28,7 +28,7 @@ HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools
 OIIO_LIBS     = -lOpenImageIO -lOpenImageIO_Util
 SAN           = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: all lib check-core unit unit-san unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
+.PHONY: all lib check-core unit unit-san unit-msan unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
 
 all: lib $(if $(CROSS_COMPILE),,tools)
 
@@ -66,6 +66,18 @@ unit: $(UNIT_BIN)
 unit-san: $(UNIT_SAN)
 	@set -e; for t in $(UNIT_SAN); do echo "== $$t"; $$t; done
 
+# The same under MemorySanitizer (clang; the core instrumented with each test): a read
+# of uninitialised memory fails (issue 17: the class of C1).
+MSAN      = -fsanitize=memory -fsanitize-memory-track-origins -fno-omit-frame-pointer
+UNIT_MSAN := $(patsubst tests/unit/%.c,$(OUT)/unit-msan/%,$(UNIT_SRC))
+
+$(OUT)/unit-msan/%: tests/unit/%.c tests/unit/unit.h $(CORE_SRC) $(wildcard src/*.h) include/fixel.h
+	@mkdir -p $(dir $@)
+	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) $< $(CORE_SRC) -lm -o $@
+
+unit-msan: $(UNIT_MSAN)
+	@set -e; for t in $(UNIT_MSAN); do echo "== $$t"; MSAN_OPTIONS=halt_on_error=1 $$t; done
+
 # The core with the optional features left out (FX_CFG_* = 0, include/fixel.h).
 CFG_OFF = -DFX_CFG_STENCIL=0 -DFX_CFG_FOG=0 -DFX_CFG_ACCUM=0 -DFX_CFG_BAND=0 \
           -DFX_CFG_TEXTURE=0 -DFX_CFG_BLEND=0
@@ -83,7 +95,7 @@ TOOLS_MK := tools/tools.mk
 deps:
 	@sh tools/setup-deps.sh
 
-test: deps check-core unit unit-san unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits
+test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits
 
 clean:
 	rm -rf $(OUT)

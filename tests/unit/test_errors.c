@@ -27,6 +27,9 @@ static int guards_intact(const uint8_t *mem, size_t body)
 static void setup(fx_context *ctx)
 {
     fx_buffer cb, db;
+    /* the descriptions' padding bytes too: the tests compare whole contexts (MSan) */
+    memset(&cb, 0, sizeof cb);
+    memset(&db, 0, sizeof db);
     memset(color_words, PAT, sizeof color_words);
     memset(depth_words, PAT, sizeof depth_words);
     fx_init(ctx);
