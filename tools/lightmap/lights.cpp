@@ -188,12 +188,21 @@ struct Parser {
 }  // namespace
 
 bool parse_lights(const std::string &name, const std::string &text, Scene &scene, std::string &err) {
+    // bounded by bytes (issue 17, T2): a lights file is a few lines
+    const size_t kMaxFileBytes = size_t(16) << 20, kMaxLineBytes = size_t(64) << 10;
     scene = Scene();
     Parser p(name, err);
+    if (text.size() > kMaxFileBytes) {
+        err = name + ": " + std::to_string(text.size()) + " bytes, more than the " +
+              std::to_string(kMaxFileBytes >> 20) + " MiB a lights file may have";
+        return false;
+    }
     std::istringstream in(text);
     std::string l;
     while (std::getline(in, l)) {
         p.line++;
+        if (l.size() > kMaxLineBytes)
+            return p.fail("line longer than " + std::to_string(kMaxLineBytes) + " bytes");
         if (l.find('\0') != std::string::npos) return p.fail("NUL byte: not a text file");
         size_t hash = l.find('#');
         if (hash != std::string::npos) l.resize(hash);
@@ -213,9 +222,17 @@ bool read_lights(const std::string &path, Scene &scene, std::string &err) {
         err = path + ": cannot open (" + std::strerror(errno) + ")";
         return false;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parse_lights(path, ss.str(), scene, err);
+    std::string text;
+    char buf[65536];
+    while (in && text.size() <= (size_t(16) << 20)) {
+        in.read(buf, sizeof buf);
+        text.append(buf, size_t(in.gcount()));
+    }
+    if (in.bad()) {
+        err = path + ": read error";
+        return false;
+    }
+    return parse_lights(path, text, scene, err);
 }
 
 }  // namespace lm

@@ -1,6 +1,7 @@
 // fixel-lightmap: bakes light maps for an OBJ level (docs/lightmap.md).
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -36,7 +37,8 @@ const char *kUsage =
     "      --pass-size WxH        size of the generated pass file (default 160x120)\n"
     "      --camera EX,EY,EZ,TX,TY,TZ[,FOV]  camera of the pass file (default: above a corner)\n"
     "      --no-pass              do not write the pass file\n"
-    "      --pass-textures inline|file  pass file textures as texels lines (default) or image lines\n"
+    "      --pass-textures inline       pass file textures as texels lines (the only form the pass\n"
+    "                             format has: `file`, image lines, is refused)\n"
     "      --checker              pass file: a checker texture for materials without map_Kd\n"
     "      --pass-tolerance T     pass file: its tolerance line (default \"max=2 over=<0.1% of pixels>\")\n"
     "  -q, --quiet                errors only\n"
@@ -175,9 +177,15 @@ int main(int argc, char **argv) {
         } else if (a == "--no-pass") {
             out.write_pass = false;
         } else if (a == "--pass-textures") {
-            if (!value(v) || (std::strcmp(v, "inline") && std::strcmp(v, "file")))
-                return usage_error(a + " needs inline or file");
-            out.inline_textures = !std::strcmp(v, "inline");
+            // Issue 17, L1: `file` wrote `image FILE` lines, which no tool reading pass
+            // files accepts (docs/passes.md has no such command): refused until it has.
+            if (!value(v) || std::strcmp(v, "inline")) {
+                if (v && !std::strcmp(v, "file"))
+                    return usage_error(a + " file: the pass format has no image command "
+                                           "(fixel-sim and fixel-ref reject image lines); use inline");
+                return usage_error(a + " needs inline");
+            }
+            out.inline_textures = true;
         } else if (a == "--checker") {
             out.checker = true;
         } else if (a == "--pass-tolerance") {
@@ -263,6 +271,11 @@ int main(int argc, char **argv) {
         std::printf("layout %.3f s, bvh %.3f s, bake %.3f s (%llu rays), total %.3f s\n", res.stats.seconds_layout,
                     res.stats.seconds_bvh, res.stats.seconds_bake, (unsigned long long)res.stats.rays, total);
         for (const std::string &f : files) std::printf("wrote %s\n", f.c_str());
+    }
+    // stdout on a full disk or a closed pipe: the run is not reported as a success
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::fprintf(stderr, "fixel-lightmap: stdout: %s\n", std::strerror(errno));
+        return 1;
     }
     return 0;
 }

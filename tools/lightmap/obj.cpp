@@ -13,6 +13,13 @@ namespace {
 
 const double kMaxCoord = 1e7;   // |coordinate| limit: keeps areas and grids finite
 const uint32_t kMaxCorners = 4096;  // corners of one polygon
+// Memory bounded by bytes (issue 17, T2): the file, a logical line, and the elements
+// the later stages multiply (each face costs charts, BVH nodes and bake samples).
+const size_t kMaxFileBytes = size_t(256) << 20;
+const size_t kMaxLineBytes = size_t(1) << 20;
+const size_t kMaxElements = 2000000;    // v, vt, vn, vl statements each
+const size_t kMaxFaces = 1000000;
+const size_t kMaxTotalCorners = 4000000;
 
 struct Reader {
     const std::string &name;
@@ -107,6 +114,9 @@ struct Reader {
         if (n > kMaxCorners)
             return fail("face has " + std::to_string(n) + " corners (limit " +
                         std::to_string(kMaxCorners) + ")");
+        if (m.faces.size() >= kMaxFaces || m.corners.size() + n > kMaxTotalCorners)
+            return fail("more than " + std::to_string(kMaxFaces) + " faces or " +
+                        std::to_string(kMaxTotalCorners) + " corners (the builder's limit)");
         if (n < 3) {
             warn("degenerate face with " + std::to_string(n) + " corner" + (n == 1 ? "" : "s") +
                  ": skipped");
@@ -170,6 +180,12 @@ struct Reader {
         last_was_face = false;
         double c[7];
         size_t n;
+        if ((k == "v" && m.positions.size() >= kMaxElements) ||
+            (k == "vt" && m.uvs.size() >= kMaxElements) ||
+            (k == "vn" && m.normals.size() >= kMaxElements) ||
+            (k == "vl" && m.lm_uvs.size() >= kMaxElements))
+            return fail("more than " + std::to_string(kMaxElements) + " '" + k +
+                        "' statements (the builder's limit)");
         if (k == "v") {
             if (!coords(t, 3, 7, c, n, "v")) return false;
             if (n == 5) return fail("v takes x y z [w] or x y z r g b");
@@ -256,6 +272,11 @@ void tokenize(const std::string &s, std::vector<std::string> &out) {
 bool parse_obj(const std::string &name, const std::string &text, Mesh &mesh, std::string &err) {
     mesh = Mesh();
     mesh.path = name;
+    if (text.size() > kMaxFileBytes) {
+        err = name + ": " + std::to_string(text.size()) + " bytes, more than the " +
+              std::to_string(kMaxFileBytes >> 20) + " MiB an OBJ may have";
+        return false;
+    }
     Reader r(name, mesh, err);
     std::vector<std::string> tok;
     size_t pos = 0, n = text.size();
@@ -274,6 +295,11 @@ bool parse_obj(const std::string &name, const std::string &text, Mesh &mesh, std
             return r.fail("NUL byte: not a text OBJ file");
         }
         if (joined.empty()) first_line = line_no;
+        if (joined.size() + l.size() > kMaxLineBytes) {
+            r.line = first_line;
+            return r.fail("line longer than " + std::to_string(kMaxLineBytes) +
+                          " bytes (continuations included)");
+        }
         if (!l.empty() && l.back() == '\\') {
             l.pop_back();
             joined += l + " ";
@@ -298,13 +324,18 @@ bool read_obj(const std::string &path, Mesh &mesh, std::string &err) {
         err = path + ": cannot open (" + std::strerror(errno) + ")";
         return false;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // at most one byte past the limit is read: a huge file fails without being loaded
+    std::string text;
+    char buf[65536];
+    while (in && text.size() <= kMaxFileBytes) {
+        in.read(buf, sizeof buf);
+        text.append(buf, size_t(in.gcount()));
+    }
     if (in.bad()) {
         err = path + ": read error";
         return false;
     }
-    return parse_obj(path, ss.str(), mesh, err);
+    return parse_obj(path, text, mesh, err);
 }
 
 bool read_mtl(const std::string &path, std::vector<Material> &out, std::string &err) {
