@@ -9,6 +9,10 @@
 #   make fuzz-short         the fixed-seed round `make test` runs: a fixed number of runs
 #                           per target from the committed corpus, about a minute on two
 #                           cores.
+#   make fuzz-long          the deep round (issue 17): FUZZ_LONG_RUNS (default 10^7)
+#                           executions of every target, two at a time, from the committed
+#                           corpora, new inputs kept for `make fuzz-merge`; must end with
+#                           0 findings.  Hours: docs/errors.md section 5 has the budget.
 #   make differential       a fixed-seed batch of DIFF_PASSES (default 240) random passes
 #                           rendered by fixel, softpipe and llvmpipe and compared under
 #                           per-feature tolerances; a mismatch is shrunk to a minimal pass
@@ -25,6 +29,7 @@ FUZZ_CXX       ?= clang++
 FUZZ_OUT       := $(OUT)/fuzz
 FUZZ_SECONDS   ?= 60
 FUZZ_LONG_SECONDS ?= 3600
+FUZZ_LONG_RUNS ?= 10000000
 FUZZ_JOBS      ?= 2
 # UBSan reports halt the run (halt_on_error=1, set in the targets); known findings can be
 # silenced while hunting for more with UBSAN_OPTIONS=suppressions=tests/fuzz/known.supp.
@@ -60,7 +65,7 @@ $(FUZZ_OUT)/fuzz_api: tests/fuzz/fuzz_api.c $(FUZZ_CORE_OBJ)
 $(FUZZ_OUT)/fuzz_equiv: tests/fuzz/fuzz_api.c $(FUZZ_CORE_OBJ)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -DFUZZ_EQUIV -fsanitize=fuzzer $^ -o $@
 
-.PHONY: fuzz-build fuzz fuzz-short fuzz-merge differential integer-audit
+.PHONY: fuzz-build fuzz fuzz-short fuzz-long fuzz-merge differential integer-audit
 
 fuzz-build: $(FUZZ_BINS)
 
@@ -71,6 +76,9 @@ fuzz: $(FUZZ_BINS)
 
 fuzz-short: $(FUZZ_BINS)
 	$(FUZZ_RUN) --short
+
+fuzz-long: $(FUZZ_BINS)
+	$(FUZZ_RUN) --runs $(FUZZ_LONG_RUNS) --keep-corpus
 
 fuzz-merge: $(FUZZ_BINS)
 	$(FUZZ_RUN) --merge
