@@ -77,6 +77,84 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u,
     }
 }
 
+/* REPLACE of an RGB565 texture, NEAREST, onto a 565 target with no fog or alpha test:
+ * the general path expands the texel to 8 bits by bit replication and packs it back,
+ * which gives the texel's own 5 and 6 bits (tests/unit/test_pixel.c checks every
+ * value), and an RGB texture leaves alpha, which 565 does not store.  So the pixel is
+ * the texel, copied.  depth_bits, func and write as in fx_span_fast_loop (span.c). */
+static FX_ALWAYS_INLINE uint32_t fx_texel565(const uint8_t *p)
+{
+#ifdef FX_NATIVE_565
+    return fx_native565(FX_RGB565, *(const fx_half *)(const void *)p);
+#else
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8;
+#endif
+}
+
+static FX_ALWAYS_INLINE void fx_put565(fx_format f, uint8_t *p, uint32_t v)
+{
+#ifdef FX_NATIVE_565
+    *(fx_half *)(void *)p = (uint16_t)fx_native565(f, v);
+#else
+    uint32_t lo = f == FX_RGB565 ? 0u : 1u;
+    p[lo] = (uint8_t)v;
+    p[lo ^ 1u] = (uint8_t)(v >> 8);
+#endif
+}
+
+static FX_ALWAYS_INLINE void fx_span_copy565(const fx_raster *r, const fx_frag_run *run, fx_format f,
+                                             uint32_t depth_bits, uint32_t func, uint32_t write,
+                                             uint32_t persp)
+{
+    uint32_t row = (uint32_t)(r->height - 1 - run->y);
+    uint8_t *crow = r->color + row * r->color_stride;
+    uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
+    const fx_texture *t = &r->st->unit[0].tex;
+    const uint8_t *texels = (const uint8_t *)t->level[0];
+    uint32_t wm = (uint32_t)t->width - 1u, hm = (uint32_t)t->height - 1u;
+    uint32_t shift = fx_bits32(wm);   /* log2 of the width, a power of two */
+    uint8_t depth_func = func == FX_CMP_RUNTIME ? r->depth_func : (uint8_t)func;
+    uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
+    uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz, q = run->q, dq = run->dq;
+    uint32_t u = (uint32_t)run->u[0], du = (uint32_t)run->du[0];
+    uint32_t v = (uint32_t)run->v[0], dv = (uint32_t)run->dv[0];
+    int32_t x = run->x, end = run->x + run->n;
+    for (; x < end; x++) {
+        uint32_t tu = u, tv = v;
+        if (persp) {
+            uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+            tu = (uint32_t)fx_persp_value((int32_t)u, rq);
+            tv = (uint32_t)fx_persp_value((int32_t)v, rq);
+        }
+        if (depth_bits == 0 || fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write)) {
+            uint32_t i = ((tv >> FX_UV_FRAC) & hm) << shift | ((tu >> FX_UV_FRAC) & wm);
+            fx_put565(f, crow + 2u * (uint32_t)x, fx_texel565(texels + 2u * i));
+        }
+        z += dz;
+        q += dq;
+        u += du;
+        v += dv;
+    }
+}
+
+/* The copy's instances: perspective or not; no depth test, D16 LESS, or depth read at
+ * run time. */
+static FX_ALWAYS_INLINE void fx_span_copy(const fx_raster *r, const fx_frag_run *run, fx_format f)
+{
+    uint32_t depth_bits = r->depth_test ? r->depth_bits : 0u;
+    if (depth_bits == 16u && r->depth_func == FX_CMP_LESS && r->depth_write) {
+        if (run->persp) fx_span_copy565(r, run, f, 16u, FX_CMP_LESS, 1u, 1u);
+        else fx_span_copy565(r, run, f, 16u, FX_CMP_LESS, 1u, 0u);
+    } else if (depth_bits == 0u) {
+        if (run->persp) fx_span_copy565(r, run, f, 0u, FX_CMP_RUNTIME, 0u, 1u);
+        else fx_span_copy565(r, run, f, 0u, FX_CMP_RUNTIME, 0u, 0u);
+    } else if (depth_bits == 16u) {
+        fx_span_copy565(r, run, f, 16u, FX_CMP_RUNTIME, 0u, run->persp);
+    } else {
+        fx_span_copy565(r, run, f, 24u, FX_CMP_RUNTIME, 0u, run->persp);
+    }
+}
+
 static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *run, fx_format f,
                                          uint32_t tex_format, uint32_t linear)
 {
@@ -96,6 +174,11 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     uint32_t u = (uint32_t)run->u[0], du = (uint32_t)run->du[0];
     uint32_t v = (uint32_t)run->v[0], dv = (uint32_t)run->dv[0];
     int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog, dfog = run->dfog;
+    if (tex_format == FX_TEX_RGB565 && !linear && fx_bytes_per_pixel(f) == 2u && !modulate &&
+        !fogged && !alpha_test) {
+        fx_span_copy(r, run, f);
+        return;
+    }
     lv.texels = (const uint8_t *)t->level[0];
     lv.wm = (uint32_t)t->width - 1u;
     lv.hm = (uint32_t)t->height - 1u;
