@@ -205,7 +205,7 @@ EMB_MACHINES := an385 an386 an386speed an500 microbit virt32
 an386speed_CORE  := m4f-speed
 an386speed_LD    := embedded/fw/mps2.ld
 an386speed_START := embedded/fw/startup_cm.c
-an386speed_ARENA := 2097152
+an386speed_ARENA = $(EMB_BIG_ARENA)
 an386speed_SET   := full
 an385_CORE    := m3
 an386_CORE    := m4f
@@ -214,7 +214,7 @@ microbit_CORE := m0plus
 virt32_CORE   := rv32imc
 an385_LD    := embedded/fw/mps2.ld
 an386_LD    := embedded/fw/mps2.ld
-an500_LD    := embedded/fw/mps2.ld
+an500_LD    := embedded/fw/mps2-an500.ld
 microbit_LD := embedded/fw/microbit.ld
 virt32_LD   := embedded/fw/riscv-virt.ld
 an385_START    := embedded/fw/startup_cm.c
@@ -222,11 +222,17 @@ an386_START    := embedded/fw/startup_cm.c
 an500_START    := embedded/fw/startup_cm.c
 microbit_START := embedded/fw/startup_cm.c
 virt32_START   := embedded/fw/startup_rv.S embedded/fw/rv_start.c
-an385_ARENA    := 2097152
-an386_ARENA    := 2097152
-an500_ARENA    := 2097152
+# The mps2 arenas are in the 16 MB PSRAM (mps2.ld; the 800x480 corpus scenes need 8 MB).
+EMB_BIG_ARENA  := 12582912
+an385_ARENA    := $(EMB_BIG_ARENA)
+an386_ARENA    := $(EMB_BIG_ARENA)
+an500_ARENA    := $(EMB_BIG_ARENA)
 microbit_ARENA := $(EMB_SMALL_RAM)
-virt32_ARENA   := 2097152
+virt32_ARENA   := $(EMB_BIG_ARENA)
+an385_FWFLAGS  := -DFW_ARENA_SECTION='".psram"'
+an386_FWFLAGS  := -DFW_ARENA_SECTION='".psram"'
+an500_FWFLAGS  := -DFW_ARENA_SECTION='".psram"'
+an386speed_FWFLAGS := -DFW_ARENA_SECTION='".psram"'
 an385_SET    := full
 an386_SET    := full
 an500_SET    := full

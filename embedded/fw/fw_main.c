@@ -14,6 +14,12 @@
 
 extern uint32_t _stack_bottom;
 static fx_context ctx;
+/* FW_ARENA_SECTION: where a large arena lives (the mps2 images: ".psram", their 16 MB
+ * RAM outside the 4 MB data SSRAM: embedded/fw/mps2.ld, mps2-an500.ld); default: .bss
+ * with the rest. */
+#ifdef FW_ARENA_SECTION
+__attribute__((section(FW_ARENA_SECTION)))
+#endif
 static uint32_t arena[FW_ARENA / 4];
 
 static void say(const char *what, uint32_t v)
