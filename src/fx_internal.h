@@ -171,7 +171,7 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
         return ((func & 1u) && a < b) || ((func & 2u) && a == b) || ((func & 4u) && a > b);
 #endif
     outcome = (uint32_t)(a >= b) + (uint32_t)(a > b);
-    return (int)((func >> outcome) & 1u);
+    return (int)(((uint32_t)func >> outcome) & 1u);
 }
 
 /* Span templates are specialised by inlining them with constant arguments; GCC and
