@@ -364,7 +364,7 @@ $(foreach r,$(EMB_PEER_RUNS),$(eval $(call EMB_PEER_TEMPLATE,$(r))))
 $(EMB)/peer/peer.md: $(foreach r,$(EMB_PEER_RUNS),$(EMB)/peer-$(r)/peer.elf) $(EMB_PLUGIN) $(EMB_SCR)/peer_ipp.py $(EMB_SCR)/ipp.py
 	@mkdir -p $(dir $@)
 	$(EMB_PY) $(EMB_SCR)/peer_ipp.py --plugin $(EMB_PLUGIN) --out $@ --json $(EMB)/peer/peer.json \
-	    --profile m4f-O2 --profile m4f-Os \
+	    --profile m4f-O2 --profile m4f-Os --profile m0plus-O2 --profile rv32imc-O2 \
 	    $(foreach r,$(EMB_PEER_RUNS),--run "$(r)|$(EMB)/peer-$(r)/peer.elf|$(call emb_peer_prefix,$(r))|$(EMB)/$($(r)_CORE)/libfixel.a|$($($(r)_MACHINE)_QEMU)")
 
 # ---- whole frames: the band firmware counted (issue 15 part 6) ---------------------------------
