@@ -31,9 +31,12 @@
  *             with other fragment state gets the same coverage and the same depth values
  *             (invariance), so GL_EQUAL / GL_LEQUAL multi-pass works.
  *
- * Attributes  Colours are interpolated perspective-correct: exactly at every 16th pixel of a
- *             span and at its last pixel, linearly in between (docs/raster.md gives the error
- *             bound).  Flat shading takes the colour of the last vertex of each triangle.
+ * Attributes  Colours, texture coordinates and depth are planes through the vertex values at
+ *             the vertices' full-precision window positions (coverage uses the 1/256 grid);
+ *             under perspective they are divided per pixel, or for fog, projective texture
+ *             coordinates and mipmaps evaluated exactly at knots at most 16 pixels apart
+ *             (docs/raster.md gives the error bounds).  Flat shading takes the colour of
+ *             the last vertex of each triangle.
  *
  * Errors      GL style: the first error is kept in the context until fx_get_error() reads it.
  *             A call that sets an error changes nothing (or clamps, where GL clamps).  Bad
@@ -59,12 +62,15 @@
  *                       ones return it), FX_TEXTURE_2D and FX_TEXTURE_GEN_* are invalid enums
  *   FX_CFG_BLEND 1|0    blending and logic op.  0: their calls set FX_INVALID_OPERATION,
  *                       FX_BLEND and FX_COLOR_LOGIC_OP are invalid enums
- *   FX_CFG_FAST_SPANS  specialised span functions for the common states (src/span.c)
- *     2  for every colour format: 36 instances (default, except with -Os); span.c is
- *        9.9 KB of flash on Cortex-M4 -Os (2.2 KB with 0)
- *     1  for FX_RGB565_BE only, the SPI panel order (default with -Os): 4.2 KB
+ *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
+ *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
+ *                      span_tex.c on Cortex-M4:
+ *     2  every colour format, every case (default, except with -Os): 47 KB at -Os,
+ *        61 KB at -O2: for hosts and large flash
+ *     1  the RGB565_BE panel set: opaque and SRC_ALPHA blend with and without D16, D16
+ *        with stencil, RGB565 textures (default with -Os): 7.8 KB at -Os, 9.8 KB at -O2
  *     0  none: every state but constant-colour fills takes the general span (slower,
- *        identical bytes)
+ *        identical bytes): 1.4 KB at -Os
  */
 #ifndef FX_CFG_STENCIL
 #define FX_CFG_STENCIL 1
