@@ -239,34 +239,6 @@ static int64_t fx_vertex_texel(const fx_vtx *v, uint32_t u, uint32_t axis, uint1
     return q == 0 ? 0 : s * ((int64_t)1 << FX_UV_FRAC) / q;
 }
 
-/* Texel coordinate planes of a linear triangle; 0 (nothing set) if some difference
- * between vertices reaches 2^31, which the knots handle in 64 bits. */
-static int fx_texel_planes(fx_tri *t, const fx_plane_geom *g)
-{
-    const fx_raster *r = t->r;
-    int64_t val[FX_TEXTURE_UNITS][2][3];
-    uint32_t u, axis, k;
-    const int64_t lim = ((int64_t)1 << 31) - 1;
-    for (u = 0; u < FX_TEXTURE_UNITS; u++) {
-        const fx_texture *tex = &r->st->unit[u].tex;
-        if (!(r->texturing & (1u << u)))
-            continue;
-        for (axis = 0; axis < 2; axis++)
-            for (k = 0; k < 3; k++) {
-                val[u][axis][k] = fx_vertex_texel(t->v[k], u, axis, axis ? tex->height : tex->width);
-                if (fx_abs64(val[u][axis][k] - val[u][axis][0]) > lim ||
-                    fx_abs64(val[u][axis][k]) >= ((int64_t)1 << 45))
-                    return 0;
-            }
-    }
-    for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        if (r->texturing & (1u << u))
-            for (axis = 0; axis < 2; axis++)
-                fx_plane_init(t, g, FX_PL_U + 2 * u + axis, val[u][axis][0], val[u][axis][1],
-                              val[u][axis][2]);
-    return 1;
-}
-
 static int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy);
 
 /* A linear triangle's level of detail is one value: its texel gradients. */
@@ -282,40 +254,59 @@ static void fx_linear_lod(fx_tri *t)
     }
 }
 
-/* Perspective divided per pixel: planes of q = w_min / w and of every value times q,
- * for triangles with no fog, no projective coordinates and no level of detail (those
- * keep their knots), w ratios below 2^5 and texel coordinates below 2^13 texels
- * (FX_PERSP_SHIFT); 0 when the triangle is not one. */
-static int fx_persp_planes(fx_tri *t, const fx_plane_geom *g)
+/* Perspective divided per pixel applies to triangles with no fog, no projective
+ * coordinates and no level of detail (those keep their knots) and w ratios below 2^5. */
+static int fx_persp_applies(const fx_tri *t)
 {
     const fx_raster *r = t->r;
-    int64_t val[FX_TEXTURE_UNITS][2][3];
-    uint32_t u, axis, k;
-    if (r->fog || r->tex_lod || (r->texturing & ~t->q_one) != 0)
+    uint32_t k;
+    if (t->affine || r->fog || r->tex_lod || (r->texturing & ~t->q_one) != 0)
         return 0;
     for (k = 0; k < 3; k++)
         if ((uint32_t)t->q[k] <= 2u * FX_PERSP_Q_MIN)
             return 0;
-    for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        for (axis = 0; axis < 2 && (r->texturing & (1u << u)); axis++)
-            for (k = 0; k < 3; k++) {
-                const fx_texture *tex = &r->st->unit[u].tex;
-                val[u][axis][k] = fx_vertex_texel(t->v[k], u, axis, axis ? tex->height : tex->width);
-                if (fx_abs64(val[u][axis][k]) >= ((int64_t)1 << 29))
-                    return 0;
-            }
-    fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
-    for (k = 0; k < 4 && r->smooth; k++)
-        fx_plane_init(t, g, FX_PL_C + k, fx_shr64((int64_t)t->rgba[0][k] * t->q[0], FX_PERSP_SHIFT),
-                      fx_shr64((int64_t)t->rgba[1][k] * t->q[1], FX_PERSP_SHIFT),
-                      fx_shr64((int64_t)t->rgba[2][k] * t->q[2], FX_PERSP_SHIFT));
-    for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        for (axis = 0; axis < 2 && (r->texturing & (1u << u)); axis++)
-            fx_plane_init(t, g, FX_PL_U + 2 * u + axis,
-                          fx_shr64(val[u][axis][0] * t->q[0], FX_PERSP_SHIFT),
-                          fx_shr64(val[u][axis][1] * t->q[1], FX_PERSP_SHIFT),
-                          fx_shr64(val[u][axis][2] * t->q[2], FX_PERSP_SHIFT));
-    t->persp = 1;
+    return 1;
+}
+
+/* Plane k through the vertex values a, times q_k >> FX_PERSP_SHIFT under perspective. */
+static void fx_plane_of(fx_tri *t, const fx_plane_geom *g, uint32_t k, const int64_t a[3])
+{
+    int64_t b[3];
+    uint32_t i;
+    for (i = 0; i < 3; i++)
+        b[i] = t->persp ? fx_shr64(a[i] * t->q[i], FX_PERSP_SHIFT) : a[i];
+    fx_plane_init(t, g, k, b[0], b[1], b[2]);
+}
+
+/* The colour (smooth), texel coordinate and, under perspective, q planes; 0 with none
+ * set where texel coordinates exceed what planes hold (differences of 2^31, or 2^13
+ * texels under perspective: FX_PERSP_SHIFT), which the knots take in 64 bits. */
+static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
+{
+    const fx_raster *r = t->r;
+    int64_t val[2 * FX_TEXTURE_UNITS][3], a[3];
+    const int64_t lim = (int64_t)1 << (t->persp ? 29 : 45), dlim = (int64_t)1 << 31;
+    uint32_t u, k, c;
+    for (u = 0; u < 2 * FX_TEXTURE_UNITS; u++) {
+        const fx_texture *tex = &r->st->unit[u / 2].tex;
+        if (!(r->texturing & (1u << (u / 2))))
+            continue;
+        for (k = 0; k < 3; k++) {
+            val[u][k] = fx_vertex_texel(t->v[k], u / 2, u & 1u, (u & 1u) ? tex->height : tex->width);
+            if (fx_abs64(val[u][k]) >= lim || fx_abs64(val[u][k] - val[u][0]) >= dlim)
+                return 0;
+        }
+    }
+    if (t->persp)
+        fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
+    for (c = 0; c < 4 && r->smooth; c++) {
+        for (k = 0; k < 3; k++)
+            a[k] = t->rgba[k][c];
+        fx_plane_of(t, g, FX_PL_C + c, a);
+    }
+    for (u = 0; u < 2 * FX_TEXTURE_UNITS; u++)
+        if (r->texturing & (1u << (u / 2)))
+            fx_plane_of(t, g, FX_PL_U + u, val[u]);
     return 1;
 }
 
@@ -353,7 +344,7 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         if (v[0]->tex[k][3] == FX_ONE && v[1]->tex[k][3] == FX_ONE && v[2]->tex[k][3] == FX_ONE)
             t->q_one = (uint8_t)(t->q_one | (1u << k));
     for (k = 0; k < 3; k++)
-        t->q[k] = (int32_t)(((int64_t)wmin << 30) / v[k]->w);
+        t->q[k] = t->affine ? (int32_t)1 << 30 : (int32_t)(((int64_t)wmin << 30) / v[k]->w);
     if (r->depth_test) {
         int64_t z[3];
         for (k = 0; k < 3; k++)
@@ -367,21 +358,18 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         fx_pixel_store_masked(r->color_format, t->fill, 0, rgba, 0xF);
     }
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
-    if (!t->nonlinear && r->texturing && !fx_texel_planes(t, &g))
+    t->persp = (uint8_t)(t->nonlinear && fx_persp_applies(t));
+    if (!t->nonlinear || t->persp) {
+        if (fx_value_planes(t, &g)) {
+            if (!t->persp && r->texturing)
+                fx_linear_lod(t);
+            return;
+        }
+        t->persp = 0;
         t->nonlinear = 1;
-    t->persp = 0;
-    if (t->nonlinear && fx_persp_planes(t, &g))
-        return;
-    if (t->nonlinear) {
-        fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
-        fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
-        return;
     }
-    if (r->smooth)
-        for (k = 0; k < 4; k++)
-            fx_plane_init(t, &g, FX_PL_C + k, t->rgba[0][k], t->rgba[1][k], t->rgba[2][k]);
-    if (r->texturing)
-        fx_linear_lod(t);
+    fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
+    fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
 }
 
 /* ---- knots: exact values where some attribute is not linear ------------------------ */
