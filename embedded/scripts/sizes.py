@@ -18,7 +18,7 @@ import sys
 FEATURES = [
     ("context, buffers, clears", ["context.c", "buffer.c", "clear.c"], None),
     ("rasterizer, draw set-up, spans, pixel formats", ["raster.c", "draw.c", "span.c", "pixel.c"], None),
-    ("textured fast spans (FX_CFG_FAST_SPANS 2)", ["span_tex.c"], None),
+    ("textured fast spans", ["span_tex.c"], None),
     ("vertex stage: matrices, arrays, clipping", ["matrix.c", "vertex.c", "clip.c"], None),
     ("depth test", ["depth.c"], None),
     ("alpha test", ["alpha.c"], None),
