@@ -126,6 +126,8 @@ static void fx_at_exit(qemu_plugin_id_t id, void *udata)
     if (prof_path && prof_every) {
         FILE *p = fopen(prof_path, "w");
         unsigned s0;
+        if (prof_n >= PROF_MAX)
+            qemu_plugin_outs("fxcount: profile table full, later addresses not profiled\n");
         for (s0 = 0; p && s0 * prof_every + prof_phase + 1u < marks; s0++) {
             unsigned m0 = s0 * prof_every + prof_phase;
             const uint64_t *a = prof_snap[m0], *b = prof_snap[m0 + 1u];
