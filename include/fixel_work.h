@@ -165,6 +165,18 @@ typedef struct fx_plane {
     int32_t step;
 } fx_plane;
 
+/* The geometry a triangle's planes share: vertices 1 and 2 minus vertex 0 (below 2^23
+ * after normalisation), the area's reciprocal mantissa and the shift that turns a
+ * numerator times it into a gradient per pixel with FX_PLANE_FRAC bits, and the
+ * reference pixel's centre minus vertex 0. */
+typedef struct fx_plane_geom {
+    int32_t dx1, dy1, dx2, dy2;
+    uint32_t recip;               /* floor((2^63 - 1) / (area >> e)), area >> e in [2^31, 2^32) */
+    int32_t sh;
+    int32_t ox, oy;
+    int32_t rj;                   /* the reference row */
+} fx_plane_geom;
+
 /* Everything span emission needs of a triangle. */
 typedef struct fx_tri {
     fx_walk left, right;  /* the edges that bound the current row's span */
@@ -176,6 +188,10 @@ typedef struct fx_tri {
     int32_t dj;        /* the current row minus rj */
     uint32_t planes;   /* bit k: plane k is set up */
     uint8_t fill[4];   /* the fill span's pixel, in the colour format's bytes */
+    /* set-up scratch, here rather than on the stack (docs/embedded.md): */
+    fx_plane_geom geom;
+    int64_t texel[2 * FX_TEXTURE_UNITS][3];   /* texel coordinates of each vertex */
+    int32_t upper[4];  /* the upper short edge: x, y of its ends (1/256 pixel) */
     int32_t lod[FX_TEXTURE_UNITS];   /* linear triangles: constant level of detail */
     uint8_t affine;    /* all w equal: no perspective correction */
     uint8_t q_one;     /* bit u: unit u's q is 1 at every vertex (no projective division) */
@@ -206,6 +222,7 @@ typedef struct fx_work {
         fx_vtx window[3];                       /* then the fan's window vertices */
     } clip_scratch;
     fx_vtx replay[3];                           /* band replay's triangle */
+    fx_state band_saved;                        /* the state fx_frame_end restores */
     fx_tri tri;                                 /* triangle setup */
     fx_knot knot[3];                            /* a run's two ends and midpoint */
     fx_frag_run run;

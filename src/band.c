@@ -233,7 +233,8 @@ fx_error fx_frame_begin(fx_context *ctx, void *arena, uint32_t arena_bytes,
     return FX_NO_ERROR;
 }
 
-static void fx_load_tri(const uint8_t *p, uint8_t flags, fx_vtx v[3])
+/* Out of line: its copies are not on the stack while the triangle is drawn. */
+static FX_NOINLINE void fx_load_tri(const uint8_t *p, uint8_t flags, fx_vtx v[3])
 {
     uint32_t k;
     memset(v, 0, 3 * sizeof v[0]);
@@ -309,7 +310,6 @@ static void fx_replay_band(fx_context *ctx)
 
 fx_error fx_frame_end(fx_context *ctx, fx_band_fn band_done, void *user)
 {
-    fx_state saved;
     fx_error result = FX_NO_ERROR;
     uint32_t row0;
     if (ctx == NULL)
@@ -322,7 +322,9 @@ fx_error fx_frame_end(fx_context *ctx, fx_band_fn band_done, void *user)
         result = FX_OUT_OF_MEMORY;
     } else {
         fx_rect frame_dirty = ctx->dirty;
-        saved = ctx->state;
+        /* the state after recording, kept in the context's scratch (not the stack:
+         * fx_state is several hundred bytes) while the replay changes it */
+        ctx->work.band_saved = ctx->state;
         ctx->rec.mode = FX_REC_REPLAYING;
         for (row0 = 0; row0 < ctx->frame_height; row0 += ctx->band_rows) {
             uint16_t rows = (uint16_t)(ctx->frame_height - row0 < ctx->band_rows
@@ -346,7 +348,7 @@ fx_error fx_frame_end(fx_context *ctx, fx_band_fn band_done, void *user)
                 break;
             }
         }
-        ctx->state = saved;
+        ctx->state = ctx->work.band_saved;
     }
     memset(&ctx->rec, 0, sizeof ctx->rec);
     ctx->frame_height = 0;

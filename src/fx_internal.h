@@ -316,7 +316,8 @@ void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
 static inline unsigned fx_bits32(uint32_t v)
 {
 #if defined(__GNUC__)
-    return v == 0 ? 0u : 32u - (unsigned)__builtin_clz(v);
+    /* unsigned long: at least 32 bits where int is 16 (avr) */
+    return v == 0 ? 0u : (unsigned)(8u * sizeof(unsigned long)) - (unsigned)__builtin_clzl(v);
 #else
     unsigned n = 0;
     while (v != 0) {
@@ -332,7 +333,7 @@ static inline unsigned fx_bits32(uint32_t v)
  * division (within 2^-15, from above), one Newton step R (2 - qn R / 2^63) in 64-bit
  * products (within 2^-29), shifted back (to r's integer resolution, 2^-25 at worst).
  * Exact integers: every target gets the same r. */
-static inline uint32_t fx_persp_recip(uint32_t q)
+static FX_ALWAYS_INLINE uint32_t fx_persp_recip(uint32_t q)
 {
     unsigned sh = 32u - fx_bits32(q);                     /* 1..8 */
     uint32_t qn = q << sh;
@@ -345,7 +346,7 @@ static inline uint32_t fx_persp_recip(uint32_t q)
     return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
 }
 
-static inline int32_t fx_persp_value(int32_t aq, uint32_t r)
+static FX_ALWAYS_INLINE int32_t fx_persp_value(int32_t aq, uint32_t r)
 {
     return (int32_t)fx_shr64((int64_t)aq * r, FX_PERSP_SHIFT);
 }

@@ -134,13 +134,6 @@ static int fx_tri_nonlinear(const fx_tri *t)
 #define FX_GRAD_MAX ((int64_t)1 << 46)
 #define FX_DELTA_BITS 23
 
-typedef struct fx_plane_geom {
-    int32_t dx1, dy1, dx2, dy2;   /* vertices 1, 2 minus vertex 0, below 2^23 */
-    uint32_t recip;               /* floor((2^63 - 1) / (area >> e)), area >> e in [2^31, 2^32) */
-    int32_t sh;                   /* N * recip >> sh is N / area per pixel, FX_PLANE_FRAC bits */
-    int32_t ox, oy;               /* the reference pixel's centre minus vertex 0 */
-    int32_t rj;                   /* the reference row */
-} fx_plane_geom;
 
 /* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^57, r < 2^32). */
 static int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
@@ -194,8 +187,9 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
     g->recip = (uint32_t)((((uint64_t)1 << 63) - 1u) / mant);
     g->sh = 47 + e + s - FX_PLANE_FRAC;
     g->rj = fx_shr32(py[0], FX_VTX_FRAC);
-    g->ox = (fx_shr32(px[0], FX_VTX_FRAC) << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - px[0];
-    g->oy = (g->rj << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - py[0];
+    /* the pixel's origin by multiplication: window coordinates may be negative */
+    g->ox = fx_shr32(px[0], FX_VTX_FRAC) * (1 << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - px[0];
+    g->oy = g->rj * (1 << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - py[0];
     return 1;
 }
 
@@ -224,7 +218,7 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
 
 /* Plane k's value at pixel i of the current row (t->dj rows above the reference), in
  * the attribute's units: |g d| < 2^60 for distances within the guard band. */
-static int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
+static FX_ALWAYS_INLINE int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
 {
     const fx_plane *p = &t->plane[k];
     return fx_plane_round(p->base + p->gx * (int64_t)(i - t->ri) + p->gy * (int64_t)t->dj);
@@ -269,7 +263,7 @@ static int fx_persp_applies(const fx_tri *t)
 }
 
 /* Plane k through the vertex values a, times q_k >> FX_PERSP_SHIFT under perspective. */
-static void fx_plane_of(fx_tri *t, const fx_plane_geom *g, uint32_t k, const int64_t a[3])
+static FX_ALWAYS_INLINE void fx_plane_of(fx_tri *t, const fx_plane_geom *g, uint32_t k, const int64_t a[3])
 {
     int64_t b[3];
     uint32_t i;
@@ -284,7 +278,7 @@ static void fx_plane_of(fx_tri *t, const fx_plane_geom *g, uint32_t k, const int
 static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
 {
     const fx_raster *r = t->r;
-    int64_t val[2 * FX_TEXTURE_UNITS][3], a[3];
+    int64_t (*val)[3] = t->texel, a[3];
     const int64_t lim = (int64_t)1 << (t->persp ? 29 : 45), dlim = (int64_t)1 << 31;
     uint32_t u, k, c;
     for (u = 0; u < 2 * FX_TEXTURE_UNITS; u++) {
@@ -312,12 +306,12 @@ static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
 
 /* provoking: the vertex whose colour a flat triangle takes, or NULL when smooth.  X, Y:
  * the snapped positions (1/256 pixel), the fallback when the full-precision triangle
- * degenerates. */
-static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], const int32_t Y[3],
-                         int64_t zoff, const fx_vtx *provoking)
+ * degenerates.  Out of line: its temporaries are off the stack while spans are drawn. */
+static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3],
+                                     const int32_t Y[3], int64_t zoff, const fx_vtx *provoking)
 {
     const fx_raster *r = t->r;
-    fx_plane_geom g;
+    fx_plane_geom *g = &t->geom;
     int32_t px[3], py[3];
     int32_t wmin = v[0]->w;
     uint32_t k;
@@ -328,15 +322,15 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         py[k] = v[k]->y;
         if (v[k]->w < wmin) wmin = v[k]->w;
     }
-    if (!fx_geom_init(&g, px, py)) {
+    if (!fx_geom_init(g, px, py)) {
         for (k = 0; k < 3; k++) {
             px[k] = X[k] * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
             py[k] = Y[k] * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
         }
-        (void)fx_geom_init(&g, px, py);   /* the snapped area is positive */
+        (void)fx_geom_init(g, px, py);   /* the snapped area is positive */
     }
     t->ri = fx_shr32(px[0], FX_VTX_FRAC);
-    t->rj = g.rj;
+    t->rj = g->rj;
     t->planes = 0;
     t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
     t->q_one = 0;
@@ -349,7 +343,7 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         int64_t z[3];
         for (k = 0; k < 3; k++)
             z[k] = fx_depth_units(r->depth_bits, (int32_t)fx_offset_z(v[k]->z, zoff));
-        fx_plane_init(t, &g, FX_PL_Z, z[0], z[1], z[2]);
+        fx_plane_init(t, g, FX_PL_Z, z[0], z[1], z[2]);
     }
     if (r->span_kind == FX_SPAN_FILL) {   /* a constant colour: no plane is needed */
         uint8_t rgba[4];
@@ -360,7 +354,7 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
     t->persp = (uint8_t)(t->nonlinear && fx_persp_applies(t));
     if (!t->nonlinear || t->persp) {
-        if (fx_value_planes(t, &g)) {
+        if (fx_value_planes(t, g)) {
             if (!t->persp && r->texturing)
                 fx_linear_lod(t);
             return;
@@ -368,8 +362,8 @@ static void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_t X[3], cons
         t->persp = 0;
         t->nonlinear = 1;
     }
-    fx_plane_init(t, &g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
-    fx_plane_init(t, &g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
+    fx_plane_init(t, g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
+    fx_plane_init(t, g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
 }
 
 /* ---- knots: exact values where some attribute is not linear ------------------------ */
@@ -651,10 +645,10 @@ static void fx_run_advance(fx_frag_run *run)
     run->fog += run->dfog;
 }
 
-/* Hands a run to the span function with its depth within the buffer's range.  Where
- * polygon offset takes the plane outside [0, 1] the fragments clamp (GL 3.5.5): such a
- * run (rare) goes pixel by pixel with each depth clamped, so no span needs the clamp. */
-static void fx_span_run(const fx_raster *r, fx_frag_run *run)
+/* Hands a run to the span function with its depth within the buffer's range.  A run
+ * whose depth leaves it (rare: polygon offset) goes pixel by pixel with the depth
+ * clamped (GL 3.5.5), so no span function needs the clamp. */
+static FX_ALWAYS_INLINE void fx_span_run(const fx_raster *r, fx_frag_run *run)
 {
     const int64_t top = (int64_t)((((uint32_t)1 << r->depth_bits) - 1u) << FX_Z_FRAC);
     int64_t z = run->z, last = z + (int64_t)run->dz * (run->n - 1);
@@ -741,20 +735,22 @@ static void fx_emit_knots(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     }
 }
 
-/* Colour c of a linear span [x0, x0 + n): the plane's value and step, unless a value
- * the span would step to lies outside [0, 1] (centres the snapped edges admit beyond the
- * exact ones): then the chord between the clamped ends. */
-static void fx_linear_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n)
+/* Colour c of a span [x0, x0 + n): the plane's value and step, unless a value the span
+ * would step to lies outside [0, max] (centres the snapped edges admit beyond the exact
+ * ones, slivers' clamped gradients): then the chord between the clamped ends.  max is 1
+ * (FX_C_MAX), or 4 for colours times q (perspective: q <= 2^30 over 2^FX_PERSP_SHIFT). */
+static void fx_span_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n,
+                           int32_t max)
 {
     int64_t s = fx_plane_at(t, FX_PL_C + c, x0);
     int32_t dc = t->plane[FX_PL_C + c].step;
     int64_t e = s + (int64_t)dc * (n - 1);
-    if ((uint64_t)s <= (uint64_t)FX_C_MAX && (uint64_t)e <= (uint64_t)FX_C_MAX) {
+    if ((uint64_t)s <= (uint64_t)max && (uint64_t)e <= (uint64_t)max) {
         run->c[c] = (int32_t)s;
         run->dc[c] = dc;
     } else {
-        int32_t cs = fx_clamp64(s, 0, FX_C_MAX);
-        int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), 0, FX_C_MAX);
+        int32_t cs = fx_clamp64(s, 0, max);
+        int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), 0, max);
         run->c[c] = cs;
         run->dc[c] = n > 1 ? (ce - cs) / (n - 1) : 0;
     }
@@ -770,7 +766,7 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
     run->n = n;
     for (i = 0; i < 4; i++) {
         if (r->smooth) {
-            fx_linear_colour(t, run, i, x0, n);
+            fx_span_colour(t, run, i, x0, n, FX_C_MAX);
         } else {
             run->c[i] = t->rgba[0][i];
             run->dc[i] = 0;
@@ -802,8 +798,12 @@ static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     run->q = (uint32_t)fx_plane_at(t, FX_PL_Q, x0);
     run->dq = (uint32_t)t->plane[FX_PL_Q].step;
     for (i = 0; i < 4; i++) {
-        run->c[i] = r->smooth ? (int32_t)fx_plane_at(t, FX_PL_C + i, x0) : t->rgba[0][i];
-        run->dc[i] = r->smooth ? t->plane[FX_PL_C + i].step : 0;
+        if (r->smooth) {
+            fx_span_colour(t, run, i, x0, x1 - x0, 4 * FX_C_MAX);
+        } else {
+            run->c[i] = t->rgba[0][i];
+            run->dc[i] = 0;
+        }
     }
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
         if (!(r->texturing & (1u << i)))
@@ -844,13 +844,23 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
         fx_emit_linear(r, t, run, x0, x1);
 }
 
-/* Rows [row0, row1) between the walks: each row's span, then both walks one row on. */
-static void fx_scan(const fx_raster *r, fx_tri *t, int32_t row0, int32_t row1)
+/* Rows [row0, row1) between the walks: each row's span, then both walks one row on; at
+ * row rowm the short walk becomes the upper short edge's (set up from (xm, ym) to (xh,
+ * yh)), unless that edge is horizontal (no rows above: GL's top edge rule). */
+static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
+                    int32_t row1)
 {
+    const int32_t *upper = t->upper;
     int32_t y;
     for (y = row0; y < row1; y++) {
-        int32_t x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
-        int32_t x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+        int32_t x0, x1;
+        if (y == rowm) {
+            if (upper[3] <= upper[1])
+                return;
+            fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
+        }
+        x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
+        x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
         t->dj = y - t->rj;
         if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1);
@@ -877,8 +887,8 @@ static int32_t fx_max3(int32_t a, int32_t b, int32_t c)
  * (fx_offset_z) for any factor but 0: a factor of one LSB gives 2^31, units add at most
  * 2^29 (2^14 * 2^31 >> 16).  The product is taken in two parts: (slope >> 16) * factor
  * < 2^62, the low part and units < 2^48. */
-static int64_t fx_offset(const fx_raster *r, const fx_vtx *v[3], const int32_t X[3],
-                         const int32_t Y[3], int64_t area2)
+static FX_NOINLINE int64_t fx_offset(const fx_raster *r, const fx_vtx *v[3], const int32_t X[3],
+                                     const int32_t Y[3], int64_t area2)
 {
     int64_t dz1 = (int64_t)v[1]->z - v[0]->z, dz2 = (int64_t)v[2]->z - v[0]->z;
     int64_t dx1 = (int64_t)X[1] - X[0], dx2 = (int64_t)X[2] - X[0];
@@ -915,7 +925,7 @@ static void fx_dirty_triangle(const fx_raster *r, const int32_t X[3], int32_t ro
 static void fx_scan_halves(const fx_raster *r, fx_tri *t, const int32_t X[3], const int32_t Y[3],
                            int32_t row0, int32_t row1)
 {
-    int32_t lo = 0, mid = 1, hi = 2, rowm, s, swaps = 0;
+    int32_t lo = 0, mid = 1, hi = 2, rowm, s, swaps = 0, *upper = t->upper;
     fx_walk *longw, *shortw;
     if (Y[lo] > Y[mid]) { s = lo; lo = mid; mid = s; swaps++; }
     if (Y[mid] > Y[hi]) { s = mid; mid = hi; hi = s; swaps++; }
@@ -931,15 +941,17 @@ static void fx_scan_halves(const fx_raster *r, fx_tri *t, const int32_t X[3], co
     }
     rowm = fx_shr32(Y[mid] - 128 + 255, FX_SUBPIXEL_BITS);
     rowm = rowm < row0 ? row0 : (rowm > row1 ? row1 : rowm);
+    upper[0] = X[mid];
+    upper[1] = Y[mid];
+    upper[2] = X[hi];
+    upper[3] = Y[hi];
     fx_walk_init(longw, X[lo], Y[lo], X[hi], Y[hi], row0);
-    if (row0 < rowm && Y[mid] > Y[lo]) {
+    /* the lower short edge where it has rows, else the upper one from row0 on */
+    if (row0 < rowm && Y[mid] > Y[lo])
         fx_walk_init(shortw, X[lo], Y[lo], X[mid], Y[mid], row0);
-        fx_scan(r, t, row0, rowm);
-    }
-    if (rowm < row1 && Y[hi] > Y[mid]) {
-        fx_walk_init(shortw, X[mid], Y[mid], X[hi], Y[hi], rowm);
-        fx_scan(r, t, rowm, row1);
-    }
+    else
+        rowm = row0;
+    fx_scan(r, t, shortw, row0, rowm, row1);
 }
 
 void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,

@@ -140,8 +140,8 @@ static void fx_span_general(const fx_raster *r, const fx_frag_run *run)
             uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
             int32_t pc[4];
             uint32_t pu[FX_TEXTURE_UNITS], pv[FX_TEXTURE_UNITS];
-            for (k = 0; k < 4; k++)
-                pc[k] = r->smooth ? fx_persp_value(c[k], rq) : c[k];
+            for (k = 0; k < 4; k++)   /* held to [0, 1]: centres off the exact triangle */
+                pc[k] = r->smooth ? fx_clamp32(fx_persp_value(c[k], rq), 0, FX_C_MAX) : c[k];
             for (k = 0; k < FX_TEXTURE_UNITS; k++) {
                 pu[k] = (uint32_t)fx_persp_value((int32_t)u[k], rq);
                 pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
@@ -346,12 +346,11 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
 
 void fx_span(const fx_raster *r, const fx_frag_run *run)
 {
+    uint8_t kind = r->span_kind;
     /* divided per pixel: the textured spans of flat triangles, else the general span */
-    if (run->persp && (r->span_kind != FX_SPAN_TEXTURED || r->smooth)) {
-        fx_span_general(r, run);
-        return;
-    }
-    switch (r->span_kind) {
+    if (run->persp && (kind != FX_SPAN_TEXTURED || r->smooth))
+        kind = FX_SPAN_GENERAL;
+    switch (kind) {
     case FX_SPAN_FILL: fx_span_fill(r, run); break;
 #if FX_CFG_FAST_SPANS >= 1
     case FX_SPAN_FAST: {

@@ -52,7 +52,7 @@ typedef struct fx_fast_level {
 static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u, uint32_t v,
                                             uint32_t tex_format, uint32_t linear, uint32_t out[4])
 {
-    uint32_t c[4][4], k;
+    uint32_t c[4], k;
     if (!linear) {
         fx_fetch(lv->texels, lv->row_bytes, (u >> FX_UV_FRAC) & lv->wm, (v >> FX_UV_FRAC) & lv->hm,
                  tex_format, out);
@@ -65,15 +65,18 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u,
         uint32_t us = u - (1u << (FX_UV_FRAC - 1)), vs = v - (1u << (FX_UV_FRAC - 1));
         uint32_t x0 = (us >> FX_UV_FRAC) & lv->wm, x1 = ((us >> FX_UV_FRAC) + 1u) & lv->wm;
         uint32_t y0 = (vs >> FX_UV_FRAC) & lv->hm, y1 = ((vs >> FX_UV_FRAC) + 1u) & lv->hm;
-        uint32_t w[4];
+        uint32_t w[4], i;
         fx_bilinear_weights(us, vs, w);
-        fx_fetch(lv->texels, lv->row_bytes, x0, y0, tex_format, c[0]);
-        fx_fetch(lv->texels, lv->row_bytes, x1, y0, tex_format, c[1]);
-        fx_fetch(lv->texels, lv->row_bytes, x0, y1, tex_format, c[2]);
-        fx_fetch(lv->texels, lv->row_bytes, x1, y1, tex_format, c[3]);
-        for (k = 0; k < 4; k++)   /* fx_bilinear on 32-bit texels */
-            out[k] = (c[0][k] * w[0] + c[1][k] * w[1] + c[2][k] * w[2] + c[3][k] * w[3] +
-                      (1u << 15)) >> 16;
+        /* fx_bilinear on 32-bit texels, one texel at a time (integer sums in any order) */
+        for (k = 0; k < 4; k++)
+            out[k] = 1u << 15;
+        for (i = 0; i < 4; i++) {
+            fx_fetch(lv->texels, lv->row_bytes, (i & 1u) ? x1 : x0, (i & 2u) ? y1 : y0, tex_format, c);
+            for (k = 0; k < 4; k++)
+                out[k] += c[k] * w[i];
+        }
+        for (k = 0; k < 4; k++)
+            out[k] >>= 16;
     }
 }
 
@@ -227,10 +230,20 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
 }
 
 /* One function per colour format whose switch is the textured case list
- * (FX_TEXTURED_CASES), each case an inlined instance of the template. */
+ * (FX_TEXTURED_CASES), each case an instance of the template in a function of its own:
+ * the stack holds one instance's frame, not the largest of all (docs/embedded.md).
+ * FX_SPAN_FORMAT and FX_SPAN_PREFIX name the format while its functions are expanded. */
+#define FX_CAT2(a, b) a##b
+#define FX_CAT(a, b) FX_CAT2(a, b)
+#define FX_TEX_CASE_FUNCTION(name, tf, linear) \
+    static FX_NOINLINE void FX_CAT(FX_SPAN_PREFIX, name)(const fx_raster *r, const fx_frag_run *run) \
+    { \
+        fx_span_tex(r, run, FX_SPAN_FORMAT, tf, linear); \
+    }
 #define FX_TEX_INSTANCE(name, tf, linear) \
-    case name: fx_span_tex(r, run, FX_SPAN_FORMAT, tf, linear); break;
+    case name: FX_CAT(FX_SPAN_PREFIX, name)(r, run); break;
 #define FX_TEX_FORMAT_FUNCTION(function) \
+    FX_TEXTURED_CASES(FX_TEX_CASE_FUNCTION) \
     static void function(const fx_raster *r, const fx_frag_run *run) \
     { \
         switch (r->fast_case) { \
@@ -239,18 +252,26 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         } \
     }
 #define FX_SPAN_FORMAT FX_RGB565_BE
+#define FX_SPAN_PREFIX fx_tex_565be_
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_565be)
 #undef FX_SPAN_FORMAT
+#undef FX_SPAN_PREFIX
 #if FX_FAST_FORMATS == 4
 #define FX_SPAN_FORMAT FX_RGB565
+#define FX_SPAN_PREFIX fx_tex_565_
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_565)
 #undef FX_SPAN_FORMAT
+#undef FX_SPAN_PREFIX
 #define FX_SPAN_FORMAT FX_RGBA8888
+#define FX_SPAN_PREFIX fx_tex_8888_
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_8888)
 #undef FX_SPAN_FORMAT
+#undef FX_SPAN_PREFIX
 #define FX_SPAN_FORMAT FX_XRGB8888
+#define FX_SPAN_PREFIX fx_tex_x888_
 FX_TEX_FORMAT_FUNCTION(fx_span_tex_x888)
 #undef FX_SPAN_FORMAT
+#undef FX_SPAN_PREFIX
 #endif
 
 void fx_span_textured(const fx_raster *r, const fx_frag_run *run)
