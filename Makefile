@@ -28,7 +28,7 @@ HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools
 OIIO_LIBS     = -lOpenImageIO -lOpenImageIO_Util
 SAN           = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: all lib check-core unit unit-san unit-msan unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
+.PHONY: all lib check check-corpus check-qemu check-core unit unit-san unit-msan unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
 
 all: lib $(if $(CROSS_COMPILE),,tools)
 
@@ -94,6 +94,22 @@ TOOLS_MK := tools/tools.mk
 
 deps:
 	@sh tools/setup-deps.sh
+
+# The edit loop (under 3 minutes on 2 cores once built): check-core, the unit tests, a
+# slice of the corpus against both drivers, and the band firmware on Cortex-M4 under
+# qemu against the host.  `make test` stays the full proof.
+CHECK_PASSES := tests/passes/basic.pass tests/passes/depth.pass tests/passes/fill_rule.pass \
+                tests/passes/tex_perspective.pass tests/passes/spans_rgb565be_d16.pass \
+                tests/passes/panel_320x240.pass tests/passes/mp_mirror.pass
+check: check-core unit check-corpus check-qemu
+
+check-corpus: $(TOOLS_BIN)
+	$(PYTHON) tools/run-conformance --bin $(OUT) --out $(OUT)/check $(CHECK_PASSES)
+
+check-qemu: $(OUT)/embedded/band-host/run.txt $(OUT)/embedded/band-an386/run.txt
+	@if [ "$$(grep '^band ' $(OUT)/embedded/band-an386/run.txt)" = "$$(grep '^band ' $(OUT)/embedded/band-host/run.txt)" ]; \
+	then echo "check-qemu: Cortex-M4 band frames equal the host's"; \
+	else echo "check-qemu: Cortex-M4 band frames DIFFER from the host's"; exit 1; fi
 
 test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits
 
