@@ -43,6 +43,28 @@ static FX_ALWAYS_INLINE uint32_t fx_native565(fx_format f, uint32_t v)
 }
 #endif
 
+/* A 565 pixel's value stored to / loaded from p in format f's byte order. */
+static FX_ALWAYS_INLINE void fx_store565(fx_format f, uint8_t *p, uint32_t v)
+{
+#ifdef FX_NATIVE_565
+    *(fx_half *)(void *)p = (uint16_t)fx_native565(f, v);
+#else
+    uint32_t lo = f == FX_RGB565 ? 0u : 1u;
+    p[lo] = (uint8_t)v;
+    p[lo ^ 1u] = (uint8_t)(v >> 8);
+#endif
+}
+
+static FX_ALWAYS_INLINE uint32_t fx_load565(fx_format f, const uint8_t *p)
+{
+#ifdef FX_NATIVE_565
+    return fx_native565(f, *(const fx_half *)(const void *)p);
+#else
+    uint32_t lo = f == FX_RGB565 ? 0u : 1u;
+    return (uint32_t)p[lo] | (uint32_t)p[lo ^ 1u] << 8;
+#endif
+}
+
 /* Stores rgba at pixel x of a row, every channel; forced inline, for the fast spans
  * (the -Os builds would call it otherwise).  Formats without alpha ignore A; XRGB8888's
  * X byte is written 0xFF. */
@@ -57,17 +79,9 @@ static FX_ALWAYS_INLINE void fx_pixel_store(fx_format f, uint8_t *row, int32_t x
     case FX_XRGB8888:
         p[2] = rgba[0]; p[1] = rgba[1]; p[0] = rgba[2]; p[3] = 0xFF;
         break;
-    default: {
-        uint32_t v = fx_pack565(rgba);
-#ifdef FX_NATIVE_565
-        *(fx_half *)(void *)p = (uint16_t)fx_native565(f, v);
-#else
-        uint32_t lo = f == FX_RGB565 ? 0u : 1u;
-        p[lo] = (uint8_t)v;
-        p[lo ^ 1u] = (uint8_t)(v >> 8);
-#endif
+    default:
+        fx_store565(f, p, fx_pack565(rgba));
         break;
-    }
     }
 }
 
@@ -119,12 +133,7 @@ static FX_ALWAYS_INLINE void fx_pixel_load(fx_format f, const uint8_t *row, int3
         rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = 255;
         break;
     default: {
-#ifdef FX_NATIVE_565
-        uint32_t v = fx_native565(f, *(const fx_half *)(const void *)p);
-#else
-        uint32_t lo = f == FX_RGB565 ? 0u : 1u;
-        uint32_t v = (uint32_t)p[lo] | (uint32_t)p[lo ^ 1u] << 8;
-#endif
+        uint32_t v = fx_load565(f, p);
         rgba[0] = fx_from5(v >> 11);
         rgba[1] = fx_from6((v >> 5) & 63u);
         rgba[2] = fx_from5(v & 31u);

@@ -85,26 +85,6 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u,
  * which gives the texel's own 5 and 6 bits (tests/unit/test_pixel.c checks every
  * value), and an RGB texture leaves alpha, which 565 does not store.  So the pixel is
  * the texel, copied.  depth_bits, func and write as in fx_span_fast_loop (span.c). */
-static FX_ALWAYS_INLINE uint32_t fx_texel565(const uint8_t *p)
-{
-#ifdef FX_NATIVE_565
-    return fx_native565(FX_RGB565, *(const fx_half *)(const void *)p);
-#else
-    return (uint32_t)p[0] | (uint32_t)p[1] << 8;
-#endif
-}
-
-static FX_ALWAYS_INLINE void fx_put565(fx_format f, uint8_t *p, uint32_t v)
-{
-#ifdef FX_NATIVE_565
-    *(fx_half *)(void *)p = (uint16_t)fx_native565(f, v);
-#else
-    uint32_t lo = f == FX_RGB565 ? 0u : 1u;
-    p[lo] = (uint8_t)v;
-    p[lo ^ 1u] = (uint8_t)(v >> 8);
-#endif
-}
-
 static FX_ALWAYS_INLINE void fx_span_copy565(const fx_raster *r, const fx_frag_run *run, fx_format f,
                                              uint32_t depth_bits, uint32_t func, uint32_t write,
                                              uint32_t persp)
@@ -131,7 +111,7 @@ static FX_ALWAYS_INLINE void fx_span_copy565(const fx_raster *r, const fx_frag_r
         }
         if (depth_bits == 0 || fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write)) {
             uint32_t i = ((tv >> FX_UV_FRAC) & hm) << shift | ((tu >> FX_UV_FRAC) & wm);
-            fx_put565(f, crow + 2u * (uint32_t)x, fx_texel565(texels + 2u * i));
+            fx_store565(f, crow + 2u * (uint32_t)x, fx_load565(FX_RGB565, texels + 2u * i));
         }
         z += dz;
         q += dq;
