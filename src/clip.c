@@ -208,7 +208,7 @@ static int32_t map_axis(int32_t o, int64_t n, int64_t w, int32_t size)
     int64_t q, p = n * size;
     p = p < -big ? -big : (p > big ? big : p);
     q = (int64_t)o * (1 << (FX_VTX_FRAC - 8)) +
-        fx_div_round64(p * (1 << (FX_VTX_FRAC - 1)), w);
+        fx_div_round64(p * ((int64_t)1 << (FX_VTX_FRAC - 1)), w);
     return (int32_t)(q < -lim ? -lim : (q > lim ? lim : q));
 }
 

@@ -44,7 +44,7 @@ static void fx_fill16(uint8_t *p, int32_t n, const uint8_t b[2])
 static void fx_fill32(uint8_t *p, int32_t n, const uint8_t b[4])
 {
     union { uint8_t b[4]; uint32_t w; } px;
-    uint32_t *q = (fx_word *)(void *)p;
+    fx_word *q = (fx_word *)(void *)p;
     px.b[0] = b[0];
     px.b[1] = b[1];
     px.b[2] = b[2];

@@ -133,6 +133,7 @@ static int fx_tri_nonlinear(const fx_tri *t)
  * pixel reach it, and their values stay in int64 however far the row reaches. */
 #define FX_GRAD_MAX ((int64_t)1 << 46)
 #define FX_DELTA_BITS 23
+#define FX_VTX_ONE ((int32_t)1 << FX_VTX_FRAC)   /* a pixel in window coordinates */
 
 
 /* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^57, r < 2^32). */
@@ -188,8 +189,8 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
     g->sh = 47 + e + s - FX_PLANE_FRAC;
     g->rj = fx_shr32(py[0], FX_VTX_FRAC);
     /* the pixel's origin by multiplication: window coordinates may be negative */
-    g->ox = fx_shr32(px[0], FX_VTX_FRAC) * (1 << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - px[0];
-    g->oy = g->rj * (1 << FX_VTX_FRAC) + (1 << (FX_VTX_FRAC - 1)) - py[0];
+    g->ox = fx_shr32(px[0], FX_VTX_FRAC) * FX_VTX_ONE + FX_VTX_ONE / 2 - px[0];
+    g->oy = g->rj * FX_VTX_ONE + FX_VTX_ONE / 2 - py[0];
     return 1;
 }
 
