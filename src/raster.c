@@ -54,9 +54,9 @@ static void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t
     int32_t ox = 256 * px0 + 128 - xl, step = 256 * dx;
     const int32_t small = (int32_t)1 << 21;
     if (dx < small && dx > -small && dy < small && yc - yl < 256) {
-        int32_t n = dx * (yc - yl) - dy * ox;
+        int32_t n = dx * (yc - yl) - dy * ox;   /* below 2^30 */
         q = -fx_floor_div32(-n, den);
-        w->rem = q * den - n;
+        w->rem = (int32_t)((int64_t)q * den - n);
     } else {
         int64_t n = (int64_t)dx * (yc - yl) - (int64_t)dy * ox;
         int64_t q64 = fx_ceil_div64(n, den);
@@ -66,7 +66,8 @@ static void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t
     w->den = den;
     w->value = px0 + q;
     w->step_q = fx_floor_div32(step, den);
-    w->step_rem = step - w->step_q * den;
+    /* in [0, den): the product alone may pass 2^31 (|step|, den up to 2^30.3) */
+    w->step_rem = (int32_t)((int64_t)step - (int64_t)w->step_q * den);
 }
 
 static void fx_walk_step(fx_walk *w)
@@ -213,7 +214,8 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
     /* |g o| < 2^61 each */
     at_ref = a0 * ((int64_t)1 << FX_PLANE_FRAC) + fx_shr64(p->gx * g->ox + p->gy * g->oy, FX_VTX_FRAC);
     p->base = at_ref;
-    p->step = fx_clamp64(fx_plane_round(p->gx), -((int32_t)1 << 26), (int32_t)1 << 26);
+    /* |gx| <= 2^46 rounds to within +-2^30: every step fits int32 */
+    p->step = fx_clamp64(fx_plane_round(p->gx), -((int32_t)1 << 30), (int32_t)1 << 30);
     t->planes |= 1u << k;
 }
 
@@ -737,21 +739,22 @@ static void fx_emit_knots(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
 }
 
 /* Colour c of a span [x0, x0 + n): the plane's value and step, unless a value the span
- * would step to lies outside [0, max] (centres the snapped edges admit beyond the exact
- * ones, slivers' clamped gradients): then the chord between the clamped ends.  max is 1
- * (FX_C_MAX), or 4 for colours times q (perspective: q <= 2^30 over 2^FX_PERSP_SHIFT). */
+ * would step to lies outside [lo, hi]: then the chord between the clamped ends.  For
+ * colours [0, 1]: centres the snapped edges admit beyond the exact ones.  For colours
+ * times q (perspective) only the int32 range matters (the divided colours are held to
+ * [0, 1] per pixel): values beyond 2^30 come from slivers' clamped gradients. */
 static void fx_span_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n,
-                           int32_t max)
+                           int32_t lo, int32_t hi)
 {
     int64_t s = fx_plane_at(t, FX_PL_C + c, x0);
     int32_t dc = t->plane[FX_PL_C + c].step;
     int64_t e = s + (int64_t)dc * (n - 1);
-    if ((uint64_t)s <= (uint64_t)max && (uint64_t)e <= (uint64_t)max) {
+    if (s >= lo && s <= hi && e >= lo && e <= hi) {
         run->c[c] = (int32_t)s;
         run->dc[c] = dc;
     } else {
-        int32_t cs = fx_clamp64(s, 0, max);
-        int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), 0, max);
+        int32_t cs = fx_clamp64(s, lo, hi);
+        int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), lo, hi);
         run->c[c] = cs;
         run->dc[c] = n > 1 ? (ce - cs) / (n - 1) : 0;
     }
@@ -767,7 +770,7 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
     run->n = n;
     for (i = 0; i < 4; i++) {
         if (r->smooth) {
-            fx_span_colour(t, run, i, x0, n, FX_C_MAX);
+            fx_span_colour(t, run, i, x0, n, 0, FX_C_MAX);
         } else {
             run->c[i] = t->rgba[0][i];
             run->dc[i] = 0;
@@ -800,7 +803,7 @@ static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     run->dq = (uint32_t)t->plane[FX_PL_Q].step;
     for (i = 0; i < 4; i++) {
         if (r->smooth) {
-            fx_span_colour(t, run, i, x0, x1 - x0, 4 * FX_C_MAX);
+            fx_span_colour(t, run, i, x0, x1 - x0, -((int32_t)1 << 30), (int32_t)1 << 30);
         } else {
             run->c[i] = t->rgba[0][i];
             run->dc[i] = 0;

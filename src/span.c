@@ -97,10 +97,14 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
     for (k = 0; k < 4; k++)
         in.primary[k] = in.previous[k] = (uint32_t)(c[k] + 128) >> 8;
 #if FX_CFG_TEXTURE
+    /* A COMBINE source naming a unit that does not sample reads (0, 0, 0, 0): GL leaves
+     * it undefined, fixel defines it so every draw is deterministic (issue 17, C1). */
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texture_sample(&r->st->unit[unit].tex, (int32_t)u[unit], (int32_t)v[unit],
                               lod[unit], in.texel[unit]);
+        else
+            in.texel[unit][0] = in.texel[unit][1] = in.texel[unit][2] = in.texel[unit][3] = 0;
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texenv_apply(&r->st->unit[unit], unit, r->tex_base[unit], &in);

@@ -214,21 +214,13 @@ static const fx_enum env_modes[] = {FX_REPLACE, FX_MODULATE, FX_DECAL, FX_BLEND,
                                     FX_COMBINE};
 static const fx_enum combine_fns[] = {FX_REPLACE, FX_MODULATE, FX_ADD, FX_ADD_SIGNED,
                                       FX_INTERPOLATE, FX_SUBTRACT, FX_DOT3_RGB, FX_DOT3_RGBA};
-/* Issue 17 C1 (another change, in src/span.c): a COMBINE source FX_TEXTURE0 / FX_TEXTURE1
- * naming a unit that does not sample reads an uninitialised texel.  This test finds it
- * (with PROPERTY_C1=1, 1000 cases: seeds 300, 498, 592 and 947 differ between band mode
- * and the whole frame; valgrind reports the read in fx_texenv_apply); until that fix
- * lands those two sources are
- * left out of the default round so that make unit stays green.  Set PROPERTY_C1 to 1
- * with the fix. */
-#ifndef PROPERTY_C1
-#define PROPERTY_C1 0
-#endif
-static const fx_enum sources[] = {FX_TEXTURE, FX_CONSTANT, FX_PRIMARY_COLOR, FX_PREVIOUS
-#if PROPERTY_C1
-                                  , FX_TEXTURE0, FX_TEXTURE1
-#endif
-};
+/* Issue 17 C1: a COMBINE source FX_TEXTURE0 / FX_TEXTURE1 naming a unit that does not
+ * sample read an uninitialised texel (seeds 300, 498, 592 and 947 of 1000 differed
+ * between band mode and the whole frame; valgrind reported the read in
+ * fx_texenv_apply).  Such a texel now reads (0, 0, 0, 0) (src/span.c, fx_shade), and
+ * both sources are in every round. */
+static const fx_enum sources[] = {FX_TEXTURE, FX_CONSTANT, FX_PRIMARY_COLOR, FX_PREVIOUS,
+                                  FX_TEXTURE0, FX_TEXTURE1};
 static const fx_enum operands[] = {FX_SRC_COLOR, FX_ONE_MINUS_SRC_COLOR, FX_SRC_ALPHA,
                                    FX_ONE_MINUS_SRC_ALPHA};
 static const fx_enum min_filters[] = {FX_NEAREST, FX_LINEAR};
