@@ -1,12 +1,15 @@
 /* The emulator's glass as a PNG file, in plain C: 8-bit RGBA, the image data in stored
  * (uncompressed) deflate blocks, so no zlib and no OpenImageIO are needed (fixel-panel
  * links only libgpiod).  The file is written next to its name and renamed into place
- * when every write and the close succeeded; on failure the old file stays as it was. */
+ * when every write and the close succeeded; on failure the old file stays as it was.
+ * A name that is not a regular file (a device such as /dev/full, or a link to one) is
+ * written in place: renaming over it would replace the device node. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "fixel_port.h"
 
@@ -78,6 +81,8 @@ static int write_rgba(const char *path, const uint8_t *rgba, uint32_t w, uint32_
     uint64_t blocks = (raw + block - 1) / block, left = raw, idat;
     uint8_t b[16];
     char tmp[1024];
+    struct stat st;
+    int in_place;
     png_out o;
     uint32_t y, x;
     if (w == 0 || h == 0 || raw > 0x7FFFFFFFu) return -1;
@@ -85,7 +90,8 @@ static int write_rgba(const char *path, const uint8_t *rgba, uint32_t w, uint32_
     if (idat > 0x7FFFFFFFu || (size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp)
         return -1;
     memset(&o, 0, sizeof o);
-    o.f = fopen(tmp, "wb");
+    in_place = stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+    o.f = fopen(in_place ? path : tmp, "wb");
     if (o.f == NULL) return -1;
     o.ok = 1;
     o.adler_a = 1;
@@ -140,9 +146,9 @@ static int write_rgba(const char *path, const uint8_t *rgba, uint32_t w, uint32_
     chunk_end(&o);
     if (fflush(o.f) != 0) o.ok = 0;
     if (fclose(o.f) != 0) o.ok = 0;
-    if (!o.ok || rename(tmp, path) != 0) {
+    if (!o.ok || (!in_place && rename(tmp, path) != 0)) {
         int e = errno;
-        remove(tmp);
+        if (!in_place) remove(tmp);
         errno = e;
         return -1;
     }

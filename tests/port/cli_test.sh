@@ -47,6 +47,13 @@ cp "$T/fw.png" "$T/keep.png"
 out=$( (trap '' XFSZ; ulimit -f 8; timeout 20 "$P" $E --frames 1 --png "$T/keep.png") 2>&1); rc=$?
 if [ "$rc" -eq 1 ] && printf '%s' "$out" | grep -q "cannot write.*too large"; then ok; else bad "png on a full disk: rc $rc: $out"; fi
 cmp -s "$T/fw.png" "$T/keep.png" && ok || bad "the earlier PNG was replaced by a failed write"
+# a name that is a device (here a link to /dev/full): written in place and refused, the
+# link left as it was (a rename would replace it, or as root the device node itself)
+if [ -c /dev/full ]; then
+    rm -f "$T/full.png"; ln -s /dev/full "$T/full.png"
+    expect 1 "cannot write" $E --frames 1 --png "$T/full.png"
+    [ -L "$T/full.png" ] && ok || bad "--png over a link to /dev/full replaced the link"
+fi
 [ -e "$T/no-such-dir/x.png.tmp" ] && bad "temporary PNG left" || ok
 expect 0 "0 of 20 frame writes torn (TE sync)" $E --panel st7789-240x240 --clock 80 --te emu --frames 20
 # band streaming: the glass equals whole-frame rendering; the cube in 8-row bands fits
