@@ -337,8 +337,9 @@ static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_
     t->planes = 0;
     t->affine = v[0]->w == v[1]->w && v[0]->w == v[2]->w;
     t->q_one = 0;
-    for (k = 0; k < FX_TEXTURE_UNITS; k++)
-        if (v[0]->tex[k][3] == FX_ONE && v[1]->tex[k][3] == FX_ONE && v[2]->tex[k][3] == FX_ONE)
+    for (k = 0; k < FX_TEXTURE_UNITS; k++)   /* units that sample: the others' may be unset */
+        if ((r->texturing & (1u << k)) && v[0]->tex[k][3] == FX_ONE &&
+            v[1]->tex[k][3] == FX_ONE && v[2]->tex[k][3] == FX_ONE)
             t->q_one = (uint8_t)(t->q_one | (1u << k));
     for (k = 0; k < 3; k++)
         t->q[k] = t->affine ? (int32_t)1 << 30 : (int32_t)(((int64_t)wmin << 30) / v[k]->w);
@@ -636,16 +637,17 @@ static void fx_run_advance(fx_frag_run *run)
     uint32_t i;
     run->x++;
     run->n--;
-    run->z += run->dz;
+    /* modulo 2^32, as the spans step: the step after the last pixel may leave the range */
+    run->z = (int32_t)((uint32_t)run->z + (uint32_t)run->dz);
     run->q += run->dq;
     for (i = 0; i < 4; i++)
-        run->c[i] += run->dc[i];
+        run->c[i] = (int32_t)((uint32_t)run->c[i] + (uint32_t)run->dc[i]);
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
         run->u[i] = (int32_t)((uint32_t)run->u[i] + (uint32_t)run->du[i]);
         run->v[i] = (int32_t)((uint32_t)run->v[i] + (uint32_t)run->dv[i]);
-        run->lod[i] += run->dlod[i];
+        run->lod[i] = (int32_t)((uint32_t)run->lod[i] + (uint32_t)run->dlod[i]);
     }
-    run->fog += run->dfog;
+    run->fog = (int32_t)((uint32_t)run->fog + (uint32_t)run->dfog);
 }
 
 /* Hands a run to the span function with its depth within the buffer's range.  A run

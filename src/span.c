@@ -162,8 +162,10 @@ static void fx_span_general(const fx_raster *r, const fx_frag_run *run)
         fx_fragment(r, row, run->x + i, z, run->back, rgba);
         q += run->dq;
         z += (uint32_t)run->dz;
+        /* modulo 2^32: the step after the last pixel may leave the range (colours times q
+         * reach 2^30) */
         for (k = 0; k < 4; k++)
-            c[k] += run->dc[k];
+            c[k] = (int32_t)((uint32_t)c[k] + (uint32_t)run->dc[k]);
         for (k = 0; k < FX_TEXTURE_UNITS; k++) {
             u[k] += (uint32_t)run->du[k];
             v[k] += (uint32_t)run->dv[k];
