@@ -56,9 +56,18 @@ $(OUT)/unit/%: tests/unit/%.c tests/unit/unit.h $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(HOST_CFLAGS) -Isrc $< $(LIB) -lm -o $@
 
-$(OUT)/unit-san/%: tests/unit/%.c tests/unit/unit.h $(CORE_SRC) src/fx_internal.h include/fixel.h
+# The sanitized cores are built once and linked into every test; their objects depend on
+# every header (fixel_work.h sets the context's layout).
+CORE_HDR := $(wildcard src/*.h) $(wildcard include/*.h)
+SAN_OBJ  := $(patsubst src/%.c,$(OUT)/core-san/%.o,$(CORE_SRC))
+
+$(OUT)/core-san/%.o: src/%.c $(CORE_HDR)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) $< $(CORE_SRC) -lm -o $@
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) -c $< -o $@
+
+$(OUT)/unit-san/%: tests/unit/%.c tests/unit/unit.h $(SAN_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) $< $(SAN_OBJ) -lm -o $@
 
 unit: $(UNIT_BIN)
 	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $$t; done
@@ -71,9 +80,15 @@ unit-san: $(UNIT_SAN)
 MSAN      = -fsanitize=memory -fsanitize-memory-track-origins -fno-omit-frame-pointer
 UNIT_MSAN := $(patsubst tests/unit/%.c,$(OUT)/unit-msan/%,$(UNIT_SRC))
 
-$(OUT)/unit-msan/%: tests/unit/%.c tests/unit/unit.h $(CORE_SRC) $(wildcard src/*.h) include/fixel.h
+MSAN_OBJ := $(patsubst src/%.c,$(OUT)/core-msan/%.o,$(CORE_SRC))
+
+$(OUT)/core-msan/%.o: src/%.c $(CORE_HDR)
 	@mkdir -p $(dir $@)
-	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) $< $(CORE_SRC) -lm -o $@
+	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) -c $< -o $@
+
+$(OUT)/unit-msan/%: tests/unit/%.c tests/unit/unit.h $(MSAN_OBJ)
+	@mkdir -p $(dir $@)
+	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) $< $(MSAN_OBJ) -lm -o $@
 
 unit-msan: $(UNIT_MSAN)
 	@set -e; for t in $(UNIT_MSAN); do echo "== $$t"; MSAN_OPTIONS=halt_on_error=1 $$t; done
