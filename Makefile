@@ -81,6 +81,8 @@ MSAN      = -fsanitize=memory -fsanitize-memory-track-origins -fno-omit-frame-po
 UNIT_MSAN := $(patsubst tests/unit/%.c,$(OUT)/unit-msan/%,$(UNIT_SRC))
 
 MSAN_OBJ := $(patsubst src/%.c,$(OUT)/core-msan/%.o,$(CORE_SRC))
+# kept between runs (pattern-rule prerequisites would be deleted as intermediate)
+.SECONDARY: $(SAN_OBJ) $(MSAN_OBJ)
 
 $(OUT)/core-msan/%.o: src/%.c $(CORE_HDR)
 	@mkdir -p $(dir $@)
