@@ -13,7 +13,7 @@ CXX       := $(CROSS_COMPILE)g++
 AR        := $(CROSS_COMPILE)ar
 endif
 
-# The core's hard rules (SPEC.md 1): C99, warning-free, no FPU registers on x86-64.
+# The core's hard rules (docs/architecture.md 1): C99, warning-free, no FPU registers on x86-64.
 CORE_WARN  = -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 CORE_ARCH := $(shell $(CC) -dumpmachine | grep -qE 'x86_64|aarch64|arm' && echo -mgeneral-regs-only)
 CORE_CFLAGS = $(CORE_WARN) $(CORE_ARCH) -O2 -ffreestanding -fno-builtin -Iinclude

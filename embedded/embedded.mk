@@ -43,7 +43,7 @@ EMB_FPU_SCAN   := m4f m7 m4f-speed
 # -mgeneral-regs-only (the ABI stays hard-float): firmware need not enable or save the FPU
 # for it.  The FPU scan then checks the flag holds.
 EMB_CORE_GRO   := $(EMB_FPU_SCAN)
-# Where the stack bound must stay within budget (SPEC.md 4: Cortex-M4 -Os); the other
+# Where the stack bound must stay within budget (docs/architecture.md 4: Cortex-M4 -Os); the other
 # mcu targets are measured and reported.
 EMB_STACK_TARGETS ?= m4f m4f-speed
 EMB_STACK_BUDGET  ?= 1024

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Fails if the core library references any symbol but memset/memcpy, or owns writable
-# static data (.data/.bss/COMMON): SPEC.md 1, "no globals", "only memset/memcpy".
+# static data (.data/.bss/COMMON): docs/architecture.md 1, "no globals", "only memset/memcpy".
 set -u
 lib=$1
 status=0

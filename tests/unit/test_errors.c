@@ -1,4 +1,4 @@
-/* The error contract (SPEC.md 1): invalid enums, NULL and undersized buffers, zero and
+/* The error contract (docs/architecture.md 1): invalid enums, NULL and undersized buffers, zero and
  * huge sizes, out-of-range coordinates set the sticky error, change nothing, and never
  * write outside the caller's buffers (guard bytes around every buffer stay intact). */
 #include <string.h>

@@ -166,7 +166,7 @@ static void test_blend(void)
     uint32_t t;
     int bad = 0;
     fx_init(&ctx);
-    /* SPEC.md: dst 200, src 100, alpha 77 gives 170 */
+    /* docs/architecture.md: dst 200, src 100, alpha 77 gives 170 */
     fx_blend_func(&ctx, FX_SRC_ALPHA, FX_ONE_MINUS_SRC_ALPHA);
     {
         uint8_t s[4] = { 100, 100, 100, 77 }, d[4] = { 200, 200, 200, 255 };
