@@ -11,11 +11,6 @@
 
 /* ---- spans ---------------------------------------------------------------------- */
 
-static uint8_t *fx_color_row(const fx_raster *r, int32_t y)
-{
-    return r->color + (uint32_t)(r->height - 1 - y) * r->color_stride;
-}
-
 static FX_ALWAYS_INLINE void fx_rgba8_of(const int32_t c[4], uint8_t out[4])
 {
     out[0] = (uint8_t)((uint32_t)(c[0] + 0x8000) >> 16);
@@ -173,14 +168,6 @@ static void fx_span_general(const fx_raster *r, const fx_frag_run *run)
         }
         fog += run->dfog;
     }
-}
-
-/* Constant colour, no depth test, all channels written: a fill. */
-static void fx_span_fill(const fx_raster *r, const fx_frag_run *run)
-{
-    uint8_t rgba[4];
-    fx_rgba8_of(run->c, rgba);
-    fx_pixel_fill(r->color_format, fx_color_row(r, run->y), run->x, run->n, rgba);
 }
 
 /* ---- specialised spans ------------------------------------------------------------
@@ -352,12 +339,11 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
 
 void fx_span(const fx_raster *r, const fx_frag_run *run)
 {
-    uint8_t kind = r->span_kind;
+    uint8_t kind = r->span_kind;   /* fills never get here: raster.c writes them whole */
     /* divided per pixel: the textured spans of flat triangles, else the general span */
     if (run->persp && (kind != FX_SPAN_TEXTURED || r->smooth))
         kind = FX_SPAN_GENERAL;
     switch (kind) {
-    case FX_SPAN_FILL: fx_span_fill(r, run); break;
 #if FX_CFG_FAST_SPANS >= 1
     case FX_SPAN_FAST: {
         switch (r->color_format) {
