@@ -62,6 +62,14 @@
  *                       ones return it), FX_TEXTURE_2D and FX_TEXTURE_GEN_* are invalid enums
  *   FX_CFG_BLEND 1|0    blending and logic op.  0: their calls set FX_INVALID_OPERATION,
  *                       FX_BLEND and FX_COLOR_LOGIC_OP are invalid enums
+ *   FX_CFG_LIGHTING 1|0 per-vertex lighting (8 lights, materials, the light model,
+ *                       COLOR_MATERIAL), normals and the normal matrix, and SPHERE_MAP
+ *                       texgen.  0: the lighting and normal calls set
+ *                       FX_INVALID_OPERATION, FX_LIGHTING, FX_LIGHT0..7, FX_COLOR_MATERIAL,
+ *                       FX_NORMALIZE and FX_RESCALE_NORMAL are invalid enums and
+ *                       FX_SPHERE_MAP is refused as without it.  The context keeps the
+ *                       lighting state (about 1 KB) either way, so its layout does not
+ *                       depend on the option.  Flash: docs/lighting.md
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:
@@ -89,6 +97,9 @@
 #endif
 #ifndef FX_CFG_BLEND
 #define FX_CFG_BLEND 1
+#endif
+#ifndef FX_CFG_LIGHTING
+#define FX_CFG_LIGHTING 1
 #endif
 #ifndef FX_CFG_FAST_SPANS
 #ifdef __OPTIMIZE_SIZE__
@@ -118,6 +129,7 @@ typedef int32_t fx_fixed;            /* S15.16 */
 #define FX_SHORT_STACK_DEPTH 2       /* projection and texture stacks: GL's minimum */
 #define FX_TEXTURE_UNITS 2
 #define FX_USER_CLIP_PLANES 2        /* GL asks 6, OpenGL ES 1.1 one: mirrors need one */
+#define FX_MAX_LIGHTS 8              /* GL's minimum */
 
 /* ---- errors ---------------------------------------------------------------------- */
 typedef enum fx_error {
@@ -238,6 +250,7 @@ typedef enum fx_enum {
     FX_SHORT,               /* int16_t, multiplied by the array's scale */
     FX_UNSIGNED_BYTE,       /* uint8_t: colours (0..255) and indices */
     FX_UNSIGNED_SHORT,      /* uint16_t indices */
+    FX_BYTE,                /* int8_t, multiplied by the array's scale (normals) */
     /* stencil operations (FX_INVERT is also a logic op, FX_ZERO also a blend factor) */
     FX_KEEP = 0x900, FX_ZERO, FX_REPLACE, FX_INCR, FX_DECR, FX_INCR_WRAP, FX_DECR_WRAP,
     /* blend factors */
@@ -271,12 +284,22 @@ typedef enum fx_enum {
      * FX_PRIMARY_COLOR, FX_PREVIOUS; operands: FX_SRC_COLOR, FX_ONE_MINUS_SRC_COLOR,
      * FX_SRC_ALPHA, FX_ONE_MINUS_SRC_ALPHA */
     FX_TEXTURE0 = 0xD70, FX_TEXTURE1, FX_CONSTANT, FX_PRIMARY_COLOR, FX_PREVIOUS,
-    /* texture coordinate generation (FX_SPHERE_MAP is reserved: refused, see fx_texgen_mode) */
+    /* texture coordinate generation (FX_SPHERE_MAP: s and t only, see fx_texgen_mode) */
     FX_OBJECT_LINEAR = 0xD90, FX_EYE_LINEAR, FX_SPHERE_MAP,
     /* fog modes (FX_LINEAR above) */
     FX_EXP = 0xDA0, FX_EXP2,
     /* accumulation operations (FX_ADD above too) */
-    FX_ACCUM_OP = 0xDB0, FX_LOAD, FX_MULT, FX_RETURN
+    FX_ACCUM_OP = 0xDB0, FX_LOAD, FX_MULT, FX_RETURN,
+    /* lighting capabilities for fx_enable / fx_disable (FX_LIGHT0 + i is light i) */
+    FX_LIGHTING = 0xE00, FX_COLOR_MATERIAL, FX_NORMALIZE, FX_RESCALE_NORMAL,
+    FX_LIGHT0 = 0xE10, FX_LIGHT1, FX_LIGHT2, FX_LIGHT3, FX_LIGHT4, FX_LIGHT5, FX_LIGHT6,
+    FX_LIGHT7,
+    /* light and material parameters */
+    FX_AMBIENT = 0xE20, FX_DIFFUSE, FX_SPECULAR, FX_POSITION, FX_SPOT_DIRECTION,
+    FX_SPOT_EXPONENT, FX_SPOT_CUTOFF, FX_CONSTANT_ATTENUATION, FX_LINEAR_ATTENUATION,
+    FX_QUADRATIC_ATTENUATION, FX_EMISSION, FX_SHININESS, FX_AMBIENT_AND_DIFFUSE,
+    /* light model parameters */
+    FX_LIGHT_MODEL_AMBIENT = 0xE40, FX_LIGHT_MODEL_TWO_SIDE, FX_LIGHT_MODEL_LOCAL_VIEWER
 } fx_enum;
 
 #define FX_COLOR_BUFFER_BIT 0x4000u
@@ -386,6 +409,37 @@ typedef struct fx_texgen {
     fx_fixed eye_plane[4][4];           /* as given, times the inverse modelview */
 } fx_texgen;
 
+/* Lighting state (GL 1.5 2.14), as given but for positions and directions, which are
+ * kept in eye space as the modelview moved them when they were set. */
+typedef struct fx_light_source {
+    fx_fixed ambient[4], diffuse[4], specular[4];
+    fx_fixed position[4];               /* eye space */
+    fx_fixed spot_direction[3];         /* eye space */
+    fx_fixed spot_exponent;             /* 0..128 */
+    fx_fixed spot_cutoff;               /* degrees, 0..90 or 180 (no spot) */
+    int32_t spot_cos;                   /* cos(spot_cutoff), 2^30 == 1 (derived) */
+    fx_fixed attenuation[3];            /* constant, linear, quadratic, >= 0 */
+} fx_light_source;
+
+typedef struct fx_material_face {
+    fx_fixed ambient[4], diffuse[4], specular[4], emission[4];
+    fx_fixed shininess;                 /* 0..128 */
+} fx_material_face;
+
+typedef struct fx_lighting {
+    fx_light_source light[FX_MAX_LIGHTS];
+    fx_material_face material[2];       /* [0] front, [1] back */
+    fx_fixed model_ambient[4];
+    fx_fixed current_normal[3];
+    uint8_t enabled;                    /* FX_LIGHTING */
+    uint8_t lights;                     /* bit i: FX_LIGHT0 + i enabled */
+    uint8_t two_side, local_viewer;
+    uint8_t color_material;             /* FX_COLOR_MATERIAL enabled */
+    uint8_t color_material_faces;       /* bit 0 front, bit 1 back */
+    uint8_t color_material_mode;        /* private: 0 AMBIENT .. 3 EMISSION, 4 AMBIENT_AND_DIFFUSE */
+    uint8_t normalize, rescale_normal;
+} fx_lighting;
+
 #include "fixel_work.h"
 
 /* Band mode's command arena (fx_frame_begin). */
@@ -416,6 +470,8 @@ typedef struct fx_context {
     uint8_t clip_enables;
     uint8_t client_active_texture;
     fx_fixed current_fog;
+    fx_lighting lighting;
+    fx_array normal_array;
     uint8_t force_general_spans;
     fx_rect dirty;                      /* memory rows/columns touched since the last reset */
     fx_recorder rec;
@@ -529,9 +585,11 @@ void fx_texcoord_array(fx_context *ctx, uint8_t unit, uint8_t size, fx_enum type
                        int32_t stride, uint32_t count, fx_fixed scale, const void *pointer);
 void fx_texcoord(fx_context *ctx, uint8_t unit, fx_fixed s, fx_fixed t, fx_fixed r, fx_fixed q);
 /* Texture coordinate generation on the active unit: coord FX_TEXTURE_GEN_S .. _Q (enable
- * each with fx_enable), mode FX_OBJECT_LINEAR or FX_EYE_LINEAR, plane as GL (the eye
- * plane is transformed by the inverse of the current modelview).  FX_SPHERE_MAP is
- * reserved: fixel does not generate sphere maps and refuses it with FX_INVALID_ENUM. */
+ * each with fx_enable), mode FX_OBJECT_LINEAR, FX_EYE_LINEAR or (s and t only, as GL)
+ * FX_SPHERE_MAP, plane as GL (the eye plane is transformed by the inverse of the
+ * current modelview).  FX_SPHERE_MAP reflects the eye direction about the eye normal
+ * (fx_normal, GL 1.5 2.11.4); without FX_CFG_LIGHTING it is refused with
+ * FX_INVALID_ENUM, as is SPHERE_MAP for r and q. */
 void fx_texgen_mode(fx_context *ctx, fx_enum coord, fx_enum mode);
 void fx_texgen_plane(fx_context *ctx, fx_enum coord, fx_enum mode, const fx_fixed plane[4]);
 /* Fog, per fragment from the interpolated eye distance |z_eye|: FX_LINEAR, FX_EXP,
@@ -642,6 +700,60 @@ void fx_draw_elements(fx_context *ctx, fx_enum mode, uint32_t count, fx_enum typ
  * insertion: O(n log n) comparisons, O(n^2) moves, fine for a few hundred transparent
  * triangles.  An index past the vertex array is FX_INVALID_VALUE; nothing moves. */
 void fx_depth_sort(fx_context *ctx, uint16_t *indices, uint32_t triangles, int32_t *keys);
+
+/* ---- lighting (GL 1.5 2.14, FX_CFG_LIGHTING) -------------------------------------
+ * Per-vertex lighting of triangles drawn from the arrays (fx_draw_arrays,
+ * fx_draw_elements; window vertices are not lit), in fixed point: while FX_LIGHTING is
+ * enabled each vertex colour is GL's
+ *   e + a * a_model + sum over enabled lights of
+ *       att * spot * (a * a_l + max(n.L, 0) d * d_l + [n.L > 0] max(n.h, 0)^s sp * sp_l)
+ * clamped to [0, 1], with alpha the material's diffuse alpha.  n is the eye normal: the
+ * current normal or the normal array's, times the normal matrix (the inverse transpose
+ * of the modelview's upper 3x3 at the draw), times RESCALE_NORMAL's factor or made unit
+ * by NORMALIZE when enabled; L the unit vector to the light (or its direction when the
+ * position's w is 0); h the unit half vector of L and the eye direction ((0, 0, 1), or
+ * the unit vector to the eye with the local viewer); att = 1 / (k0 + k1 d + k2 d^2) for
+ * positional lights at distance d, else 1; spot = max(-L.s, 0)^exponent inside the
+ * cone, 0 outside, 1 with cutoff 180.  With two-sided lighting a triangle facing back
+ * (after fx_front_face) takes the back material and -n.  Precision and the ranges that
+ * saturate (high shininess, far lights, normals of scaled models): docs/lighting.md.
+ * Colours are S15.16 and may be negative or above 1 (GL does not clamp them). */
+
+/* glLight: light FX_LIGHT0 + i.  FX_AMBIENT, FX_DIFFUSE, FX_SPECULAR: 4 values;
+ * FX_POSITION: 4 values (x, y, z, w), moved to eye space by the current modelview;
+ * FX_SPOT_DIRECTION: 3 values, moved by the modelview's upper 3x3; FX_SPOT_EXPONENT
+ * (0..128), FX_SPOT_CUTOFF (0..90 or 180 degrees), FX_CONSTANT_ATTENUATION,
+ * FX_LINEAR_ATTENUATION, FX_QUADRATIC_ATTENUATION (>= 0): 1 value.  Another light or
+ * parameter is FX_INVALID_ENUM, a value out of range or NULL params FX_INVALID_VALUE.
+ * Defaults as GL: light 0 diffuse and specular (1, 1, 1, 1), the others (0, 0, 0, 1);
+ * ambient (0, 0, 0, 1); position (0, 0, 1, 0); spot direction (0, 0, -1), exponent 0,
+ * cutoff 180; attenuation (1, 0, 0). */
+void fx_light(fx_context *ctx, fx_enum light, fx_enum pname, const fx_fixed *params);
+/* The values fx_light set (positions and directions in eye space), as glGetLight. */
+void fx_get_light(fx_context *ctx, fx_enum light, fx_enum pname, fx_fixed *params);
+/* glMaterial: face FX_FRONT, FX_BACK or FX_FRONT_AND_BACK; FX_AMBIENT, FX_DIFFUSE,
+ * FX_SPECULAR, FX_EMISSION, FX_AMBIENT_AND_DIFFUSE: 4 values; FX_SHININESS: 1 value in
+ * 0..128.  Defaults: ambient (0.2, 0.2, 0.2, 1), diffuse (0.8, 0.8, 0.8, 1), specular
+ * and emission (0, 0, 0, 1), shininess 0. */
+void fx_material(fx_context *ctx, fx_enum face, fx_enum pname, const fx_fixed *params);
+/* One face's values (FX_FRONT or FX_BACK), as glGetMaterial. */
+void fx_get_material(fx_context *ctx, fx_enum face, fx_enum pname, fx_fixed *params);
+/* glLightModel: FX_LIGHT_MODEL_AMBIENT 4 values (default (0.2, 0.2, 0.2, 1));
+ * FX_LIGHT_MODEL_TWO_SIDE and FX_LIGHT_MODEL_LOCAL_VIEWER 1 value, on when nonzero
+ * (default off). */
+void fx_light_model(fx_context *ctx, fx_enum pname, const fx_fixed *params);
+/* glColorMaterial: while FX_COLOR_MATERIAL is enabled the vertex colour (the colour
+ * array's or fx_color's) stands for the material's `mode` (FX_AMBIENT, FX_DIFFUSE,
+ * FX_SPECULAR, FX_EMISSION or FX_AMBIENT_AND_DIFFUSE, the default) of `face`
+ * (FX_FRONT, FX_BACK, FX_FRONT_AND_BACK, the default). */
+void fx_color_material(fx_context *ctx, fx_enum face, fx_enum mode);
+/* The current normal (default (0, 0, 1)), used where no normal array is enabled. */
+void fx_normal(fx_context *ctx, fx_fixed nx, fx_fixed ny, fx_fixed nz);
+/* Normals: 3 components of FX_FIXED_TYPE, FX_SHORT or FX_BYTE (the integer types
+ * multiplied by scale), `count` elements `stride` bytes apart (0 = packed).  NULL
+ * disables the array. */
+void fx_normal_array(fx_context *ctx, fx_enum type, int32_t stride, uint32_t count,
+                     fx_fixed scale, const void *pointer);
 
 /* Pre-transformed vertices: window x, y in pixels, z in [0, 1], all S15.16; w > 0 is the
  * clip w the attributes are interpolated against (FX_ONE for plain 2D work). */
