@@ -23,8 +23,8 @@ CORE_OBJ  := $(patsubst src/%.c,$(OUT)/core/%.o,$(CORE_SRC))
 LIB       := $(OUT)/libfixel.a
 
 # Host programs may use libc, C++ and Debian's libraries.
-HOST_CFLAGS   = -std=c99 -O2 -g -Wall -Wextra -Iinclude -Itools
-HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools
+HOST_CFLAGS   = -std=c99 -O2 -g -Wall -Wextra -Iinclude -Itools/harness
+HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools/harness
 OIIO_LIBS     = -lOpenImageIO -lOpenImageIO_Util
 SAN           = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
@@ -121,7 +121,7 @@ CHECK_PASSES := tests/passes/basic.pass tests/passes/depth.pass tests/passes/fil
 check: check-core unit check-corpus check-qemu
 
 check-corpus: $(TOOLS_BIN)
-	$(PYTHON) tools/run-conformance --bin $(OUT) --out $(OUT)/check $(CHECK_PASSES)
+	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(OUT)/check $(CHECK_PASSES)
 
 check-qemu: $(OUT)/embedded/band-host/run.txt $(OUT)/embedded/band-an386/run.txt
 	@if [ "$$(grep '^band ' $(OUT)/embedded/band-an386/run.txt)" = "$$(grep '^band ' $(OUT)/embedded/band-host/run.txt)" ]; \

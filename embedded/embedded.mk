@@ -155,10 +155,10 @@ $(EMB_GEN)/stamp: include/fixel.h $(EMB_SCR)/gen_api.py
 	@touch $@
 $(EMB_GEN_FILES): $(EMB_GEN)/stamp
 
-EMB_REC_INC := -Iembedded -Iembedded/rec -I$(EMB_GEN) -Itools -Iinclude
-$(EMB)/pass2c: tools/pass2c.cpp embedded/rec/fxrec.cpp embedded/rec/fxrec.h embedded/rec/builtin_scenes.cpp embedded/fxp_hash.h \
+EMB_REC_INC := -Iembedded -Iembedded/rec -I$(EMB_GEN) -Itools/harness -Iinclude
+$(EMB)/pass2c: tools/util/pass2c.cpp embedded/rec/fxrec.cpp embedded/rec/fxrec.h embedded/rec/builtin_scenes.cpp embedded/fxp_hash.h \
                embedded/fxp_scene.h $(EMB_GEN)/stamp $(call tool_obj,render_fixel) $(TOOLS_COMMON) $(LIB)
-	$(CXX) $(HOST_CXXFLAGS) $(EMB_REC_INC) tools/pass2c.cpp embedded/rec/fxrec.cpp embedded/rec/builtin_scenes.cpp \
+	$(CXX) $(HOST_CXXFLAGS) $(EMB_REC_INC) tools/util/pass2c.cpp embedded/rec/fxrec.cpp embedded/rec/builtin_scenes.cpp \
 	    $(EMB_GEN)/fxrec_wrap.cpp $(call tool_obj,render_fixel) $(TOOLS_COMMON) $(LIB) \
 	    @$(EMB_GEN)/wrap.flags -o $@
 

@@ -1,6 +1,6 @@
 /* Scene tables: recorded fx_* call streams the player replays (docs/embedded.md).
  *
- * A scene is the recording of one host run (one pass file through tools/render_fixel.cpp,
+ * A scene is the recording of one host run (one pass file through tools/harness/render_fixel.cpp,
  * the code fixel-sim runs).  Its code is a stream of 32-bit words: an op (enum fxp_op,
  * generated from include/fixel.h), then that call's argument words.  Pointers travel as
  * indices: into the set's blob table (const data: vertices, indices, texels), into the

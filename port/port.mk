@@ -44,11 +44,11 @@ $(PORT_LIB): $(PORT_OBJ)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(PORT_OUT)/png_read.o: tests/port/png_read.cpp tools/image_io.h
+$(PORT_OUT)/png_read.o: tests/port/png_read.cpp tools/harness/image_io.h
 	@mkdir -p $(dir $@)
 	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
 
-$(PORT_OUT)/image_io.o: tools/image_io.cpp tools/image_io.h
+$(PORT_OUT)/image_io.o: tools/harness/image_io.cpp tools/harness/image_io.h
 	@mkdir -p $(dir $@)
 	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
 
@@ -100,11 +100,11 @@ $(PORT_OUT)/test_port-san: tests/port/test_port.c tests/port/port_test.h $(PORT_
 # compiler, nothing of the host tools (docs/port.md, "Packages").
 # --pass FILE renders pass files with the tools' renderer (C++, no OpenImageIO).
 PORT_PASS_OBJ := $(PORT_OUT)/panel_pass.o $(call tool_obj,render_fixel) $(TOOLS_COMMON)
-$(PORT_OUT)/panel_pass.o: tools/panel_pass.cpp $(TOOLS_HDR)
+$(PORT_OUT)/panel_pass.o: tools/util/panel_pass.cpp $(TOOLS_HDR)
 	@mkdir -p $(dir $@)
 	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
-$(OUT)/fixel-panel: tools/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR) $(PORT_PASS_OBJ)
-	$(CC) $(PORT_CFLAGS) -c tools/fixel-panel.c -o $(PORT_OUT)/fixel-panel.o
+$(OUT)/fixel-panel: tools/util/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR) $(PORT_PASS_OBJ)
+	$(CC) $(PORT_CFLAGS) -c tools/util/fixel-panel.c -o $(PORT_OUT)/fixel-panel.o
 	$(CXX) $(PORT_OUT)/fixel-panel.o $(PORT_OUT)/linux-sys.o $(PORT_PASS_OBJ) \
 	  $(PORT_LIB) $(LIB) $$(pkg-config --libs libgpiod) -lpthread -o $@
 

@@ -19,7 +19,7 @@ PACKAGES="$PACKAGES libgpiod-dev debian-archive-keyring qemu-system-x86 busybox-
 # runtimes (libclang-rt-14-dev on Debian 12 through the unversioned libclang-rt-dev);
 # llvm brings llvm-symbolizer for readable sanitizer stacks.
 PACKAGES="$PACKAGES clang libclang-rt-dev llvm"
-# make bench: gnuplot draws out/bench.png from the CSV (tools/bench-plot).
+# make bench: gnuplot draws out/bench.png from the CSV (tools/harness/bench-plot).
 PACKAGES="$PACKAGES gnuplot-nox"
 PACKAGES=$(echo $PACKAGES)
 

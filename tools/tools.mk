@@ -7,15 +7,20 @@ PYTHON        ?= python3
 
 TOOLS_OBJ_DIR := $(OUT)/tools
 # include/*.h: fixel_work.h sets sizeof(fx_context), which every tool object embeds
-TOOLS_HDR     := $(wildcard tools/*.h) $(wildcard include/*.h)
+TOOLS_HDR     := $(wildcard tools/harness/*.h) $(wildcard include/*.h)
 tool_obj       = $(patsubst %,$(TOOLS_OBJ_DIR)/%.o,$(1))
 
 TOOLS_COMMON  := $(call tool_obj,passfile pixels)
 TOOLS_IMAGE   := $(call tool_obj,image_io)
 
-$(TOOLS_OBJ_DIR)/%.o: tools/%.cpp $(TOOLS_HDR)
+# tools/harness: the pass-file harness; tools/util: the utilities (docs/passes.md, "Tools").
+$(TOOLS_OBJ_DIR)/%.o: tools/harness/%.cpp $(TOOLS_HDR)
 	@mkdir -p $(dir $@)
 	$(CXX) $(HOST_CXXFLAGS) $(OSMESA_CFLAGS) -c $< -o $@
+
+$(TOOLS_OBJ_DIR)/%.o: tools/util/%.cpp $(TOOLS_HDR)
+	@mkdir -p $(dir $@)
+	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
 
 $(OUT)/fixel-sim: $(call tool_obj,fixel-sim render_fixel) $(TOOLS_COMMON) $(TOOLS_IMAGE) $(LIB)
 	$(CXX) $(HOST_CXXFLAGS) $^ $(OIIO_LIBS) -o $@
@@ -65,7 +70,7 @@ tools: $(TOOLS_BIN)
 # Every pass file of the corpus against softpipe and llvmpipe; images and figures land
 # in $(OUT)/conformance/.  Fails when any (pass, driver) fails.
 conformance: $(TOOLS_BIN)
-	$(PYTHON) tools/run-conformance --bin $(OUT) --out $(OUT)/conformance tests/passes tests/regress
+	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(OUT)/conformance tests/passes tests/regress
 
 # Band mode against full-frame mode (docs/bands.md): every pass file of the corpus in
 # bands of 1, 7, 16 and 240 rows, a frame per pass and the whole file as one frame; every
@@ -85,8 +90,8 @@ span-check: $(OUT)/fixel-bandcheck
 # texture map, fog map, final.
 DEMO_PASSES := tests/passes $(wildcard examples/*.pass docs/*.pass) $(OUT)/lightmap/room/room.pass
 demo: deps $(TOOLS_BIN) lightmap-demo
-	-$(PYTHON) tools/run-conformance --bin $(OUT) --out $(OUT)/conformance $(DEMO_PASSES)
-	$(PYTHON) tools/make-gallery --results $(OUT)/conformance/results.json --out $(OUT)/index.html
+	-$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(OUT)/conformance $(DEMO_PASSES)
+	$(PYTHON) tools/harness/make-gallery --results $(OUT)/conformance/results.json --out $(OUT)/index.html
 
 # Fill-rate table, fixel vs OSMesa (never fails on speed).
 BENCH_FRAMES ?= 20
@@ -97,7 +102,7 @@ BENCH_SIZES  ?= 320x240:rgb565,640x480:rgba8888
 bench: $(OUT)/fixel-bench
 	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --sizes $(BENCH_SIZES) --bands 16 --csv $(OUT)/bench.csv \
 	    $(sort $(wildcard tests/bench/*.pass))
-	$(PYTHON) tools/bench-plot $(OUT)/bench.csv $(OUT)/bench.png
+	$(PYTHON) tools/harness/bench-plot $(OUT)/bench.csv $(OUT)/bench.png
 	$(OUT)/fixel-bench -n $(BENCH_FRAMES) --budget 0.5 --fixel-only --bands 16 --csv $(OUT)/bench-bands.csv \
 	    $(sort $(wildcard tests/passes/*.pass))
 

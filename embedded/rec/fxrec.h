@@ -65,7 +65,7 @@ private:
     bool active_;
 };
 
-// Recording control (tools/pass2c.cpp).
+// Recording control (tools/util/pass2c.cpp).
 void begin_scene(const std::string &name);
 // Records a checkpoint: the host's pending error (fx_get_error, which clears it on both
 // sides alike) and the hash of every buffer attached so far.  Returns the hash.

@@ -2,7 +2,7 @@
 """Generates the scene player's dispatch and the host recorder's wrappers from fixel.h.
 
 The scene tables the firmware replays are recordings of real fx_* calls: a host program
-(tools/pass2c.cpp running tools/render_fixel.cpp, the code fixel-sim uses) is linked with
+(tools/util/pass2c.cpp running tools/harness/render_fixel.cpp, the code fixel-sim uses) is linked with
 -Wl,--wrap=fx_... for every function of the public header, each wrapper calls the real
 function and appends the call to the recording.  The player executes the recording with
 one switch over the same functions.  Both sides are generated here from include/fixel.h,

@@ -35,7 +35,7 @@ FUZZ_JOBS      ?= 2
 # silenced while hunting for more with UBSAN_OPTIONS=suppressions=tests/fuzz/known.supp.
 FUZZ_SAN       := -fsanitize=address,undefined -fno-omit-frame-pointer
 FUZZ_CFLAGS    := -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(FUZZ_SAN)
-FUZZ_CXXFLAGS  := -std=c++17 -O1 -g -Wall -Wextra -Iinclude -Itools $(FUZZ_SAN)
+FUZZ_CXXFLAGS  := -std=c++17 -O1 -g -Wall -Wextra -Iinclude -Itools/harness $(FUZZ_SAN)
 FUZZ_TARGETS   := fuzz_passfile fuzz_render fuzz_api fuzz_equiv
 FUZZ_BINS      := $(addprefix $(FUZZ_OUT)/,$(FUZZ_TARGETS))
 DIFF_PASSES    ?= 240
@@ -48,7 +48,7 @@ $(FUZZ_OUT)/core/%.o: src/%.c $(wildcard src/*.h) include/fixel.h
 	@mkdir -p $(dir $@)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 
-$(FUZZ_OUT)/tools/%.o: tools/%.cpp $(wildcard tools/*.h) include/fixel.h
+$(FUZZ_OUT)/tools/%.o: tools/harness/%.cpp $(wildcard tools/harness/*.h) include/fixel.h
 	@mkdir -p $(dir $@)
 	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 

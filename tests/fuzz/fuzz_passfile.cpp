@@ -1,4 +1,4 @@
-// libFuzzer target: the pass-file parser (tools/passfile.cpp) fed arbitrary text.
+// libFuzzer target: the pass-file parser (tools/harness/passfile.cpp) fed arbitrary text.
 //
 // Built with clang -fsanitize=fuzzer,address,undefined (tests/fuzz/fuzz.mk).  A finding
 // is a crash, a sanitizer report, a hang or a memory blow-up; besides those, the target

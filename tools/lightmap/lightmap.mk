@@ -9,7 +9,7 @@
 LM_DIR      := tools/lightmap
 LM_OUT      := $(OUT)/lightmap
 LM_LIB_SRC  := $(filter-out $(LM_DIR)/main.cpp,$(wildcard $(LM_DIR)/*.cpp))
-LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/image_io.h
+LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/harness/image_io.h
 # No fused multiply-adds: the same bake on every architecture the compiler targets.
 LM_CXXFLAGS  = $(HOST_CXXFLAGS) -I$(LM_DIR) -ffp-contract=off -pthread
 LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/image_io.o
@@ -19,7 +19,7 @@ $(LM_OUT)/obj/%.o: $(LM_DIR)/%.cpp $(LM_HDR)
 	@mkdir -p $(dir $@)
 	$(CXX) $(LM_CXXFLAGS) -c $< -o $@
 
-$(LM_OUT)/obj/image_io.o: tools/image_io.cpp tools/image_io.h
+$(LM_OUT)/obj/image_io.o: tools/harness/image_io.cpp tools/harness/image_io.h
 	@mkdir -p $(dir $@)
 	$(CXX) $(LM_CXXFLAGS) -c $< -o $@
 
@@ -61,4 +61,4 @@ lightmap-demo: $(LM_ROOM)
 # End to end: the baked room drawn by fixel with both texture units and by OSMesa
 # (softpipe, llvmpipe), compared under the pass file's tolerance.
 lightmap-e2e: $(LM_ROOM) $(TOOLS_BIN)
-	$(PYTHON) tools/run-conformance --bin $(OUT) --out $(LM_OUT)/conformance $(LM_ROOM)
+	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(LM_OUT)/conformance $(LM_ROOM)

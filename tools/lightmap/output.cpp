@@ -46,7 +46,7 @@ std::string num8(double v) {
 
 std::string vec_json(Vec3 v) { return "[" + fmt_num(v.x) + ", " + fmt_num(v.y) + ", " + fmt_num(v.z) + "]"; }
 
-// Every output goes into one staged set (tools/output_file.h): checked writes to
+// Every output goes into one staged set (tools/harness/output_file.h): checked writes to
 // temporary files, renamed into place by write_outputs only when all of them were
 // written, so a full disk neither passes for success nor leaves a half-replaced set
 // (issue 17, T1 and T4).

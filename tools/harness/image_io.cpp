@@ -1,4 +1,4 @@
-// Also the atomic, checked file outputs of tools/output_file.h: every program that
+// Also the atomic, checked file outputs of tools/harness/output_file.h: every program that
 // writes PNGs links this object (the tools, the lightmap builder, fixel-panel through
 // port/emu_png.cpp), so they live here rather than in an object of their own.
 #include "image_io.h"

@@ -1,5 +1,5 @@
 // Pass files on a panel (fixel-panel --pass): the file is parsed and rendered by the same
-// code as fixel-sim (tools/passfile, tools/render_fixel), and every pass's image is handed
+// code as fixel-sim (tools/harness/passfile, tools/harness/render_fixel), and every pass's image is handed
 // to fixel-panel's C side, which scales it onto the panel and flushes it.  No OpenImageIO:
 // textures come from the pass file itself.
 #include <cstdint>

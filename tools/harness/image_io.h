@@ -13,7 +13,7 @@ class Staged;
 
 namespace img {
 
-// Writes an 8-bit RGBA image as PNG, atomically and checked (tools/output_file.h): false
+// Writes an 8-bit RGBA image as PNG, atomically and checked (tools/harness/output_file.h): false
 // with "path: reason" in err (errno set) when encoding, any write, the sync or the
 // close fails; the file at path is then as it was.
 bool write_rgba8(const std::string &path, int width, int height, const std::vector<uint8_t> &rgba,
