@@ -406,7 +406,8 @@ install: $(LIB) embedded/fixel.pc.in
 	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/lib/pkgconfig
 	install -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/libfixel.a
 	install -m 644 include/fixel.h include/fixel_work.h $(DESTDIR)$(PREFIX)/include/
-	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(EMB_PC_VERSION)|g' embedded/fixel.pc.in \
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(EMB_PC_VERSION)|g' -e 's|@LIBDIR@|$${exec_prefix}/lib|g' \
+	    -e 's|@INCLUDEDIR@|$${prefix}/include|g' embedded/fixel.pc.in \
 	    > $(DESTDIR)$(PREFIX)/lib/pkgconfig/fixel.pc
 	chmod 644 $(DESTDIR)$(PREFIX)/lib/pkgconfig/fixel.pc
 
