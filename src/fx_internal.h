@@ -255,6 +255,12 @@ fx_fixed fx_dot4(const fx_fixed *a, uint32_t stride, const fx_fixed b[4]);
  * is not affine, out of that range or singular. */
 int fx_mat_affine_inverse(const fx_fixed m[16], fx_fixed inv[16]);
 
+/* floor(sqrt(n)), bit by bit (matrix.c; also light.c). */
+uint32_t fx_isqrt64(uint64_t n);
+
+/* Sine and cosine of any S15.16 angle in degrees, S1.30 (within 1e-10). */
+void fx_sin_cos(fx_fixed degrees, int32_t *s, int32_t *c);
+
 /* Plane p (row vector) times m: how GL moves a plane given in object coordinates into
  * eye space (with m the inverse modelview). */
 void fx_plane_transform(const fx_fixed p[4], const fx_fixed m[16], fx_fixed out[4]);

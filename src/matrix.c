@@ -262,8 +262,7 @@ static int64_t mul30(int64_t a, int64_t b)
     return fx_shr64(a * b + ((int64_t)1 << 29), 30);
 }
 
-/* floor(sqrt(n)), bit by bit. */
-static uint32_t isqrt64(uint64_t n)
+uint32_t fx_isqrt64(uint64_t n)
 {
     uint64_t root = 0;
     uint64_t bit = (uint64_t)1 << 62;
@@ -280,11 +279,10 @@ static uint32_t isqrt64(uint64_t n)
     return (uint32_t)root;
 }
 
-/* Sine and cosine of any S15.16 angle in degrees, S1.30: the table at the step below
- * the angle, then the angle addition formulas with the rest d (below 0.0062 rad):
- * sin d = d - d^3 / 6, cos d = 1 - d^2 / 2 (both within 1e-10).  Multiples of 90 degrees
- * are exact. */
-static void sin_cos(fx_fixed degrees, int32_t *s, int32_t *c)
+/* The table at the step below the angle, then the angle addition formulas with the
+ * rest d (below 0.0062 rad): sin d = d - d^3 / 6, cos d = 1 - d^2 / 2 (both within
+ * 1e-10).  Multiples of 90 degrees are exact. */
+void fx_sin_cos(fx_fixed degrees, int32_t *s, int32_t *c)
 {
     int32_t deg = degrees % DEG_FULL;
     int32_t r, quadrant;
@@ -338,7 +336,7 @@ static int unit_axis(fx_fixed x, fx_fixed y, fx_fixed z, int32_t n[3])
         a[k] <<= shift;
         sum += (uint64_t)a[k] * a[k];   /* each below 2^62: the sum fits */
     }
-    length = isqrt64(sum);
+    length = fx_isqrt64(sum);
     for (k = 0; k < 3; k++) {
         int32_t u = (int32_t)((((uint64_t)a[k] << 30) + length / 2) / length);
         n[k] = v[k] < 0 ? -u : u;
@@ -550,7 +548,7 @@ void fx_rotate(fx_context *ctx, fx_fixed degrees, fx_fixed x, fx_fixed y, fx_fix
     int64_t r[16];
     if (ctx == NULL) return;
     if (!unit_axis(x, y, z, n)) return;
-    sin_cos(degrees, &s, &c);
+    fx_sin_cos(degrees, &s, &c);
     rotation_matrix(n, s, c, r);
     mult_built(ctx, r);
 }
