@@ -82,6 +82,7 @@ typedef struct fx_raster {
     uint8_t depth_test, depth_func, depth_write;
     uint8_t color_mask;
     uint8_t smooth, cull, cull_face, front_ccw, offset;
+    uint8_t alpha_used;         /* the fragment's alpha reaches a test, blend or the buffer */
     uint8_t needs_knots;        /* some attribute varies along a span */
     uint8_t alpha_test, stencil_test, blend, logic_op, fog;
     uint8_t texturing;          /* bit u: unit u samples (enabled and complete) */
@@ -165,6 +166,7 @@ typedef struct fx_walk {
 typedef struct fx_plane {
     int64_t base, gx, gy;
     int64_t edge;
+    int64_t inc;       /* gy + gx fx_tri.edge_q: the edge value's change for that move */
     int32_t step;
 } fx_plane;
 
@@ -189,6 +191,7 @@ typedef struct fx_tri {
     fx_plane plane[FX_PL_COUNT];
     int32_t ri, rj;    /* the planes' reference pixel */
     int32_t ex;        /* the pixel of the current row the planes' edge values are at */
+    int32_t edge_q;    /* the move from row to row the planes' inc are for */
     uint32_t planes;   /* bit k: plane k is set up */
     uint8_t fill[4];   /* the fill span's pixel, in the colour format's bytes */
     /* set-up scratch, here rather than on the stack (docs/embedded.md): */

@@ -188,6 +188,9 @@ static void fx_raster_state(fx_raster *r, const fx_state *s)
     r->blend = (s->enables & FX_EN_BLEND) != 0 && !r->logic_op;
     fx_texturing_prepare(r, s);
     r->fog = (s->enables & FX_EN_FOG) != 0;
+    /* fog changes colour only; without these, alpha is computed for nothing */
+    r->alpha_used = (uint8_t)(r->color_format == FX_RGBA8888 || r->alpha_test || r->blend ||
+                              r->logic_op || r->texturing);
 }
 
 int fx_raster_begin(fx_context *ctx, fx_raster *r, int with_viewport)

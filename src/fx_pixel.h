@@ -14,9 +14,23 @@ static FX_ALWAYS_INLINE uint32_t fx_to6(uint32_t v) { return (v * 253u + 505u) >
 static inline uint8_t fx_from5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
 static inline uint8_t fx_from6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
 
+/* fx_to5 and fx_to6 of every byte (pixel.c; test_pixel.c checks every entry): one load
+ * where the arithmetic takes four instructions. */
+extern const uint8_t fx_to5_table[256], fx_to6_table[256];
+
 static FX_ALWAYS_INLINE uint32_t fx_pack565(const uint8_t rgba[4])
 {
-    return fx_to5(rgba[0]) << 11 | fx_to6(rgba[1]) << 5 | fx_to5(rgba[2]);
+    return (uint32_t)fx_to5_table[rgba[0]] << 11 | (uint32_t)fx_to6_table[rgba[1]] << 5 |
+           fx_to5_table[rgba[2]];
+}
+
+/* The 565 pixel of an 8.16 colour c in [0, FX_C_MAX]: fx_pack565 of its rounded bytes
+ * (fx_rgba8_of), straight from the accumulators; the mask keeps any c in the tables. */
+static FX_ALWAYS_INLINE uint32_t fx_pack565_c(const int32_t c[3])
+{
+    return (uint32_t)fx_to5_table[((uint32_t)c[0] + 0x8000u) >> 16 & 0xFFu] << 11 |
+           (uint32_t)fx_to6_table[((uint32_t)c[1] + 0x8000u) >> 16 & 0xFFu] << 5 |
+           fx_to5_table[((uint32_t)c[2] + 0x8000u) >> 16 & 0xFFu];
 }
 
 static FX_ALWAYS_INLINE uint32_t fx_bytes_per_pixel(fx_format f)

@@ -1,6 +1,20 @@
-/* Colour fills shared by spans and clears. */
+/* Colour fills shared by spans and clears, and the 565 packing tables. */
 #include <string.h>
 #include "fx_pixel.h"
+
+/* The tables' entries, written out by the preprocessor from fx_to5 / fx_to6's formulas. */
+#define FX_TO5(v) (uint8_t)(((v) * 249u + 1014u) >> 11)
+#define FX_TO6(v) (uint8_t)(((v) * 253u + 505u) >> 10)
+#define FX_BYTES16(F, b) F(b), F(b + 1u), F(b + 2u), F(b + 3u), F(b + 4u), F(b + 5u), \
+    F(b + 6u), F(b + 7u), F(b + 8u), F(b + 9u), F(b + 10u), F(b + 11u), F(b + 12u), \
+    F(b + 13u), F(b + 14u), F(b + 15u)
+#define FX_BYTES256(F) FX_BYTES16(F, 0u), FX_BYTES16(F, 16u), FX_BYTES16(F, 32u), \
+    FX_BYTES16(F, 48u), FX_BYTES16(F, 64u), FX_BYTES16(F, 80u), FX_BYTES16(F, 96u), \
+    FX_BYTES16(F, 112u), FX_BYTES16(F, 128u), FX_BYTES16(F, 144u), FX_BYTES16(F, 160u), \
+    FX_BYTES16(F, 176u), FX_BYTES16(F, 192u), FX_BYTES16(F, 208u), FX_BYTES16(F, 224u), \
+    FX_BYTES16(F, 240u)
+const uint8_t fx_to5_table[256] = { FX_BYTES256(FX_TO5) };
+const uint8_t fx_to6_table[256] = { FX_BYTES256(FX_TO6) };
 
 /* Words stored over the caller's pixel arrays: GCC and Clang are told they may alias
  * them. */

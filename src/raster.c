@@ -219,12 +219,59 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
     t->planes |= 1u << k;
 }
 
-/* Plane k's value at pixel i of the current row (t->dj rows above the reference), in
- * the attribute's units: |g d| < 2^60 for distances within the guard band. */
+/* Plane k's value at pixel i of the current row, in the attribute's units, from its
+ * edge value: |g d| < 2^60 for distances within the guard band.  i is the edge's
+ * pixel but where the clip rectangle cuts the span or a knot lies inside it. */
 static FX_ALWAYS_INLINE int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
 {
     const fx_plane *p = &t->plane[k];
-    return fx_plane_round(p->base + p->gx * (int64_t)(i - t->ri) + p->gy * (int64_t)t->dj);
+    int64_t v = p->edge;
+    if (i != t->ex)
+        v += p->gx * (int64_t)(i - t->ex);
+    return fx_plane_round(v);
+}
+
+/* The planes' edge values at pixel x of row y (the first row a scan draws), from the
+ * formula. */
+static void fx_edges_start(fx_tri *t, int32_t x, int32_t y)
+{
+    uint32_t m = t->planes, k;
+    for (k = 0; m != 0; k++, m >>= 1)
+        if (m & 1u) {
+            fx_plane *p = &t->plane[k];
+            p->edge = p->base + p->gx * (int64_t)(x - t->ri) + p->gy * (int64_t)(y - t->rj);
+        }
+    t->ex = x;
+    t->edge_q = INT32_MIN;   /* no inc yet */
+}
+
+/* The planes' edge values one row up, at pixel x: the same integers as fx_edges_start
+ * would give there, by exact additions (|gx| (x - ex) < 2^61 in the guard band).  q is
+ * the left walk's whole step: a move of q or q + 1 pixels adds inc, or inc and gx. */
+static void fx_edges_up(fx_tri *t, int32_t x, int32_t q)
+{
+    uint32_t m, k;
+    int32_t dx = x - t->ex;
+    t->ex = x;
+    if (q != t->edge_q) {
+        t->edge_q = q;
+        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+            if (m & 1u)
+                t->plane[k].inc = t->plane[k].gy + t->plane[k].gx * (int64_t)q;
+    }
+    if (dx == q) {
+        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+            if (m & 1u)
+                t->plane[k].edge += t->plane[k].inc;
+    } else if (dx == q + 1) {
+        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+            if (m & 1u)
+                t->plane[k].edge += t->plane[k].inc + t->plane[k].gx;
+    } else {   /* the left walk was set up anew (the middle vertex's row) */
+        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+            if (m & 1u)
+                t->plane[k].edge += t->plane[k].gy + t->plane[k].gx * (int64_t)dx;
+    }
 }
 
 /* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
@@ -296,7 +343,7 @@ static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
     }
     if (t->persp)
         fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
-    for (c = 0; c < 4 && r->smooth; c++) {
+    for (c = 0; c < (r->alpha_used ? 4u : 3u) && r->smooth; c++) {
         for (k = 0; k < 3; k++)
             a[k] = t->rgba[k][c];
         fx_plane_of(t, g, FX_PL_C + c, a);
@@ -740,13 +787,25 @@ static void fx_emit_knots(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     }
 }
 
+/* Colour c of a span [x0, x0 + n) whose start s or end value lies outside [lo, hi]:
+ * the chord between the clamped ends. */
+static FX_NOINLINE void fx_span_colour_clamped(const fx_tri *t, fx_frag_run *run, uint32_t c,
+                                               int64_t s, int32_t x0, int32_t n, int32_t lo,
+                                               int32_t hi)
+{
+    int32_t cs = fx_clamp64(s, lo, hi);
+    int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), lo, hi);
+    run->c[c] = cs;
+    run->dc[c] = n > 1 ? (ce - cs) / (n - 1) : 0;
+}
+
 /* Colour c of a span [x0, x0 + n): the plane's value and step, unless a value the span
  * would step to lies outside [lo, hi]: then the chord between the clamped ends.  For
  * colours [0, 1]: centres the snapped edges admit beyond the exact ones.  For colours
  * times q (perspective) only the int32 range matters (the divided colours are held to
  * [0, 1] per pixel): values beyond 2^30 come from slivers' clamped gradients. */
-static void fx_span_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_t x0, int32_t n,
-                           int32_t lo, int32_t hi)
+static FX_ALWAYS_INLINE void fx_span_colour(const fx_tri *t, fx_frag_run *run, uint32_t c,
+                                            int32_t x0, int32_t n, int32_t lo, int32_t hi)
 {
     int64_t s = fx_plane_at(t, FX_PL_C + c, x0);
     int32_t dc = t->plane[FX_PL_C + c].step;
@@ -755,10 +814,24 @@ static void fx_span_colour(const fx_tri *t, fx_frag_run *run, uint32_t c, int32_
         run->c[c] = (int32_t)s;
         run->dc[c] = dc;
     } else {
-        int32_t cs = fx_clamp64(s, lo, hi);
-        int32_t ce = fx_clamp64(fx_plane_at(t, FX_PL_C + c, x0 + n - 1), lo, hi);
-        run->c[c] = cs;
-        run->dc[c] = n > 1 ? (ce - cs) / (n - 1) : 0;
+        fx_span_colour_clamped(t, run, c, s, x0, n, lo, hi);
+    }
+}
+
+/* The span's colours: the planes' (smooth; alpha only where something reads it) or the
+ * provoking vertex's. */
+static FX_ALWAYS_INLINE void fx_span_colours(const fx_raster *r, const fx_tri *t,
+                                             fx_frag_run *run, int32_t x0, int32_t n,
+                                             int32_t lo, int32_t hi)
+{
+    uint32_t i;
+    for (i = 0; i < 4; i++) {
+        if (r->smooth && (i < 3 || r->alpha_used)) {
+            fx_span_colour(t, run, i, x0, n, lo, hi);
+        } else {
+            run->c[i] = t->rgba[0][i];
+            run->dc[i] = 0;
+        }
     }
 }
 
@@ -770,15 +843,8 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
     int32_t n = x1 - x0;
     run->x = x0;
     run->n = n;
-    for (i = 0; i < 4; i++) {
-        if (r->smooth) {
-            fx_span_colour(t, run, i, x0, n, 0, FX_C_MAX);
-        } else {
-            run->c[i] = t->rgba[0][i];
-            run->dc[i] = 0;
-        }
-    }
-    for (i = 0; i < FX_TEXTURE_UNITS; i++) {
+    fx_span_colours(r, t, run, x0, n, 0, FX_C_MAX);
+    for (i = 0; i < FX_TEXTURE_UNITS && r->texturing; i++) {
         const fx_texture *tex = &r->st->unit[i].tex;
         if (!(r->texturing & (1u << i)))
             continue;
@@ -803,14 +869,7 @@ static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     run->persp = 1;
     run->q = (uint32_t)fx_plane_at(t, FX_PL_Q, x0);
     run->dq = (uint32_t)t->plane[FX_PL_Q].step;
-    for (i = 0; i < 4; i++) {
-        if (r->smooth) {
-            fx_span_colour(t, run, i, x0, x1 - x0, -((int32_t)1 << 30), (int32_t)1 << 30);
-        } else {
-            run->c[i] = t->rgba[0][i];
-            run->dc[i] = 0;
-        }
-    }
+    fx_span_colours(r, t, run, x0, x1 - x0, -((int32_t)1 << 30), (int32_t)1 << 30);
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
         if (!(r->texturing & (1u << i)))
             continue;
@@ -865,9 +924,12 @@ static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0
                 return;
             fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
         }
+        if (y == row0)
+            fx_edges_start(t, t->left.value, y);
+        else
+            fx_edges_up(t, t->left.value, t->left.step_q);
         x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
         x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
-        t->dj = y - t->rj;
         if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1);
         fx_walk_step(&t->left);

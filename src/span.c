@@ -244,7 +244,9 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
             live = stencil ? fx_stencil_depth(r, row, x, z, drow, depth_bits, run->back)
                            : (depth_bits == 0 ||
                               fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write));
-        if (live) {
+        if (live && !extras && !blend && fx_bytes_per_pixel(f) == 2u) {
+            fx_store565(f, crow + 2 * x, fx_pack565_c(c));
+        } else if (live) {
             if (!extras)
                 fx_rgba8_of(c, rgba);
             if (blend) {

@@ -1,7 +1,9 @@
 /* 565 conversions (src/fx_pixel.h), exhaustively: the multiply-shift forms of
- * round(v * 31 / 255) and round(v * 63 / 255) for every 8-bit v, and the 8-bit
- * expansion by bit replication packing back to the same 5 and 6 bits for every value,
- * which the textured spans' 565 copy (src/span_tex.c, fx_span_copy565) relies on. */
+ * round(v * 31 / 255) and round(v * 63 / 255) for every 8-bit v, the tables holding
+ * them, the packing straight from 8.16 accumulators for every colour a span holds, and
+ * the 8-bit expansion by bit replication packing back to the same 5 and 6 bits for
+ * every value, which the textured spans' 565 copy (src/span_tex.c, fx_span_copy565)
+ * relies on. */
 #include "fx_pixel.h"
 #include "unit.h"
 
@@ -19,6 +21,35 @@ static void test_to5_to6(void)
     }
     CHECK_EQ(bad5, 0);
     CHECK_EQ(bad6, 0);
+}
+
+/* the tables are the formulas, entry by entry */
+static void test_tables(void)
+{
+    uint32_t v, bad = 0;
+    for (v = 0; v < 256u; v++)
+        if (fx_to5_table[v] != round_div(v * 31u, 255u) ||
+            fx_to6_table[v] != round_div(v * 63u, 255u))
+            bad++;
+    CHECK_EQ(bad, 0);
+}
+
+/* every 8.16 colour a span can hold, packed straight from the accumulators: the pixel
+ * of its rounded bytes */
+static void test_pack_from_accumulators(void)
+{
+    uint32_t c, bad = 0;
+    for (c = 0; c <= (uint32_t)FX_C_MAX; c++) {
+        int32_t acc[3];
+        uint8_t rgba[4];
+        acc[0] = acc[1] = acc[2] = (int32_t)c;
+        rgba[0] = rgba[1] = rgba[2] = (uint8_t)((c + 0x8000u) >> 16);
+        rgba[3] = 255;
+        if (fx_pack565_c(acc) != (fx_to5(rgba[0]) << 11 | fx_to6(rgba[1]) << 5 | fx_to5(rgba[2])) ||
+            fx_pack565(rgba) != fx_pack565_c(acc))
+            bad++;
+    }
+    CHECK_EQ(bad, 0);
 }
 
 static void test_expand_packs_back(void)
@@ -52,6 +83,8 @@ static void test_load_store_565(void)
 int main(void)
 {
     test_to5_to6();
+    test_tables();
+    test_pack_from_accumulators();
     test_expand_packs_back();
     test_load_store_565();
     return UNIT_END();
