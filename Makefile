@@ -128,7 +128,7 @@ check-qemu: $(OUT)/embedded/band-host/run.txt $(OUT)/embedded/band-an386/run.txt
 	then echo "check-qemu: Cortex-M4 band frames equal the host's"; \
 	else echo "check-qemu: Cortex-M4 band frames DIFFER from the host's"; exit 1; fi
 
-test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits
+test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits gl-test
 
 clean:
 	rm -rf $(OUT)
@@ -138,6 +138,7 @@ clean:
 -include tools/lightmap/lightmap.mk
 -include docs/examples/examples.mk
 -include port/port.mk
+-include gl/gl.mk
 
 # make bench also prints the panel bus figures and the Cortex-M4 instruction counts.
 bench: port-bench embedded-bench

@@ -1,0 +1,594 @@
+/* libfixel-gl: texture objects, glTexImage2D into the pool, parameters, environments,
+ * texgen (integer only; docs/gl.md section 4). */
+#include <string.h>
+#include "fxgl_internal.h"
+
+#define MAX_CHANNEL 255u
+
+/* ---- GL images: row size and texel reads --------------------------------------- */
+static int32_t texel_bytes(GLenum format, GLenum type)
+{
+    if (type == GL_UNSIGNED_SHORT_5_6_5)
+        return format == GL_RGB ? 2 : 0;
+    if (type == GL_UNSIGNED_SHORT_4_4_4_4 || type == GL_UNSIGNED_SHORT_5_5_5_1)
+        return format == GL_RGBA ? 2 : 0;
+    if (type != GL_UNSIGNED_BYTE)
+        return 0;
+    switch (format) {
+    case GL_RGBA: case GL_BGRA: return 4;
+    case GL_RGB: case GL_BGR: return 3;
+    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_LUMINANCE: case GL_ALPHA: return 1;
+    default: return 0;
+    }
+}
+
+uint32_t fxgl_image_row_bytes(GLenum format, GLenum type, int32_t width, int32_t alignment)
+{
+    uint32_t bytes = (uint32_t)texel_bytes(format, type) * (uint32_t)width;
+    uint32_t a = (uint32_t)alignment;
+    return (bytes + a - 1u) / a * a;
+}
+
+/* n-bit field to 8 bits by bit replication, as Mesa expands 4-, 5- and 6-bit texels */
+static uint8_t expand(uint32_t v, int bits)
+{
+    return (uint8_t)((v << (8 - bits)) | (v >> (2 * bits - 8)));
+}
+
+void fxgl_read_texel(GLenum format, GLenum type, const uint8_t *row, int32_t x, uint8_t rgba[4])
+{
+    const uint8_t *p = row + (size_t)x * (size_t)texel_bytes(format, type);
+    uint16_t v;
+    if (type != GL_UNSIGNED_BYTE) {
+        memcpy(&v, p, 2);
+        if (type == GL_UNSIGNED_SHORT_5_6_5) {
+            rgba[0] = expand(v >> 11, 5); rgba[1] = expand((v >> 5) & 63u, 6);
+            rgba[2] = expand(v & 31u, 5); rgba[3] = (uint8_t)MAX_CHANNEL;
+        } else if (type == GL_UNSIGNED_SHORT_4_4_4_4) {
+            rgba[0] = expand(v >> 12, 4); rgba[1] = expand((v >> 8) & 15u, 4);
+            rgba[2] = expand((v >> 4) & 15u, 4); rgba[3] = expand(v & 15u, 4);
+        } else {
+            rgba[0] = expand(v >> 11, 5); rgba[1] = expand((v >> 6) & 31u, 5);
+            rgba[2] = expand((v >> 1) & 31u, 5); rgba[3] = (uint8_t)((v & 1u) ? MAX_CHANNEL : 0u);
+        }
+        return;
+    }
+    switch (format) {
+    case GL_RGBA: memcpy(rgba, p, 4); break;
+    case GL_BGRA: rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = p[3]; break;
+    case GL_RGB: rgba[0] = p[0]; rgba[1] = p[1]; rgba[2] = p[2]; rgba[3] = (uint8_t)MAX_CHANNEL; break;
+    case GL_BGR: rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = (uint8_t)MAX_CHANNEL; break;
+    case GL_LUMINANCE_ALPHA: rgba[0] = rgba[1] = rgba[2] = p[0]; rgba[3] = p[1]; break;
+    case GL_LUMINANCE: rgba[0] = rgba[1] = rgba[2] = p[0]; rgba[3] = (uint8_t)MAX_CHANNEL; break;
+    default: /* GL_ALPHA */ rgba[0] = rgba[1] = rgba[2] = 0; rgba[3] = p[0]; break;
+    }
+}
+
+/* The fixel format a texture of this internal format and source type is stored in:
+ * the packed types keep their bits, everything else is 8 bits per channel.
+ * FX_FORMAT_NONE when fixel has no such format (GL_INTENSITY: docs/gl.md). */
+static fx_format storage_format(GLint internal_format, GLenum type)
+{
+    switch (internal_format) {
+    case 4: case GL_RGBA: case GL_RGBA8: case GL_RGBA4: case GL_RGB5_A1:
+        if (type == GL_UNSIGNED_SHORT_4_4_4_4) return FX_RGBA4444;
+        if (type == GL_UNSIGNED_SHORT_5_5_5_1) return FX_RGBA5551;
+        return FX_RGBA8888;
+    case 3: case GL_RGB: case GL_RGB8: case GL_RGB5:
+        return type == GL_UNSIGNED_SHORT_5_6_5 ? FX_RGB565 : FX_RGBA8888;
+    case 1: case GL_LUMINANCE: case GL_LUMINANCE8: return FX_L8;
+    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: return FX_LA88;
+    case GL_ALPHA: case GL_ALPHA8: return FX_A8;
+    default: return FX_FORMAT_NONE;
+    }
+}
+
+/* base format of the internal format, for what the stored texel keeps */
+static int keeps_alpha(GLint internal_format)
+{
+    return internal_format == 4 || internal_format == GL_RGBA || internal_format == GL_RGBA8 ||
+           internal_format == GL_RGBA4 || internal_format == GL_RGB5_A1;
+}
+
+static uint32_t pack_channel(uint8_t c, uint32_t max)
+{
+    return ((uint32_t)c * max + MAX_CHANNEL / 2u) / MAX_CHANNEL;
+}
+
+static void store_le16(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)v;
+    p[1] = (uint8_t)(v >> 8);
+}
+
+/* Writes one texel, rgba as read from the source, into fixel's storage format. */
+static void write_texel(fx_format format, int alpha, uint8_t *dst, uint32_t i,
+                        const uint8_t rgba[4], GLenum type, const uint8_t *src_texel)
+{
+    uint16_t raw;
+    switch (format) {
+    case FX_RGBA8888:
+        memcpy(dst + 4 * i, rgba, 4);
+        if (!alpha)
+            dst[4 * i + 3] = (uint8_t)MAX_CHANNEL;
+        break;
+    case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551:
+        if (type != GL_UNSIGNED_BYTE) {          /* same packing: the bits as given */
+            memcpy(&raw, src_texel, 2);
+            store_le16(dst + 2 * i, raw);
+        } else if (format == FX_RGB565) {
+            store_le16(dst + 2 * i, pack_channel(rgba[0], 31u) << 11 | pack_channel(rgba[1], 63u) << 5 |
+                                    pack_channel(rgba[2], 31u));
+        } else if (format == FX_RGBA4444) {
+            store_le16(dst + 2 * i, pack_channel(rgba[0], 15u) << 12 | pack_channel(rgba[1], 15u) << 8 |
+                                    pack_channel(rgba[2], 15u) << 4 | pack_channel(rgba[3], 15u));
+        } else {
+            store_le16(dst + 2 * i, pack_channel(rgba[0], 31u) << 11 | pack_channel(rgba[1], 31u) << 6 |
+                                    pack_channel(rgba[2], 31u) << 1 | (rgba[3] >= 128u ? 1u : 0u));
+        }
+        break;
+    case FX_L8: dst[i] = rgba[0]; break;
+    case FX_A8: dst[i] = rgba[3]; break;
+    default: /* FX_LA88 */ dst[2 * i] = rgba[0]; dst[2 * i + 1] = rgba[3]; break;
+    }
+}
+
+/* ---- texture objects ------------------------------------------------------------ */
+static fxgl_texture_object *find_object(fxgl_context *gl, GLuint name)
+{
+    int i;
+    if (name == 0)
+        return &gl->textures[0];
+    for (i = 1; i < FXGL_CFG_TEXTURES; i++)
+        if (gl->textures[i].used && gl->textures[i].name == name)
+            return &gl->textures[i];
+    return NULL;
+}
+
+static fxgl_texture_object *bound_object(fxgl_context *gl)
+{
+    return &gl->textures[gl->bound[gl->active_texture]];
+}
+
+static void reset_object(fxgl_texture_object *t, GLuint name)
+{
+    memset(t, 0, sizeof *t);
+    t->used = 1;
+    t->name = name;
+    t->min_filter = FX_NEAREST_MIPMAP_LINEAR;
+    t->mag_filter = FX_LINEAR;
+    t->wrap_s = t->wrap_t = FX_REPEAT;
+}
+
+/* Describes the object's levels to the core: level 0 and the levels after it that
+ * halve its size, in order (the core checks the chain's completeness). */
+static void rebuild(fxgl_texture_object *t)
+{
+    uint8_t l;
+    t->complete = 0;
+    if (!(t->levels & 1u))
+        return;
+    if (fx_texture_init(&t->tex, (fx_format)t->format, t->width[0], t->height[0], t->level[0],
+                        t->level_bytes[0]) != FX_NO_ERROR)
+        return;
+    for (l = 1; l < FX_MAX_LEVELS && (t->levels >> l & 1u); l++) {
+        uint16_t w = (uint16_t)(t->width[0] >> l), h = (uint16_t)(t->height[0] >> l);
+        if (t->width[l] != (w ? w : 1) || t->height[l] != (h ? h : 1) ||
+            fx_texture_level(&t->tex, l, t->level[l], t->level_bytes[l]) != FX_NO_ERROR)
+            break;
+    }
+    fx_texture_filter(&t->tex, (fx_enum)t->min_filter, (fx_enum)t->mag_filter);
+    fx_texture_wrap(&t->tex, (fx_enum)t->wrap_s, (fx_enum)t->wrap_t);
+    t->complete = 1;
+}
+
+void fxgl_bind_units(fxgl_context *gl)
+{
+    uint8_t u;
+    for (u = 0; u < FX_TEXTURE_UNITS; u++) {
+        const fxgl_texture_object *t = &gl->textures[gl->bound[u]];
+        fx_active_texture(&gl->fx, u);
+        fx_bind_texture(&gl->fx, t->complete ? &t->tex : NULL);
+    }
+    fx_active_texture(&gl->fx, gl->active_texture);
+}
+
+void glGenTextures(GLsizei n, GLuint *textures)
+{
+    GLsizei i;
+    FXGL_CTX(gl);
+    if (n < 0) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    for (i = 0; i < n; i++) {
+        while (find_object(gl, gl->next_texture_name))
+            gl->next_texture_name++;
+        textures[i] = gl->next_texture_name++;
+    }
+}
+
+static void release_levels(fxgl_context *gl, fxgl_texture_object *t)
+{
+    int l;
+    for (l = FX_MAX_LEVELS - 1; l >= 0; l--)
+        if (t->level[l])
+            fxgl_pool_release(gl, t->level[l], t->level_bytes[l]);
+}
+
+void glDeleteTextures(GLsizei n, const GLuint *textures)
+{
+    GLsizei i;
+    int u;
+    FXGL_CTX(gl);
+    if (n < 0) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    for (i = 0; i < n; i++) {
+        fxgl_texture_object *t = textures[i] ? find_object(gl, textures[i]) : NULL;
+        if (!t)
+            continue;
+        for (u = 0; u < FX_TEXTURE_UNITS; u++)
+            if (&gl->textures[gl->bound[u]] == t)
+                gl->bound[u] = 0;
+        release_levels(gl, t);
+        memset(t, 0, sizeof *t);
+    }
+}
+
+GLboolean glIsTexture(GLuint texture)
+{
+    fxgl_context *gl = fxgl_current_context;
+    return (GLboolean)(gl && texture && find_object(gl, texture));
+}
+
+void glBindTexture(GLenum target, GLuint texture)
+{
+    fxgl_texture_object *t;
+    int i;
+    FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_BIND_TEXTURE, 1, (const int32_t *)&texture))
+        return;
+    (void)target;
+    if (target != GL_TEXTURE_2D) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    t = find_object(gl, texture);
+    for (i = 1; !t && i < FXGL_CFG_TEXTURES; i++)
+        if (!gl->textures[i].used) {
+            t = &gl->textures[i];
+            reset_object(t, texture);
+        }
+    if (!t) {
+        fxgl_error(gl, GL_OUT_OF_MEMORY);
+        return;
+    }
+    gl->bound[gl->active_texture] = (uint32_t)(t - gl->textures);
+}
+
+void glActiveTexture(GLenum texture)
+{
+    FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_ACTIVE_TEXTURE, 1, (const int32_t *)&texture))
+        return;
+    if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + FX_TEXTURE_UNITS) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    gl->active_texture = (uint8_t)(texture - GL_TEXTURE0);
+    fx_active_texture(&gl->fx, gl->active_texture);
+}
+
+static void convert_rows(const fxgl_context *gl, fx_format format, int alpha, uint8_t *dst,
+                         uint32_t dst_stride_texels, int32_t x0, int32_t y0, int32_t w, int32_t h,
+                         GLenum src_format, GLenum type, const uint8_t *src)
+{
+    int32_t x, y;
+    uint32_t row_bytes = fxgl_image_row_bytes(src_format, type, w, gl->unpack_alignment);
+    int32_t tb = texel_bytes(src_format, type);
+    for (y = 0; y < h; y++) {
+        const uint8_t *row = src + (size_t)y * row_bytes;
+        for (x = 0; x < w; x++) {
+            uint8_t rgba[4];
+            fxgl_read_texel(src_format, type, row, x, rgba);
+            write_texel(format, alpha, dst, (uint32_t)(y0 + y) * dst_stride_texels + (uint32_t)(x0 + x),
+                        rgba, type, row + (size_t)x * (size_t)tb);
+        }
+    }
+}
+
+void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    fxgl_texture_object *t;
+    fx_format fmt;
+    uint32_t bytes;
+    uint8_t *store;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (level < 0 || level >= FX_MAX_LEVELS || border != 0 || width < 1 || height < 1 ||
+        width > FX_MAX_SIZE || height > FX_MAX_SIZE) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    if (!texel_bytes(format, type)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    fmt = storage_format(internal_format, type);
+    if (fmt == FX_FORMAT_NONE) {
+        fxgl_error(gl, internal_format == GL_INTENSITY || internal_format == GL_INTENSITY8
+                       ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
+        return;
+    }
+    t = bound_object(gl);
+    if (level > 0 && (t->levels & 1u) && t->format != fmt) {
+        fxgl_error(gl, GL_INVALID_OPERATION);   /* levels of one object share a format */
+        return;
+    }
+    bytes = fx_texture_bytes(fmt, (uint16_t)width, (uint16_t)height, 0);
+    store = (uint8_t *)t->level[level];
+    if (!store || t->level_bytes[level] < bytes) {
+        fxgl_pool_release(gl, store, t->level_bytes[level]);
+        store = (uint8_t *)fxgl_pool_alloc(gl, bytes);
+        if (!store) {
+            t->level[level] = NULL;
+            t->levels &= (uint8_t)~(1u << level);
+            rebuild(t);
+            fxgl_error(gl, GL_OUT_OF_MEMORY);
+            return;
+        }
+    }
+    if (pixels)
+        convert_rows(gl, fmt, keeps_alpha(internal_format), store, (uint32_t)width, 0, 0, width,
+                     height, format, type, (const uint8_t *)pixels);
+    else
+        memset(store, 0, bytes);
+    t->level[level] = store;
+    t->level_bytes[level] = bytes;
+    t->width[level] = (uint16_t)width;
+    t->height[level] = (uint16_t)height;
+    t->format = (uint8_t)fmt;
+    t->opaque = (uint8_t)!keeps_alpha(internal_format);
+    t->levels |= (uint16_t)(1u << level);
+    rebuild(t);
+}
+
+void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
+                     GLenum format, GLenum type, const GLvoid *pixels)
+{
+    fxgl_texture_object *t;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D || !texel_bytes(format, type)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    t = bound_object(gl);
+    if (level < 0 || level >= FX_MAX_LEVELS || !(t->levels >> level & 1u) || x < 0 || y < 0 || width < 0 ||
+        height < 0 || x + width > t->width[level] || y + height > t->height[level] || !pixels) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    convert_rows(gl, (fx_format)t->format, !t->opaque, (uint8_t *)t->level[level],
+                 t->width[level], x, y, width, height, format, type, (const uint8_t *)pixels);
+}
+
+/* ---- parameters ------------------------------------------------------------------ */
+static uint16_t map_filter(GLint f)
+{
+    switch (f) {
+    case GL_NEAREST: return FX_NEAREST;
+    case GL_LINEAR: return FX_LINEAR;
+    case GL_NEAREST_MIPMAP_NEAREST: return FX_NEAREST_MIPMAP_NEAREST;
+    case GL_LINEAR_MIPMAP_NEAREST: return FX_LINEAR_MIPMAP_NEAREST;
+    case GL_NEAREST_MIPMAP_LINEAR: return FX_NEAREST_MIPMAP_LINEAR;
+    case GL_LINEAR_MIPMAP_LINEAR: return FX_LINEAR_MIPMAP_LINEAR;
+    default: return 0;
+    }
+}
+
+static uint16_t map_wrap(GLint w)
+{
+    switch (w) {
+    case GL_REPEAT: return FX_REPEAT;
+    case GL_CLAMP_TO_EDGE: return FX_CLAMP_TO_EDGE;
+    case GL_MIRRORED_REPEAT: return FX_MIRRORED_REPEAT;
+    default: return 0;  /* GL_CLAMP (the border colour): not implemented, docs/gl.md */
+    }
+}
+
+void glTexParameteri(GLenum target, GLenum pname, GLint param)
+{
+    fxgl_texture_object *t;
+    uint16_t v;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    t = bound_object(gl);
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: case GL_TEXTURE_MAG_FILTER:
+        v = map_filter(param);
+        if (!v || (pname == GL_TEXTURE_MAG_FILTER && v != FX_NEAREST && v != FX_LINEAR)) {
+            fxgl_error(gl, GL_INVALID_ENUM);
+            return;
+        }
+        if (pname == GL_TEXTURE_MIN_FILTER)
+            t->min_filter = v;
+        else
+            t->mag_filter = v;
+        break;
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T:
+        v = map_wrap(param);
+        if (!v) {
+            fxgl_error(gl, param == GL_CLAMP ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
+            return;
+        }
+        if (pname == GL_TEXTURE_WRAP_S)
+            t->wrap_s = v;
+        else
+            t->wrap_t = v;
+        break;
+    case GL_GENERATE_MIPMAP:
+        fxgl_error(gl, param ? GL_INVALID_OPERATION : GL_NO_ERROR);
+        return;
+    default:
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    rebuild(t);
+}
+
+void glTexParameterx(GLenum target, GLenum pname, GLfixed param)
+{
+    /* every parameter fixel has is an enum: ES passes it as the integer value */
+    glTexParameteri(target, pname, param);
+}
+
+/* ---- texture environment ---------------------------------------------------------- */
+static fx_enum map_env_pname(GLenum pname)
+{
+    switch (pname) {
+    case GL_TEXTURE_ENV_MODE: return FX_TEXTURE_ENV_MODE;
+    case GL_COMBINE_RGB: return FX_COMBINE_RGB;
+    case GL_COMBINE_ALPHA: return FX_COMBINE_ALPHA;
+    case GL_SRC0_RGB: return FX_SRC0_RGB;
+    case GL_SRC1_RGB: return FX_SRC1_RGB;
+    case GL_SRC2_RGB: return FX_SRC2_RGB;
+    case GL_SRC0_ALPHA: return FX_SRC0_ALPHA;
+    case GL_SRC1_ALPHA: return FX_SRC1_ALPHA;
+    case GL_SRC2_ALPHA: return FX_SRC2_ALPHA;
+    case GL_OPERAND0_RGB: return FX_OPERAND0_RGB;
+    case GL_OPERAND1_RGB: return FX_OPERAND1_RGB;
+    case GL_OPERAND2_RGB: return FX_OPERAND2_RGB;
+    case GL_OPERAND0_ALPHA: return FX_OPERAND0_ALPHA;
+    case GL_OPERAND1_ALPHA: return FX_OPERAND1_ALPHA;
+    case GL_OPERAND2_ALPHA: return FX_OPERAND2_ALPHA;
+    case GL_RGB_SCALE: return FX_RGB_SCALE;
+    case GL_ALPHA_SCALE: return FX_ALPHA_SCALE;
+    default: return (fx_enum)0;
+    }
+}
+
+static fx_enum map_env_value(GLint v)
+{
+    switch (v) {
+    case GL_REPLACE: return FX_REPLACE;
+    case GL_MODULATE: return FX_MODULATE;
+    case GL_DECAL: return FX_DECAL;
+    case GL_BLEND: return FX_BLEND;
+    case GL_ADD: return FX_ADD;
+    case GL_COMBINE: return FX_COMBINE;
+    case GL_ADD_SIGNED: return FX_ADD_SIGNED;
+    case GL_INTERPOLATE: return FX_INTERPOLATE;
+    case GL_SUBTRACT: return FX_SUBTRACT;
+    case GL_DOT3_RGB: return FX_DOT3_RGB;
+    case GL_DOT3_RGBA: return FX_DOT3_RGBA;
+    case GL_TEXTURE: return FX_TEXTURE;
+    case GL_TEXTURE0: return FX_TEXTURE0;
+    case GL_TEXTURE1: return FX_TEXTURE1;
+    case GL_CONSTANT: return FX_CONSTANT;
+    case GL_PRIMARY_COLOR: return FX_PRIMARY_COLOR;
+    case GL_PREVIOUS: return FX_PREVIOUS;
+    case GL_SRC_COLOR: return FX_SRC_COLOR;
+    case GL_ONE_MINUS_SRC_COLOR: return FX_ONE_MINUS_SRC_COLOR;
+    case GL_SRC_ALPHA: return FX_SRC_ALPHA;
+    case GL_ONE_MINUS_SRC_ALPHA: return FX_ONE_MINUS_SRC_ALPHA;
+    default: return (fx_enum)0;
+    }
+}
+
+/* glTexEnvi with the scales as integers 1, 2, 4 (the x and f forms convert). */
+void fxgl_tex_env(fxgl_context *gl, GLenum target, GLenum pname, GLint param)
+{
+    fx_enum p = map_env_pname(pname), v;
+    int32_t args[3];
+    args[0] = (int32_t)target; args[1] = (int32_t)pname; args[2] = param;
+    if (fxgl_record(gl, FXGL_OP_TEX_ENV, 3, args))
+        return;
+    if (target != GL_TEXTURE_ENV || !p) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (p == FX_RGB_SCALE || p == FX_ALPHA_SCALE) {
+        fx_tex_env(&gl->fx, p, param);
+        return;
+    }
+    v = map_env_value(param);
+    if (!v) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (p == FX_TEXTURE_ENV_MODE)
+        gl->env_mode[gl->active_texture] = (uint16_t)param;
+    fx_tex_env(&gl->fx, p, v);
+}
+
+void glTexEnvi(GLenum target, GLenum pname, GLint param)
+{
+    FXGL_CTX(gl);
+    fxgl_tex_env(gl, target, pname, param);
+}
+
+void glTexEnvx(GLenum target, GLenum pname, GLfixed param)
+{
+    FXGL_CTX(gl);
+    /* the scales are numbers (S15.16 here), the rest enums passed as integers */
+    if (pname == GL_RGB_SCALE || pname == GL_ALPHA_SCALE)
+        param /= FX_ONE;
+    fxgl_tex_env(gl, target, pname, param);
+}
+
+void glTexEnvxv(GLenum target, GLenum pname, const GLfixed *params)
+{
+    FXGL_CTX(gl);
+    if (!params) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    if (pname == GL_TEXTURE_ENV_COLOR) {
+        if (target != GL_TEXTURE_ENV) {
+            fxgl_error(gl, GL_INVALID_ENUM);
+            return;
+        }
+        fx_tex_env_color(&gl->fx, params[0], params[1], params[2], params[3]);
+        return;
+    }
+    glTexEnvx(target, pname, params[0]);
+}
+
+/* ---- texture coordinate generation ------------------------------------------------ */
+static fx_enum map_coord(GLenum coord)
+{
+    return coord >= GL_S && coord <= GL_Q ? (fx_enum)(FX_TEXTURE_GEN_S + (coord - GL_S)) : (fx_enum)0;
+}
+
+void glTexGeni(GLenum coord, GLenum pname, GLint param)
+{
+    fx_enum c = map_coord(coord);
+    FXGL_CTX(gl);
+    if (!c || pname != GL_TEXTURE_GEN_MODE ||
+        (param != GL_OBJECT_LINEAR && param != GL_EYE_LINEAR && param != GL_SPHERE_MAP)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    fx_texgen_mode(&gl->fx, c, param == GL_OBJECT_LINEAR ? FX_OBJECT_LINEAR
+                               : param == GL_EYE_LINEAR ? FX_EYE_LINEAR : FX_SPHERE_MAP);
+}
+
+void fxgl_texgen_plane(fxgl_context *gl, GLenum coord, GLenum pname, const fx_fixed plane[4])
+{
+    fx_enum c = map_coord(coord);
+    if (!c || (pname != GL_OBJECT_PLANE && pname != GL_EYE_PLANE)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    fx_texgen_plane(&gl->fx, c, pname == GL_OBJECT_PLANE ? FX_OBJECT_LINEAR : FX_EYE_LINEAR, plane);
+}
