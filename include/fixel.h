@@ -317,7 +317,7 @@ typedef struct fx_array {
     int32_t stride;         /* bytes between elements (0: tightly packed) */
     fx_fixed scale;         /* FX_SHORT only */
     uint8_t size;           /* components per element */
-    uint8_t type;           /* 0 none, 1 fixed, 2 short, 3 unsigned byte */
+    uint8_t type;           /* 0 none, 1 fixed, 2 short, 3 unsigned byte, 4 byte */
 } fx_array;
 
 /* Matrices keep more precision than S15.16: column j of matrix i is the int32 mantissas
@@ -404,7 +404,7 @@ typedef struct fx_state {
 
 typedef struct fx_texgen {
     uint8_t enabled;                    /* bit k: coordinate k (s t r q) is generated */
-    uint8_t mode[4];                    /* 0 OBJECT_LINEAR 1 EYE_LINEAR */
+    uint8_t mode[4];                    /* 0 OBJECT_LINEAR 1 EYE_LINEAR 2 SPHERE_MAP */
     fx_fixed object_plane[4][4];
     fx_fixed eye_plane[4][4];           /* as given, times the inverse modelview */
 } fx_texgen;
@@ -440,6 +440,21 @@ typedef struct fx_lighting {
     uint8_t normalize, rescale_normal;
 } fx_lighting;
 
+/* Lighting's scratch of one draw (light.c), like fx_work: the normal matrix, the unit
+ * vectors each enabled light needs, and the eye positions and eye normals of the
+ * triangle being lit.  Vectors carry 24 fraction bits (FX_LV_FRAC, src/fx_internal.h). */
+typedef struct fx_light_work {
+    int32_t normal_matrix[9];           /* mantissas, row-major: eye n_i = sum_j m[3 i + j] n_j */
+    int16_t normal_shift;               /* the normal matrix is normal_matrix * 2^-normal_shift */
+    uint8_t lighting;                   /* the draw lights its vertices */
+    uint8_t normals;                    /* the draw needs eye normals (lighting, sphere maps) */
+    int32_t direction[FX_MAX_LIGHTS][3];    /* unit vector to a directional light */
+    int32_t half[FX_MAX_LIGHTS][3];         /* its half vector with the infinite viewer */
+    int32_t spot[FX_MAX_LIGHTS][3];         /* unit spot direction */
+    fx_fixed eye[3][4];
+    int32_t normal[3][3];
+} fx_light_work;
+
 #include "fixel_work.h"
 
 /* Band mode's command arena (fx_frame_begin). */
@@ -472,6 +487,7 @@ typedef struct fx_context {
     fx_fixed current_fog;
     fx_lighting lighting;
     fx_array normal_array;
+    fx_light_work light_work;           /* scratch of the draw path (light.c) */
     uint8_t force_general_spans;
     fx_rect dirty;                      /* memory rows/columns touched since the last reset */
     fx_recorder rec;

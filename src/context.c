@@ -67,6 +67,7 @@ void fx_init(fx_context *ctx)
     ctx->state.fog_density = FX_ONE;
     ctx->state.fog_end = FX_ONE;
     memset(ctx->current_rgba, 255, sizeof ctx->current_rgba);
+    fx_light_init(ctx);
 }
 
 void fx_set_error(fx_context *ctx, fx_error err)
@@ -249,7 +250,7 @@ static void fx_set_enable(fx_context *ctx, fx_enum cap, int on)
     uint16_t bit;
     if (ctx == NULL)
         return;
-    if (fx_set_unit_enable(ctx, cap, on))
+    if (fx_set_unit_enable(ctx, cap, on) || fx_light_enable(ctx, cap, on))
         return;
     bit = fx_enable_bit(cap);
     if (bit == 0) {

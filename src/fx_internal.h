@@ -221,6 +221,62 @@ static inline fx_fixed fx_mul(fx_fixed a, fx_fixed b)
     return (fx_fixed)p;
 }
 
+/* ---- lighting (light.c) ---------------------------------------------------------- */
+/* Vectors of the lighting stage (unit vectors, eye normals) carry FX_LV_FRAC fraction
+ * bits: 2^-24 resolution, and room for normals up to 128 long in int32. */
+#define FX_LV_FRAC 24
+/* fx_texgen.mode of a sphere-mapped coordinate */
+#define FX_TEXGEN_SPHERE 2
+
+#if FX_CFG_LIGHTING
+void fx_light_init(fx_context *ctx);
+/* Sets a lighting capability; 0 if cap is none. */
+int fx_light_enable(fx_context *ctx, fx_enum cap, int on);
+/* Prepares ctx->light_work for an array draw: whether it lights and needs normals, the
+ * normal matrix, the lights' unit vectors. */
+void fx_light_begin(fx_context *ctx);
+/* Elements the normal array can supply (UINT32_MAX without one). */
+uint32_t fx_light_array_count(const fx_context *ctx);
+/* The eye normal of array element `element` (FX_LV_FRAC bits), after fx_light_begin. */
+void fx_eye_normal(const fx_context *ctx, uint32_t element, int32_t out[3]);
+/* Lights the triangle's corners from ctx->light_work.eye and .normal: their colours
+ * (COLOR_MATERIAL's source) are replaced by the lit ones, of the back material when
+ * two-sided lighting finds the triangle facing back. */
+void fx_light_triangle(const fx_context *ctx, fx_clip_vertex tri[3]);
+/* v (components below 2^62, any scale) as a unit vector with FX_LV_FRAC bits; zero
+ * stays zero. */
+void fx_unit_vector(const int64_t v[3], int32_t out[3]);
+/* x^e, x >= 0 with FX_LV_FRAC bits, e in [0, 128] S15.16; result FX_LV_FRAC bits,
+ * saturated to INT32_MAX. */
+int32_t fx_light_pow(int32_t x, fx_fixed e);
+#else
+static inline void fx_light_init(fx_context *ctx) { (void)ctx; }
+static inline int fx_light_enable(fx_context *ctx, fx_enum cap, int on)
+{
+    (void)ctx; (void)cap; (void)on;
+    return 0;
+}
+static inline void fx_light_begin(fx_context *ctx)
+{
+    ctx->light_work.lighting = 0;
+    ctx->light_work.normals = 0;
+}
+static inline uint32_t fx_light_array_count(const fx_context *ctx)
+{
+    (void)ctx;
+    return UINT32_MAX;
+}
+/* never called: the draw needs no normals */
+static inline void fx_eye_normal(const fx_context *ctx, uint32_t element, int32_t out[3])
+{
+    (void)ctx; (void)element; (void)out;
+}
+static inline void fx_light_triangle(const fx_context *ctx, fx_clip_vertex tri[3])
+{
+    (void)ctx; (void)tri;
+}
+#endif
+
 /* ---- vertex stage: matrix.c, vertex.c, clip.c --------------------------------------- */
 
 /* v saturated to the int32 range. */
@@ -266,9 +322,11 @@ void fx_sin_cos(fx_fixed degrees, int32_t *s, int32_t *c);
 void fx_plane_transform(const fx_fixed p[4], const fx_fixed m[16], fx_fixed out[4]);
 
 /* s, t, r, q of texture unit u for array element `element` with object and eye
- * positions as given: array or current coordinates, texgen, texture matrix. */
+ * positions and eye normal (read by sphere maps only) as given: array or current
+ * coordinates, texgen, texture matrix. */
 void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
-                        const fx_fixed object[4], const fx_fixed eye[4], int32_t out[4]);
+                        const fx_fixed object[4], const fx_fixed eye[4],
+                        const int32_t normal[3], int32_t out[4]);
 
 
 /* A window coordinate (FX_VTX_FRAC bits) snapped to the coverage grid (1/256 pixel),

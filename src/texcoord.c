@@ -1,5 +1,5 @@
 /* Texture coordinates per vertex: arrays or the current coordinates, generation
- * (OBJECT_LINEAR, EYE_LINEAR; GL 1.5 2.11.4), the texture matrix of each unit, and the
+ * (OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP; GL 1.5 2.11.4), the texture matrix of each unit, and the
  * binding of textures to units. */
 #include <string.h>
 #include "fx_internal.h"
@@ -112,16 +112,25 @@ static int32_t fx_texgen_coord(fx_enum coord)
                : -1;
 }
 
+/* SPHERE_MAP needs the eye normal (FX_CFG_LIGHTING) and, as GL, s or t. */
+static int fx_texgen_mode_valid(int32_t c, fx_enum mode)
+{
+    if (mode == FX_SPHERE_MAP)
+        return FX_CFG_LIGHTING && (c == 0 || c == 1);
+    return c >= 0 && (mode == FX_OBJECT_LINEAR || mode == FX_EYE_LINEAR);
+}
+
 void fx_texgen_mode(fx_context *ctx, fx_enum coord, fx_enum mode)
 {
     int32_t c = fx_texgen_coord(coord);
     if (ctx == NULL)
         return;
-    if (c < 0 || (mode != FX_OBJECT_LINEAR && mode != FX_EYE_LINEAR)) {
+    if (!fx_texgen_mode_valid(c, mode)) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
-    ctx->texgen[ctx->active_texture].mode[c] = mode == FX_OBJECT_LINEAR ? 0 : 1;
+    ctx->texgen[ctx->active_texture].mode[c] =
+        mode == FX_OBJECT_LINEAR ? 0 : (mode == FX_EYE_LINEAR ? 1 : FX_TEXGEN_SPHERE);
 }
 
 void fx_texgen_plane(fx_context *ctx, fx_enum coord, fx_enum mode, const fx_fixed plane[4])
@@ -154,10 +163,37 @@ void fx_texgen_plane(fx_context *ctx, fx_enum coord, fx_enum mode, const fx_fixe
 }
 
 
+#if FX_CFG_LIGHTING
+/* Sphere map s, t (GL 1.5 2.11.4): r = u - 2 n (n . u) with u the unit vector from the
+ * eye to the vertex and n the eye normal, then s, t = r_x / m + 1/2, r_y / m + 1/2 with
+ * m = 2 |(r_x, r_y, r_z + 1)|, i.e. half the x, y of that vector made unit, plus 1/2.
+ * FX_LV_FRAC bits throughout: components of n below 2^31 keep n (n . u) below 2^63
+ * and r below 2^40.  r = (0, 0, -1) (m = 0) gives (1/2, 1/2). */
+static void fx_sphere_map(const fx_fixed eye[4], const int32_t normal[3], fx_fixed st[2])
+{
+    int64_t e[3], r[3], nu;
+    int32_t unit[3], p[3];
+    uint32_t k;
+    for (k = 0; k < 3; k++)
+        e[k] = eye[k];
+    fx_unit_vector(e, unit);
+    nu = (int64_t)normal[0] * unit[0] + (int64_t)normal[1] * unit[1] +
+         (int64_t)normal[2] * unit[2];
+    nu = fx_shr64(nu, FX_LV_FRAC);                      /* below 2^32 */
+    for (k = 0; k < 3; k++)
+        r[k] = unit[k] - fx_shr64((int64_t)normal[k] * nu, FX_LV_FRAC - 1);
+    r[2] += (int64_t)1 << FX_LV_FRAC;
+    fx_unit_vector(r, p);
+    for (k = 0; k < 2; k++)   /* p / 2 + 1/2, FX_LV_FRAC to 16 bits, rounded */
+        st[k] = (fx_fixed)fx_shr32(p[k] + ((int32_t)1 << FX_LV_FRAC) + (1 << 8), 9);
+}
+#endif
+
 /* The s, t, r, q of unit u for a vertex: array or current, generated where enabled,
  * then times the unit's texture matrix. */
 void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
-                        const fx_fixed object[4], const fx_fixed eye[4], int32_t out[4])
+                        const fx_fixed object[4], const fx_fixed eye[4],
+                        const int32_t normal[3], int32_t out[4])
 {
     const fx_array *a = &ctx->texcoord_array[u];
     const fx_texgen *g = &ctx->texgen[u];
@@ -179,8 +215,19 @@ void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
             memcpy(tc, src, (size_t)a->size * sizeof tc[0]);
         }
     }
+#if FX_CFG_LIGHTING
+    if (((g->enabled & 1u) && g->mode[0] == FX_TEXGEN_SPHERE) ||
+        ((g->enabled & 2u) && g->mode[1] == FX_TEXGEN_SPHERE)) {
+        fx_fixed st[2];
+        fx_sphere_map(eye, normal, st);
+        for (k = 0; k < 2; k++)
+            if ((g->enabled & (1u << k)) && g->mode[k] == FX_TEXGEN_SPHERE) tc[k] = st[k];
+    }
+#else
+    (void)normal;
+#endif
     for (k = 0; k < 4; k++)
-        if (g->enabled & (1u << k))
+        if ((g->enabled & (1u << k)) && g->mode[k] != FX_TEXGEN_SPHERE)
             tc[k] = g->mode[k] == 0 ? fx_dot4(g->object_plane[k], 1, object)
                                     : fx_dot4(g->eye_plane[k], 1, eye);
     fx_pmat_apply(tm->m[tm->top], tm->shift[tm->top], tc, out, NULL);
@@ -221,9 +268,10 @@ void fx_texgen_plane(fx_context *ctx, fx_enum coord, fx_enum mode, const fx_fixe
 
 /* No unit samples: the coordinates are never read. */
 void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
-                        const fx_fixed object[4], const fx_fixed eye[4], int32_t out[4])
+                        const fx_fixed object[4], const fx_fixed eye[4],
+                        const int32_t normal[3], int32_t out[4])
 {
-    (void)ctx; (void)u; (void)element; (void)object; (void)eye;
+    (void)ctx; (void)u; (void)element; (void)object; (void)eye; (void)normal;
     out[0] = out[1] = out[2] = 0;
     out[3] = FX_ONE;
 }

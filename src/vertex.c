@@ -21,6 +21,7 @@ typedef struct vertex_source {
     uint8_t index_bytes;        /* 1 or 2 */
     uint32_t first;
     fx_viewmap map;
+    fx_light_work *light;       /* array draws: normals and lighting (light.c) */
 } vertex_source;
 
 /* ---- arrays and the current colour --------------------------------------------------- */
@@ -131,13 +132,15 @@ static void fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4]
     }
 }
 
-/* Array element to clip space: eye = modelview * object (S15.16: fog, texgen, user
- * planes) and clip = (projection * modelview) * object (the draw's product, kept in the
- * modelview stack), whose precise value (win) the clipper maps: both from the object
- * position, so a panel's ortho or a near frustum keeps its precision to the window. */
-static void load_vertex(const vertex_source *src, uint32_t element, fx_clip_vertex *out,
-                        fx_win_pos *win)
+/* Array element to clip space (triangle corner `corner`): eye = modelview * object
+ * (S15.16: fog, texgen, user planes, lighting) and clip = (projection * modelview) *
+ * object (the draw's product, kept in the modelview stack), whose precise value (win)
+ * the clipper maps: both from the object position, so a panel's ortho or a near frustum
+ * keeps its precision to the window. */
+static void load_vertex(const vertex_source *src, uint32_t element, uint32_t corner,
+                        fx_clip_vertex *out, fx_win_pos *win)
 {
+    fx_light_work *light = src->light;
     const fx_context *ctx = src->ctx;
     fx_fixed object[4], eye[4];
     int64_t clip[4];
@@ -153,8 +156,13 @@ static void load_vertex(const vertex_source *src, uint32_t element, fx_clip_vert
         win->c[u] = frac >= FX_W_FRAC ? fx_shr64(clip[u], (unsigned)(frac - FX_W_FRAC))
                                       : clip[u] * ((int64_t)1 << (FX_W_FRAC - frac));
     fetch_color(ctx, element, &out->a[FX_ATTR_RGBA]);
+    if (light->normals) {
+        fx_eye_normal(ctx, element, light->normal[corner]);
+        memcpy(light->eye[corner], eye, sizeof eye);
+    }
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        fx_vertex_texcoord(ctx, u, element, object, eye, &out->a[FX_ATTR_TEX + 4 * u]);
+        fx_vertex_texcoord(ctx, u, element, object, eye, light->normal[corner],
+                           &out->a[FX_ATTR_TEX + 4 * u]);
     /* fog coordinate: the eye distance, approximated by |z_eye| as GL allows */
     out->a[FX_ATTR_FOG] = eye[2] < 0 ? fx_sat32(-(int64_t)eye[2]) : eye[2];
     for (u = 0; u < FX_USER_CLIP_PLANES; u++) {
@@ -208,9 +216,10 @@ static void draw_array_triangle(const vertex_source *src, uint32_t i0, uint32_t 
 {
     fx_clip_vertex *tri = src->raster->work->clip;
     fx_win_pos win[3];
-    load_vertex(src, source_element(src, i0), &tri[0], &win[0]);
-    load_vertex(src, source_element(src, i1), &tri[1], &win[1]);
-    load_vertex(src, source_element(src, i2), &tri[2], &win[2]);
+    load_vertex(src, source_element(src, i0), 0, &tri[0], &win[0]);
+    load_vertex(src, source_element(src, i1), 1, &tri[1], &win[1]);
+    load_vertex(src, source_element(src, i2), 2, &tri[2], &win[2]);
+    if (src->light->lighting) fx_light_triangle(src->ctx, tri);
     fx_clip_triangle_at(src->raster, &src->map, tri, win);
 }
 
@@ -255,6 +264,7 @@ static uint32_t element_limit(const fx_context *ctx)
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
         if (ctx->texcoord_array[u].type != ARRAY_NONE && ctx->texcoord_array[u].count < limit)
             limit = ctx->texcoord_array[u].count;
+    if (fx_light_array_count(ctx) < limit) limit = fx_light_array_count(ctx);
     return limit;
 }
 
@@ -280,6 +290,8 @@ static int begin_draw(fx_context *ctx, vertex_source *src, fx_raster *raster)
         fx_pmat_mul(pr->m[pr->top], pr->shift[pr->top], mv->m[mv->top], mv->shift[mv->top],
                     mv->mvp, mv->mvp_shift);
     }
+    fx_light_begin(ctx);
+    src->light = &ctx->light_work;
     return 1;
 }
 

@@ -1151,8 +1151,10 @@ static int do_op(rd *r, int op)
         e = renum(r, set_texgen_coord);
         e2 = renum(r, set_texgen_mode);
         fx_texgen_mode(ctx, e, e2);
-        /* FX_SPHERE_MAP is reserved and refused (fixel.h, X8) */
-        if (!is_in(e, set_texgen_coord) || (e2 != FX_OBJECT_LINEAR && e2 != FX_EYE_LINEAR))
+        /* FX_SPHERE_MAP for s and t only (fixel.h, X8) */
+        if (!is_in(e, set_texgen_coord) ||
+            (e2 == FX_SPHERE_MAP ? e != FX_TEXTURE_GEN_S && e != FX_TEXTURE_GEN_T
+                                 : e2 != FX_OBJECT_LINEAR && e2 != FX_EYE_LINEAR))
             expect(FX_INVALID_ENUM, clear, "fx_texgen_mode");
         break;
     case OP_TEXGEN_PLANE: {

@@ -475,7 +475,7 @@ static void test_texturing(void)
         int32_t tc[4];
         fx_texcoord(&ctx, 0, 7 * FX_ONE, 7 * FX_ONE, 7 * FX_ONE, 7 * FX_ONE);
         OK("X6", fx_texcoord_array(&ctx, 0, 1, FX_FIXED_TYPE, 0, 4, 0, s1));
-        fx_vertex_texcoord(&ctx, 0, 2, obj, obj, tc);
+        fx_vertex_texcoord(&ctx, 0, 2, obj, obj, NULL, tc);
         CHECK_EQ(tc[0], 3 * FX_ONE / 4);
         CHECK_EQ(tc[1], 0);
         CHECK_EQ(tc[2], 0);
@@ -486,7 +486,7 @@ static void test_texturing(void)
     EXPECT("X7", fx_texcoord(&ctx, 2, 0, 0, 0, FX_ONE), FX_INVALID_VALUE);
     EXPECT("X8", fx_texgen_mode(&ctx, FX_TEXTURE_GEN_S + 4, FX_OBJECT_LINEAR), FX_INVALID_ENUM);
     EXPECT("X8", fx_texgen_mode(&ctx, FX_TEXTURE_GEN_S, FX_LINEAR), FX_INVALID_ENUM);
-    EXPECT("X8", fx_texgen_mode(&ctx, FX_TEXTURE_GEN_S, FX_SPHERE_MAP), FX_INVALID_ENUM);
+    EXPECT("X8", fx_texgen_mode(&ctx, FX_TEXTURE_GEN_R, FX_SPHERE_MAP), FX_INVALID_ENUM);   /* s, t only */
     EXPECT("X9", fx_texgen_plane(&ctx, FX_TEXTURE_2D, FX_OBJECT_LINEAR, plane), FX_INVALID_ENUM);
     EXPECT("X9", fx_texgen_plane(&ctx, FX_TEXTURE_GEN_T, FX_SPHERE_MAP, plane), FX_INVALID_ENUM);
     EXPECT("X10", fx_texgen_plane(&ctx, FX_TEXTURE_GEN_T, FX_EYE_LINEAR, NULL), FX_INVALID_VALUE);

@@ -299,12 +299,12 @@ static void test_texgen_and_bad_input(void)
     CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
     fx_get_matrix(&ctx, FX_MODELVIEW, out);
     fx_mat_transform(out, obj, eye);
-    fx_vertex_texcoord(&ctx, 0, 0, obj, eye, tc);
+    fx_vertex_texcoord(&ctx, 0, 0, obj, eye, NULL, tc);
     CHECK_EQ(tc[0], 3 * FX_ONE);                /* (1,0,0,0) M^-1 M obj = obj.x */
     fx_texgen_mode(&ctx, FX_TEXTURE_GEN_S, FX_OBJECT_LINEAR);
     plane[3] = FX_ONE;
     fx_texgen_plane(&ctx, FX_TEXTURE_GEN_S, FX_OBJECT_LINEAR, plane);
-    fx_vertex_texcoord(&ctx, 0, 0, obj, eye, tc);
+    fx_vertex_texcoord(&ctx, 0, 0, obj, eye, NULL, tc);
     CHECK_EQ(tc[0], 4 * FX_ONE);
     fx_texgen_mode(&ctx, FX_TEXTURE_GEN_S, FX_SPHERE_MAP + 5);
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
