@@ -123,8 +123,7 @@ bool ear_clip(const std::vector<Vec2> &q, std::vector<std::array<uint32_t, 3>> &
 
 }  // namespace
 
-void build_geometry(const Mesh &m, double distance_tol, double weld_tol, Geometry &g,
-                    std::vector<std::string> &warnings) {
+void build_geometry(const Mesh &m, double distance_tol, Geometry &g, std::vector<std::string> &warnings) {
     g = Geometry();
     size_t nf = m.faces.size();
     std::vector<uint8_t> used(m.positions.size(), 0);
@@ -139,10 +138,7 @@ void build_geometry(const Mesh &m, double distance_tol, double weld_tol, Geometr
     }
     g.diagonal = length(g.bmax - g.bmin);
     g.distance = distance_tol >= 0 ? distance_tol : 1e-4 * g.diagonal;
-    // Welding is connectivity, not coplanarity: a wide --distance for curved charts must
-    // not merge the corners of small faces (which would make them degenerate).
-    g.weld_distance = weld_tol >= 0 ? weld_tol : 1e-5 * g.diagonal;
-    weld_positions(m, used, g.weld_distance, g.weld);
+    weld_positions(m, used, g.distance, g.weld);
 
     g.face_normal.assign(nf, Vec3{});
     g.face_area.assign(nf, 0);
@@ -184,8 +180,8 @@ void build_geometry(const Mesh &m, double distance_tol, double weld_tol, Geometr
         }
         centroid = centroid * (1.0 / double(ring.size()));
         double area = 0.5 * length(nn);
-        if (!(area > g.weld_distance * max_edge) || !std::isfinite(area)) {
-            degenerate("area " + fmt_num(area) + ", narrower than the welding distance");
+        if (!(area > g.distance * max_edge) || !std::isfinite(area)) {
+            degenerate("area " + fmt_num(area) + ", narrower than the distance tolerance");
             continue;
         }
         Vec3 n = nn * (1.0 / (2 * area));
@@ -264,7 +260,7 @@ void adjacency(const Mesh &m, const Geometry &g, std::vector<std::vector<uint32_
         i = j;
     }
     // T-junctions: sweep the boundary edges along a generic direction.
-    const double tol = g.weld_distance;
+    const double tol = g.distance;
     const Vec3 w = normalize(Vec3{1.0, 0.7548776662, 0.5698402910});
     struct S {
         double lo, hi;
