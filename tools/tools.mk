@@ -13,14 +13,19 @@ tool_obj       = $(patsubst %,$(TOOLS_OBJ_DIR)/%.o,$(1))
 TOOLS_COMMON  := $(call tool_obj,passfile pixels)
 TOOLS_IMAGE   := $(call tool_obj,image_io)
 
+# include/ holds fixel's own <GL/gl.h> (libfixel-gl): the tools include fixel's headers
+# with quotes only, so include/ is a quote path here and <GL/gl.h> stays the system's
+# (Mesa's, which fixel-ref and fixel-bench render with).
+TOOLS_CXXFLAGS = $(subst -Iinclude,-iquote include,$(HOST_CXXFLAGS))
+
 # tools/harness: the pass-file harness; tools/util: the utilities (docs/passes.md, "Tools").
 $(TOOLS_OBJ_DIR)/%.o: tools/harness/%.cpp $(TOOLS_HDR)
 	@mkdir -p $(dir $@)
-	$(CXX) $(HOST_CXXFLAGS) $(OSMESA_CFLAGS) -c $< -o $@
+	$(CXX) $(TOOLS_CXXFLAGS) $(OSMESA_CFLAGS) -c $< -o $@
 
 $(TOOLS_OBJ_DIR)/%.o: tools/util/%.cpp $(TOOLS_HDR)
 	@mkdir -p $(dir $@)
-	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
+	$(CXX) $(TOOLS_CXXFLAGS) -c $< -o $@
 
 $(OUT)/fixel-sim: $(call tool_obj,fixel-sim render_fixel) $(TOOLS_COMMON) $(TOOLS_IMAGE) $(LIB)
 	$(CXX) $(HOST_CXXFLAGS) $^ $(OIIO_LIBS) -o $@
