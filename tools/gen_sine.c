@@ -1,10 +1,10 @@
 /* Host generator for the quarter-wave sine table in src/matrix.c.
- * Prints round(sin(i * 90 degrees / 256) * 2^30) for i = 0..256 as C initialisers.
+ * Prints round(sin(i * 90 degrees / 16) * 2^30) for i = 0..16 as C initialisers.
  * Build and run: cc -std=c99 -O2 tools/gen_sine.c -lm -o gen_sine && ./gen_sine */
 #include <math.h>
 #include <stdio.h>
 
-#define STEPS 256
+#define STEPS 16
 
 int main(void)
 {
