@@ -20,21 +20,25 @@ static fxgl_list *find_list(fxgl_context *gl, GLuint name)
 int fxgl_record(fxgl_context *gl, fxgl_op op, int n, const int32_t *args)
 {
     fxgl_list *l;
-    uint32_t *words;
+    uint32_t bytes = (uint32_t)(1 + n) * 4u;
+    uint8_t *at;
     if (!gl->compiling || gl->list_depth)
         return 0;
     l = &gl->lists[gl->compiling - 1];
-    words = (uint32_t *)fxgl_pool_alloc(gl, (uint32_t)(1 + n) * 4u);
-    /* the list must stay contiguous: nothing else may take pool memory meanwhile */
-    if (!words || (uint8_t *)words != gl->pool + l->offset + l->bytes) {
-        fxgl_pool_release(gl, words, (uint32_t)(1 + n) * 4u);
+    /* the list grows at the top of the pool in whole words; glEndList realigns the top */
+    if (bytes > gl->pool_bytes - gl->pool_used) {
         fxgl_error(gl, GL_OUT_OF_MEMORY);
         return !gl->compile_execute;
     }
-    words[0] = (uint32_t)op << 16 | (uint32_t)n;
+    at = gl->pool + gl->pool_used;
+    gl->pool_used += bytes;
+    {
+        uint32_t head = (uint32_t)op << 16 | (uint32_t)n;
+        memcpy(at, &head, 4);
+    }
     if (n)
-        memcpy(words + 1, args, (size_t)n * 4u);
-    l->bytes += (uint32_t)(1 + n) * 4u;
+        memcpy(at + 4, args, (size_t)n * 4u);
+    l->bytes += bytes;
     return !gl->compile_execute;
 }
 
@@ -101,6 +105,10 @@ void glEndList(void)
     }
     gl->lists[gl->compiling - 1].name = gl->compiling_name;
     gl->compiling = 0;
+    /* back to the pool's 8-byte alignment (fxgl_pool_release rounds the list the same way) */
+    gl->pool_used = (gl->pool_used + 7u) & ~7u;
+    if (gl->pool_used > gl->pool_bytes)
+        gl->pool_used = gl->pool_bytes;
 }
 
 GLboolean glIsList(GLuint list)

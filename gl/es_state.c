@@ -18,7 +18,8 @@ void *fxgl_pool_alloc(fxgl_context *gl, uint32_t bytes)
 {
     uint32_t rounded = (bytes + POOL_ALIGN - 1u) & ~(POOL_ALIGN - 1u);
     void *block;
-    if (rounded < bytes || rounded > gl->pool_bytes - gl->pool_used)
+    /* a list being compiled owns the top of the pool until glEndList (es_list.c) */
+    if (gl->compiling || rounded < bytes || rounded > gl->pool_bytes - gl->pool_used)
         return NULL;
     block = gl->pool + gl->pool_used;
     gl->pool_used += rounded;

@@ -114,7 +114,7 @@ typedef struct fxgl_context {
     uint16_t batch_count;
     uint8_t prim_skipped;               /* a mode fixel cannot draw: vertices dropped */
     fxgl_vertex batch[FXGL_CFG_BATCH];
-    uint16_t batch_index[FXGL_CFG_BATCH / 4 * 6];
+    uint16_t batch_index[3 * FXGL_CFG_BATCH];   /* a quad strip or polygon of n: 3n - 6 */
     /* display lists */
     uint32_t list_base, next_list_name;
     uint32_t compiling;                 /* slot + 1 of the list being compiled, 0 none */
