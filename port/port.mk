@@ -52,6 +52,10 @@ $(PORT_OUT)/image_io.o: tools/harness/image_io.cpp tools/harness/image_io.h
 	@mkdir -p $(dir $@)
 	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
 
+$(PORT_OUT)/output_file.o: tools/harness/output_file.cpp tools/harness/output_file.h
+	@mkdir -p $(dir $@)
+	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
+
 # ---- the Linux transport against one libgpiod, selected by pkg-config -----------------
 $(PORT_OUT)/linux-sys.o: port/linux.c $(PORT_HDR)
 	@mkdir -p $(dir $@)
@@ -83,9 +87,9 @@ $(PORT_OUT)/test_linux-v2: $(PORT_OUT)/linux-v2.o $(PORT_TEST_LINUX_DEPS)
 
 # ---- emulator tests ----------------------------------------------------------------------
 $(PORT_OUT)/test_port: tests/port/test_port.c tests/port/port_test.h $(PORT_LIB) $(LIB) \
-                       $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o
+                       $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o $(PORT_OUT)/output_file.o
 	$(CC) $(PORT_CFLAGS) -Itests/port -c tests/port/test_port.c -o $(PORT_OUT)/test_port.o
-	$(CXX) $(PORT_OUT)/test_port.o $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o $(PORT_LIB) $(LIB) \
+	$(CXX) $(PORT_OUT)/test_port.o $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o $(PORT_OUT)/output_file.o $(PORT_LIB) $(LIB) \
 	  $(OIIO_LIBS) -lpthread -o $@
 
 # The same tests with the port and the core under ASan + UBSan (no PNG read-back).

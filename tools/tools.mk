@@ -11,7 +11,7 @@ TOOLS_HDR     := $(wildcard tools/harness/*.h) $(wildcard include/*.h)
 tool_obj       = $(patsubst %,$(TOOLS_OBJ_DIR)/%.o,$(1))
 
 TOOLS_COMMON  := $(call tool_obj,passfile pixels)
-TOOLS_IMAGE   := $(call tool_obj,image_io)
+TOOLS_IMAGE   := $(call tool_obj,image_io output_file)
 
 # include/ holds fixel's own <GL/gl.h> (libfixel-gl): the tools include fixel's headers
 # with quotes only, so include/ is a quote path here and <GL/gl.h> stays the system's

@@ -5,7 +5,7 @@
 // write(2), the fsync(2) and the close(2) are checked; only then is the temporary
 // renamed over the destination (a destination that is a device or a FIFO, /dev/full
 // say, is written in place instead: it cannot be renamed over).  The code is in
-// tools/harness/image_io.cpp, the one object every writing tool already links.  On any
+// tools/harness/output_file.cpp, which every writing tool links.  On any
 // failure the temporary is removed, the destination is left as it was, the message is
 // "DEST: strerror(errno)" and errno keeps the cause.
 //

@@ -12,7 +12,8 @@ LM_LIB_SRC  := $(filter-out $(LM_DIR)/main.cpp,$(wildcard $(LM_DIR)/*.cpp))
 LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/harness/image_io.h
 # No fused multiply-adds: the same bake on every architecture the compiler targets.
 LM_CXXFLAGS  = $(HOST_CXXFLAGS) -I$(LM_DIR) -ffp-contract=off -pthread
-LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/image_io.o
+LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/image_io.o \
+               $(LM_OUT)/obj/output_file.o
 LM_TEST_SRC := tests/lightmap/test_lightmap.cpp
 
 $(LM_OUT)/obj/%.o: $(LM_DIR)/%.cpp $(LM_HDR)
@@ -20,6 +21,10 @@ $(LM_OUT)/obj/%.o: $(LM_DIR)/%.cpp $(LM_HDR)
 	$(CXX) $(LM_CXXFLAGS) -c $< -o $@
 
 $(LM_OUT)/obj/image_io.o: tools/harness/image_io.cpp tools/harness/image_io.h
+	@mkdir -p $(dir $@)
+	$(CXX) $(LM_CXXFLAGS) -c $< -o $@
+
+$(LM_OUT)/obj/output_file.o: tools/harness/output_file.cpp tools/harness/output_file.h
 	@mkdir -p $(dir $@)
 	$(CXX) $(LM_CXXFLAGS) -c $< -o $@
 
@@ -41,7 +46,7 @@ $(LM_OUT)/san/test_lightmap.o: $(LM_TEST_SRC) $(LM_HDR)
 	@mkdir -p $(dir $@)
 	$(CXX) $(LM_CXXFLAGS) -O1 $(SAN) -c $< -o $@
 
-$(LM_OUT)/lightmap-test-san: $(LM_OUT)/san/test_lightmap.o $(LM_SAN_OBJ) $(LM_OUT)/obj/image_io.o
+$(LM_OUT)/lightmap-test-san: $(LM_OUT)/san/test_lightmap.o $(LM_SAN_OBJ) $(LM_OUT)/obj/image_io.o $(LM_OUT)/obj/output_file.o
 	$(CXX) $(LM_CXXFLAGS) $(SAN) $^ $(OIIO_LIBS) -o $@
 
 .PHONY: lightmap-test lightmap-demo lightmap-e2e
