@@ -72,5 +72,7 @@ gl-test: $(GL_OUT)/glcompare $(foreach p,$(GL_PROGS),$(GL_OUT)/mesa/$(p) $(GL_OU
 	sh tests/gl/run-programs $(GL_OUT) tests/gl/budgets.txt $(GL_PROGS)
 
 # The API's own checks (errors, glGet, texture objects, lists, OSMesa calls): no Mesa.
-$(GL_OUT)/test_gl_api: tests/gl/test_gl_api.c $(GL_LIB) $(OSMESA_LIB) $(LIB) $(GL_HDR)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror -Iinclude $(SAN) $< $(OSMESA_LIB) $(GL_LIB) $(LIB) -lm -o $@
+# The GL layer is compiled into it under ASan + UBSan (the core as the plain library).
+$(GL_OUT)/test_gl_api: tests/gl/test_gl_api.c $(GL_SRC) gl/osmesa.c $(GL_HDR) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror -Iinclude -Igl $(SAN) $< $(GL_SRC) gl/osmesa.c $(LIB) -lm -o $@

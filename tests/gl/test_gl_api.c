@@ -1,0 +1,291 @@
+/* libfixel-gl and libfixel-osmesa on their own (no Mesa): GL errors, glGet, texture
+ * objects and the pool, display lists, primitive assembly across batch boundaries, and
+ * the OSMesa calls (formats, Y_UP, ROW_LENGTH, depth buffer, refusals).  Built with
+ * ASan + UBSan by make gl-test. */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <GL/fxgl.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static int failures;
+#define CHECK(cond) do { if (!(cond)) { printf("FAIL %s:%d: %s\n", __FILE__, __LINE__, #cond); failures++; } } while (0)
+
+#define W 64
+#define H 48
+static unsigned char px[W * H * 4], px2[W * H * 4];
+
+static OSMesaContext make(GLenum format, GLint depth, GLint stencil, GLint accum, void *buf, GLenum type)
+{
+    OSMesaContext c = OSMesaCreateContextExt(format, depth, stencil, accum, NULL);
+    CHECK(c != NULL);
+    CHECK(OSMesaMakeCurrent(c, buf, type, W, H) == GL_TRUE);
+    return c;
+}
+
+static void errors_and_get(void)
+{
+    GLint v[4];
+    GLfloat m[16];
+    OSMesaContext c = make(OSMESA_RGBA, 16, 8, 16, px, GL_UNSIGNED_BYTE);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glEnable(0x1234);
+    glEnable(GL_DEPTH_TEST);            /* the first error is kept until read */
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK(glIsEnabled(GL_DEPTH_TEST) == GL_TRUE);
+    glBegin(GL_LINES);                  /* fixel draws triangles only: docs/gl.md */
+    glVertex2f(0, 0);
+    glEnd();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glEnd();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glPushAttrib(GL_ALL_ATTRIB_BITS);   /* listed as not implemented */
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glGetIntegerv(GL_VIEWPORT, v);
+    CHECK(v[0] == 0 && v[1] == 0 && v[2] == W && v[3] == H);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, v);
+    CHECK(v[0] == 2048);
+    glGetIntegerv(GL_STENCIL_BITS, v);
+    CHECK(v[0] == 8);
+    glGetIntegerv(GL_DEPTH_BITS, v);
+    CHECK(v[0] == 24);                  /* 16 with a stencil buffer is 24, as OSMesa */
+    glMatrixMode(GL_MODELVIEW);
+    glTranslatef(1.0f, 2.5f, -3.0f);
+    glGetFloatv(GL_MODELVIEW_MATRIX, m);
+    CHECK(m[12] == 1.0f && m[13] == 2.5f && m[14] == -3.0f && m[15] == 1.0f);
+    glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, m);
+    CHECK(m[0] == 0.25f && m[1] == 0.5f && m[2] == 0.75f && m[3] == 1.0f);
+    glGetIntegerv(0x9999, v);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glViewport(0, 0, -1, 4);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glGetIntegerv(GL_VIEWPORT, v);
+    CHECK(v[2] == W);                   /* the failed call changed nothing */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    CHECK(px[0] == 64 && px[1] == 128 && px[2] == 191 && px[3] == 255);
+    CHECK(strcmp((const char *)glGetString(GL_VERSION), "1.3 fixel") == 0);
+    OSMesaDestroyContext(c);
+    CHECK(OSMesaGetCurrentContext() == NULL);
+}
+
+static void textures(void)
+{
+    GLuint t[3];
+    static unsigned char texels[8 * 8 * 4];
+    GLint bound;
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    glGenTextures(3, t);
+    CHECK(t[0] != t[1] && t[1] != t[2] && t[0] != 0);
+    CHECK(glIsTexture(t[0]) == GL_FALSE);     /* a name is an object once bound */
+    glBindTexture(GL_TEXTURE_2D, t[1]);
+    CHECK(glIsTexture(t[1]) == GL_TRUE);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    CHECK(bound == (GLint)t[1]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    CHECK(glGetError() == GL_INVALID_VALUE);  /* borders: none */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_FLOAT, texels);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glDeleteTextures(1, &t[1]);
+    CHECK(glIsTexture(t[1]) == GL_FALSE);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    CHECK(bound == 0);                        /* deleting the bound object binds 0 */
+    OSMesaDestroyContext(c);
+}
+
+/* A caller pool too small for a texture: GL_OUT_OF_MEMORY, the object stays as it was. */
+static void pool_limits(void)
+{
+    static fxgl_context gl;
+    static unsigned char pool[512], color[16 * 16 * 4], texels[16 * 16 * 4];
+    fx_buffer b;
+    GLuint t = 5;
+    fxgl_context *before = fxgl_current();
+    fxgl_init(&gl, pool, sizeof pool);
+    CHECK(fx_buffer_init(&b, FX_RGBA8888, 16, 16, color, sizeof color) == FX_NO_ERROR);
+    fxgl_attach(&gl, &b, NULL, NULL, NULL);
+    fxgl_make_current(&gl);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    CHECK(glGetError() == GL_NO_ERROR);       /* 256 bytes fit */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    CHECK(glGetError() == GL_OUT_OF_MEMORY);  /* 1024 do not */
+    CHECK(gl.pool_used <= sizeof pool);
+    fxgl_make_current(before);
+}
+
+/* Draws a long strip, fan and polygon (several batches each) and the same
+ * triangles one by one: the images must be identical (batch carry, winding, culling). */
+static void draw_long(GLenum mode, int n, int as_triangles)
+{
+    int i;
+    double x[400], y[400];
+    for (i = 0; i < n; i++) {
+        double a = 2.0 * 3.14159265358979 * i / n;
+        if (mode == GL_TRIANGLE_FAN || mode == GL_POLYGON) {
+            x[i] = i == 0 ? 0.0 : 0.9 * cos(a);
+            y[i] = i == 0 ? 0.0 : 0.9 * sin(a);
+        } else {
+            x[i] = -0.95 + 1.9 * (double)(i / 2) / (double)(n / 2);
+            y[i] = (i & 1) ? -0.4 + 0.2 * cos(a * 3) : 0.4 + 0.2 * sin(a * 5);   /* counter-clockwise */
+        }
+    }
+    if (!as_triangles) {
+        glBegin(mode);
+        for (i = 0; i < n; i++) {
+            glColor3f((float)(i % 7) / 28.0f, (float)(i % 5) / 20.0f, 0.125f);
+            glVertex2d(x[i], y[i]);
+        }
+        glEnd();
+        return;
+    }
+    glBegin(GL_TRIANGLES);
+    for (i = 0; i + 2 < n; i++) {
+        int v[3], k;
+        if (mode == GL_TRIANGLE_STRIP) {
+            v[0] = (i & 1) ? i + 1 : i; v[1] = (i & 1) ? i : i + 1; v[2] = i + 2;
+        } else {
+            v[0] = mode == GL_POLYGON ? i + 1 : 0; v[1] = mode == GL_POLYGON ? i + 2 : i + 1;
+            v[2] = mode == GL_POLYGON ? 0 : i + 2;
+        }
+        for (k = 0; k < 3; k++) {
+            glColor3f((float)(v[k] % 7) / 28.0f, (float)(v[k] % 5) / 20.0f, 0.125f);
+            glVertex2d(x[v[k]], y[v[k]]);
+        }
+    }
+    glEnd();
+}
+
+static void batches(void)
+{
+    static const GLenum modes[3] = { GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_POLYGON };
+    int m, shade;
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 0, 0, 0, px2, GL_UNSIGNED_BYTE);
+    for (shade = 0; shade < 2; shade++)
+        for (m = 0; m < 3; m++) {
+            int k;
+            for (k = 0; k < 2; k++) {
+                OSMesaMakeCurrent(k ? c2 : c, k ? px2 : px, GL_UNSIGNED_BYTE, W, H);
+                glShadeModel(shade ? GL_FLAT : GL_SMOOTH);
+                glEnable(GL_CULL_FACE);
+                /* additive: a triangle drawn twice or missed changes the image */
+                glEnable(GL_BLEND);
+                glBlendFunc(GL_ONE, GL_ONE);
+                glClear(GL_COLOR_BUFFER_BIT);
+                draw_long(modes[m], 301, k);
+                glFinish();
+            }
+            CHECK(glGetError() == GL_NO_ERROR);
+            if (memcmp(px, px2, sizeof px) != 0)
+                printf("FAIL batches: mode 0x%x shade %d differs from its triangles\n", modes[m], shade);
+            failures += memcmp(px, px2, sizeof px) != 0;
+        }
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
+static void lists(void)
+{
+    GLuint l;
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    l = glGenLists(2);
+    glNewList(l, GL_COMPILE);
+    glColor3f(1.0f, 0.0f, 0.0f);
+    glRectf(-1.0f, -1.0f, 0.0f, 1.0f);
+    glEndList();
+    glNewList(l + 1, GL_COMPILE);
+    glCallList(l);
+    glTranslatef(1.0f, 0.0f, 0.0f);
+    glCallList(l);
+    glEndList();
+    glFinish();
+    CHECK(px[0] == 0);                      /* GL_COMPILE drew nothing */
+    glCallList(l + 1);
+    glFinish();
+    CHECK(px[0] == 255 && px[4 * (W - 1)] == 255);   /* both halves */
+    glNewList(l, GL_COMPILE);
+    glNewList(l + 1, GL_COMPILE);
+    CHECK(glGetError() == GL_INVALID_OPERATION);      /* no nesting of glNewList */
+    glEndList();
+    glDeleteLists(l, 2);
+    CHECK(glIsList(l) == GL_FALSE && glIsList(l + 1) == GL_FALSE);
+    OSMesaDestroyContext(c);
+}
+
+static void osmesa_formats(void)
+{
+    static unsigned char rows[W * H * 4 + W * 4];
+    static unsigned short rgb565[W * H];
+    GLint v, w, h, bpv;
+    void *depth;
+    OSMesaContext c;
+    CHECK(OSMesaCreateContextExt(OSMESA_COLOR_INDEX, 0, 0, 0, NULL) == NULL);
+    c = OSMesaCreateContextExt(OSMESA_BGRA, 16, 0, 0, NULL);
+    CHECK(OSMesaMakeCurrent(c, px, GL_UNSIGNED_SHORT, W, H) == GL_FALSE);   /* wrong type */
+    CHECK(OSMesaGetCurrentContext() == NULL);
+    CHECK(OSMesaMakeCurrent(c, px, GL_UNSIGNED_BYTE, W, H) == GL_TRUE);
+    OSMesaGetIntegerv(OSMESA_WIDTH, &v);
+    CHECK(v == W);
+    OSMesaGetIntegerv(OSMESA_FORMAT, &v);
+    CHECK(v == OSMESA_BGRA);
+    glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
+    glClearDepth(0.5);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* the bottom row red: with Y_UP row 0 of the buffer is the bottom */
+    glScissor(0, 0, W, 1);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glFinish();
+    CHECK(px[0] == 255 && px[1] == 0 && px[2] == 0);        /* B G R A: blue */
+    CHECK(px[4 * W] == 0 && px[4 * W + 1] == 128 && px[4 * W + 2] == 255);
+    CHECK(OSMesaGetDepthBuffer(c, &w, &h, &bpv, &depth) == GL_TRUE);
+    CHECK(w == W && h == H && bpv == 2 && ((unsigned short *)depth)[0] == 32768);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    glFinish();
+    CHECK(px[4 * W * (H - 1)] == 255 && px[0] == 0);        /* now the last row is the bottom */
+    OSMesaPixelStore(OSMESA_Y_UP, 1);
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, W + 1);
+    memset(rows, 7, sizeof rows);
+    CHECK(OSMesaMakeCurrent(c, rows, GL_UNSIGNED_BYTE, W, H) == GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    CHECK(rows[4 * W] == 7 && rows[4 * (W + 1)] == 255);    /* the padding pixel kept */
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, 0);
+    OSMesaDestroyContext(c);
+
+    c = OSMesaCreateContextExt(OSMESA_RGB_565, 0, 0, 0, NULL);
+    CHECK(OSMesaMakeCurrent(c, rgb565, GL_UNSIGNED_SHORT_5_6_5, W, H) == GL_TRUE);
+    glClearColor(1.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    CHECK(rgb565[0] == 0xF81F);
+    OSMesaDestroyContext(c);
+}
+
+int main(void)
+{
+    errors_and_get();
+    textures();
+    pool_limits();
+    batches();
+    lists();
+    osmesa_formats();
+    if (failures) {
+        printf("test_gl_api: %d failures\n", failures);
+        return 1;
+    }
+    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats pass\n");
+    return 0;
+}
