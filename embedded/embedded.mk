@@ -119,7 +119,7 @@ $(EMB)/avr/report.txt: $(CORE_SRC) $(wildcard src/*.h) include/fixel.h $(EMB_SCR
 # FX_CFG_* options the core is asked to honour: each built once on the flash target to
 # show what leaving the feature out saves (reported as "not honoured" while no source
 # mentions the option).
-EMB_CFG_OPTIONS := FX_CFG_STENCIL FX_CFG_BLEND FX_CFG_TEXTURE FX_CFG_FOG FX_CFG_ACCUM FX_CFG_BAND
+EMB_CFG_OPTIONS := FX_CFG_STENCIL FX_CFG_BLEND FX_CFG_TEXTURE FX_CFG_FOG FX_CFG_ACCUM FX_CFG_BAND FX_CFG_LIGHTING
 EMB_CFG_HONOURED := $(foreach o,$(EMB_CFG_OPTIONS),$(if $(shell grep -l '$(o)' $(CORE_SRC) $(wildcard src/*.h) include/fixel.h 2>/dev/null),$(o)))
 define EMB_CFG_TEMPLATE
 $(EMB)/cfg-$(1)/core/%.o: src/%.c $$(wildcard src/*.h) $(wildcard include/*.h)

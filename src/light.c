@@ -25,11 +25,14 @@
 #define SPOT_NONE FX_FIXED(180)
 #define MAX_EXPONENT FX_FIXED(128)          /* spot exponent and shininess, as GL */
 #define MAX_CUTOFF FX_FIXED(90)
-/* Light times material colours are held to +-1024 and lighting factors (attenuation
- * times spot times n.L or the specular power) to 128 (INT32_MAX with FX_LV_FRAC bits),
- * so a light's three terms stay below 2^34 in S15.16 and the sum of all of them in
- * int64; either bound is only met where the colour saturates (docs/lighting.md). */
-#define PRODUCT_MAX FX_FIXED(1024)
+/* Colours are summed with PRODUCT_FRAC fraction bits (2^-20 rounding per term instead of
+ * S15.16's 2^-16).  Light times material colours are held to +-1024 and lighting
+ * factors (attenuation times spot times n.L or the specular power) to 128 (INT32_MAX
+ * with FX_LV_FRAC bits), so a term stays below 2^61 before its shift and the sum of all
+ * of them in int64; either bound is only met where the colour saturates
+ * (docs/lighting.md). */
+#define PRODUCT_FRAC 20
+#define PRODUCT_MAX ((int64_t)1024 << PRODUCT_FRAC)
 /* An attenuation denominator at or above 2^40 (S15.16: 2^56) gives att 0: the light's
  * contribution is below 2^-30 of its colour. */
 #define DENOM_MAX ((uint64_t)1 << 56)
@@ -100,20 +103,21 @@ static const uint32_t exp2_bits[24] = {
     1073743244u, 1073742534u, 1073742179u, 1073742001u, 1073741913u, 1073741868u,
 };
 
-/* log2 of x / 2^FX_LV_FRAC (x > 0) with 24 fraction bits, in [-24, 7]: the integer part
- * from x's length, the fraction bit by bit from the mantissa m in [1, 2) (2^30 == 1):
- * squaring m doubles its logarithm, whose next bit is 1 when m^2 reaches 2.  Each
- * squaring rounds down by under 2^-30, which moves the result by under 2^-29. */
-static int32_t log2_lv(uint32_t x)
+/* log2 of x / 2^FX_LV_FRAC (x > 0) with LOG_FRAC fraction bits, in [-24, 7]: the
+ * integer part from x's length, the fraction bit by bit from the mantissa m in [1, 2)
+ * (2^30 == 1): squaring m doubles its logarithm, whose next bit is 1 when m^2 reaches
+ * 2.  Each squaring rounds down by under 2^-30, which moves the result by under 2^-29. */
+#define LOG_FRAC 30
+static int64_t log2_lv(uint32_t x)
 {
     unsigned b = fx_bits32(x), i;            /* 1..31: x is a positive int32 */
-    int32_t result = ((int32_t)b - 1 - FX_LV_FRAC) * LV_ONE;
+    int64_t result = ((int64_t)b - 1 - FX_LV_FRAC) * ((int64_t)1 << LOG_FRAC);
     uint64_t m = (uint64_t)x << (31u - b);   /* [2^30, 2^31) */
-    for (i = 1; i <= 24; i++) {
+    for (i = 1; i <= LOG_FRAC; i++) {
         m = (m * m) >> 30;                   /* below 2^32 */
         if (m >= ((uint64_t)1 << 31)) {
             m >>= 1;
-            result += (int32_t)1 << (24u - i);
+            result += (int64_t)1 << (LOG_FRAC - i);
         }
     }
     return result;
@@ -139,12 +143,14 @@ static int32_t exp2_lv(int64_t y)
 }
 
 /* x^e for x >= 0 (FX_LV_FRAC bits) and e in [0, 128] (S15.16), as 2^(e log2 x); x^0 is
- * 1, as GL's LIT gives with shininess 0.  Relative error below 1e-5 (docs/lighting.md). */
+ * 1, as GL's LIT gives with shininess 0.  Within 2.5e-7, and 1e-6 relative from 1/16 up
+ * (docs/lighting.md). */
 int32_t fx_light_pow(int32_t x, fx_fixed e)
 {
     if (e == 0) return LV_ONE;
     if (x <= 0) return 0;
-    return exp2_lv(fx_shr64((int64_t)e * log2_lv((uint32_t)x), 16));
+    /* e (S15.16, up to 2^23) times log2 x (below 2^35): below 2^58 */
+    return exp2_lv(fx_shr64((int64_t)e * log2_lv((uint32_t)x), 16 + LOG_FRAC - 24));
 }
 
 /* ---- state -------------------------------------------------------------------------- */
@@ -463,54 +469,61 @@ static void set_normal_matrix(fx_light_work *w, const int64_t v[9], int exp)
     w->normal_shift = (int16_t)-(exp + shift);
 }
 
-/* The inverse transpose N of the modelview's upper 3x3 A, from the stack's mantissas
- * (A_ij = m[4 j + i] 2^-(16 + sh_j)) so scaled models keep their precision: N = cof(A) /
- * det(A).  The mantissas halved (below 2^30) keep the cofactors below 2^61; the
- * determinant takes them shifted by 30.  A cofactor's column exponent is the other two
- * columns', so N_ij = (cof_ij / det') 2^(sh_j - 15) with det' = det / 2^30 of the
- * halved mantissas; det' is brought to [2^30, 2^31) (det' = det'' 2^dshift) and the
- * cofactors up to [2^60, 2^61) (times 2^up) before dividing, so each quotient keeps 30
- * significant bits and N_ij = q_ij 2^(sh_j - 15 - dshift - up).  A singular matrix
+/* The inverse transpose N of the modelview's upper 3x3 A from the stack's mantissas
+ * (A_ij = m[4 j + i] 2^-(16 + sh_j)), so scaled models keep their precision: N = cof(A) /
+ * det(A).  Each column's mantissas are first brought to [2^29, 2^30) (a_ij = A_ij
+ * 2^e_j), so the cofactors stay below 2^61; the cofactor of (i, j) is made of the two
+ * other columns, so N_ij = (cof_ij / D) 2^e_j with D = det(a).  D is summed from the
+ * cofactors shifted by cs (below 2^31) and brought to [2^30, 2^31) (dshift), the
+ * cofactors up to [2^60, 2^61) (up) before dividing: each quotient q keeps 30
+ * significant bits and N_ij = q_ij 2^(e_j - cs - dshift - up).  A singular matrix
  * gives N = I. */
 static void normal_matrix(const fx_context *ctx, fx_light_work *w)
 {
     const fx_matrix_stack *mv = &ctx->modelview;
     const fx_fixed *m = mv->m[mv->top];
     const int8_t *sh = mv->shift[mv->top];
-    int64_t a[3][3], cof[9], v[9], det = 0, q[9];
-    uint64_t top = 0, dtop;
-    int up, dshift, col_exp[3], exp;
+    int64_t a[3][3], cof[9], v[9], det = 0;
+    uint64_t top = 0;
+    int e[3], cs, dshift, up, col_exp[3], exp = INT32_MIN;
     unsigned i, j;
-    for (i = 0; i < 3; i++)
-        for (j = 0; j < 3; j++)
-            a[i][j] = fx_shr32(m[4 * j + i], 1);
+    for (j = 0; j < 3; j++) {
+        uint64_t col_top = 0;
+        int s;
+        for (i = 0; i < 3; i++)
+            if (abs64(m[4 * j + i]) > col_top) col_top = abs64(m[4 * j + i]);
+        s = (int)bits64(col_top) - 30;
+        for (i = 0; i < 3; i++)
+            a[i][j] = s >= 0 ? fx_shr32(m[4 * j + i], (unsigned)s)
+                             : (int64_t)m[4 * j + i] * ((int64_t)1 << -s);
+        e[j] = 16 + sh[j] - s;
+    }
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++) {
             unsigned i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
             cof[3 * i + j] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
             if (abs64(cof[3 * i + j]) > top) top = abs64(cof[3 * i + j]);
         }
+    cs = (int)bits64(top) > 31 ? (int)bits64(top) - 31 : 0;
     for (j = 0; j < 3; j++)
-        det += a[0][j] * fx_shr64(cof[j], 30);
+        det += a[0][j] * fx_shr64(cof[j], (unsigned)cs);   /* each below 2^61 */
     if (det == 0) {
         memset(v, 0, sizeof v);
         v[0] = v[4] = v[8] = 1;
         set_normal_matrix(w, v, 0);
         return;
     }
-    dtop = abs64(det);
-    dshift = (int)bits64(dtop) - 31;
+    dshift = (int)bits64(abs64(det)) - 31;
     det = dshift >= 0 ? fx_shr64(det, (unsigned)dshift) : det * ((int64_t)1 << -dshift);
     up = 61 - (int)bits64(top);
-    exp = INT32_MIN;
     for (j = 0; j < 3; j++) {
-        col_exp[j] = sh[j] - 15 - dshift - up;
+        col_exp[j] = e[j] - cs - dshift - up;
         if (col_exp[j] > exp) exp = col_exp[j];
     }
     for (i = 0; i < 9; i++) {
         int down = exp - col_exp[i % 3];
-        q[i] = fx_div_round64(cof[i] * ((int64_t)1 << up), det);   /* below 2^31 */
-        v[i] = down >= 63 ? 0 : fx_shr64(q[i], (unsigned)down);
+        int64_t q = fx_div_round64(cof[i] * ((int64_t)1 << up), det);   /* below 2^31 */
+        v[i] = down >= 63 ? 0 : fx_shr64(q, (unsigned)down);
     }
     set_normal_matrix(w, v, exp);
 }
@@ -660,13 +673,17 @@ static void material_of(const fx_lighting *l, uint32_t face, const fx_fixed *ver
     }
 }
 
-/* Light colour times material colour, S15.16, held to +-PRODUCT_MAX. */
+/* Light colour times material colour (S15.16 each) with PRODUCT_FRAC bits, held to
+ * +-PRODUCT_MAX. */
 static int64_t product(fx_fixed a, fx_fixed b)
 {
-    return fx_clamp64(fx_shr64((int64_t)a * b + 32768, 16), -PRODUCT_MAX, PRODUCT_MAX);
+    const unsigned shift = 32 - PRODUCT_FRAC;
+    int64_t p = fx_shr64((int64_t)a * b + ((int64_t)1 << (shift - 1)), shift);
+    return p < -PRODUCT_MAX ? -PRODUCT_MAX : (p > PRODUCT_MAX ? PRODUCT_MAX : p);
 }
 
-/* acc += light colour * material colour * factor (FX_LV_FRAC bits) on r, g, b. */
+/* acc += light colour * material colour * factor (FX_LV_FRAC bits) on r, g, b, with
+ * PRODUCT_FRAC bits. */
 static void add_term(int64_t acc[3], const fx_fixed *light, const fx_fixed *mat, int32_t factor)
 {
     unsigned c;
@@ -690,7 +707,7 @@ static int32_t attenuation(const fx_light_source *s, uint64_t d)
     denom = denom >= DENOM_MAX || t2 >= DENOM_MAX ? DENOM_MAX : denom + t2;
     if (denom >= DENOM_MAX) return 0;
     if (denom == 0) return INT32_MAX;
-    return cap_factor((int64_t)(((uint64_t)1 << (16 + FX_LV_FRAC)) / denom));
+    return cap_factor((int64_t)((((uint64_t)1 << (16 + FX_LV_FRAC)) + denom / 2) / denom));
 }
 
 /* What one vertex needs of the draw for the lit colour. */
@@ -746,10 +763,13 @@ static void add_light(const fx_lighting *l, const fx_light_work *w, uint32_t i,
     add_term(acc, s->specular, m->specular, specular);
 }
 
-/* S15.16 colour channel clamped to [0, 1], in the pipeline's colour units. */
+/* A colour channel with PRODUCT_FRAC bits clamped to [0, 1], in the pipeline's colour
+ * units (1.0 is 255 << 16), rounded. */
 static int32_t to_pipeline(int64_t c)
 {
-    return fx_clamp64(c, 0, FX_ONE) * 255;
+    const int64_t one = (int64_t)1 << PRODUCT_FRAC;
+    int64_t clamped = c < 0 ? 0 : (c > one ? one : c);
+    return (int32_t)fx_shr64(clamped * 255 + ((int64_t)1 << (PRODUCT_FRAC - 17)), PRODUCT_FRAC - 16);
 }
 
 /* The lit colour of triangle corner k on `face`; rgba holds the vertex colour
@@ -774,11 +794,12 @@ static void light_corner(const fx_context *ctx, uint32_t k, uint32_t face, int32
         fx_unit_vector(e, v.eye_dir);
     }
     for (c = 0; c < 3; c++)
-        acc[c] = (int64_t)m.emission[c] + product(m.ambient[c], l->model_ambient[c]);
+        acc[c] = (int64_t)m.emission[c] * (1 << (PRODUCT_FRAC - 16)) +
+                 product(m.ambient[c], l->model_ambient[c]);
     for (i = 0; i < FX_MAX_LIGHTS; i++)
         if (l->lights & (1u << i)) add_light(l, w, i, &v, &m, acc);
     for (c = 0; c < 3; c++) rgba[c] = to_pipeline(acc[c]);
-    rgba[3] = to_pipeline(m.diffuse[3]);
+    rgba[3] = to_pipeline((int64_t)m.diffuse[3] * (1 << (PRODUCT_FRAC - 16)));
 }
 
 /* 1 if the triangle faces back: the sign of det(x y w) of its clip positions is the

@@ -1,5 +1,5 @@
 /* The core built with FX_CFG_STENCIL, FX_CFG_FOG, FX_CFG_ACCUM, FX_CFG_BAND,
- * FX_CFG_TEXTURE and FX_CFG_BLEND at 0:
+ * FX_CFG_TEXTURE, FX_CFG_BLEND and FX_CFG_LIGHTING at 0:
  * the left-out calls report FX_INVALID_OPERATION (or an invalid enum for their
  * capabilities), change nothing, and the rest still draws. */
 #include <string.h>
@@ -56,6 +56,26 @@ int main(void)
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
     fx_logic_op(&ctx, FX_XOR);
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+    {
+        const fx_lighting before = ctx.lighting;
+        fx_fixed p[4] = {0, 0, FX_ONE, 0};
+        fx_enable(&ctx, FX_LIGHTING);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
+        fx_enable(&ctx, FX_LIGHT0);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
+        fx_enable(&ctx, FX_NORMALIZE);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
+        fx_light(&ctx, FX_LIGHT0, FX_POSITION, p);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        fx_material(&ctx, FX_FRONT, FX_DIFFUSE, p);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        fx_normal(&ctx, 0, FX_ONE, 0);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        fx_normal_array(&ctx, FX_FIXED_TYPE, 0, 1, 0, p);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        CHECK(memcmp(&before, &ctx.lighting, sizeof before) == 0);
+        CHECK_EQ(ctx.normal_array.type, 0);
+    }
     /* the rest draws */
     memset(v, 0, sizeof v);
     for (k = 0; k < 3; k++) {
