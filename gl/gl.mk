@@ -64,7 +64,7 @@ $(GL_OUT)/glcompare: tests/gl/glcompare.c
 # gl-test: the enumerant values of fixel's headers against Mesa's, the headers a
 # fixel-osmesa.pc build resolves, then each program rendered by softpipe, llvmpipe and
 # fixel and compared within its budget (tests/gl/budgets.txt).  About 30 s on 2 cores.
-gl-test: $(GL_OUT)/glcompare $(foreach p,$(GL_PROGS),$(GL_OUT)/mesa/$(p) $(GL_OUT)/fixel/$(p)) \
+gl-test: gl-es-m4 $(GL_OUT)/glcompare $(foreach p,$(GL_PROGS),$(GL_OUT)/mesa/$(p) $(GL_OUT)/fixel/$(p)) \
          $(GL_OUT)/test_gl_api
 	python3 tests/gl/check-enums include/GL/gl.h include/GL/osmesa.h
 	sh tests/gl/check-headers "$(CC)" "$(GL_PC)"
@@ -76,3 +76,39 @@ gl-test: $(GL_OUT)/glcompare $(foreach p,$(GL_PROGS),$(GL_OUT)/mesa/$(p) $(GL_OU
 $(GL_OUT)/test_gl_api: tests/gl/test_gl_api.c $(GL_SRC) gl/osmesa.c $(GL_HDR) $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror -Iinclude -Igl $(SAN) $< $(GL_SRC) gl/osmesa.c $(LIB) -lm -o $@
+
+# ---- the ES 1.1 program on Cortex-M4 (qemu mps2-an386) against the host ------------------
+# libfixel-gl's integer part (es_*.c, FXGL_CFG_FLOAT 0) built as the core is for the M4
+# size profile, -mgeneral-regs-only proving it integer-only; a smaller context (8 texture
+# objects, 4 lists, 48-vertex batches) from static memory.  Both builds must print the
+# same "es" line (colour buffer and glReadPixels hashes).  About 5 s.
+GL_ES_CFG   := -DFXGL_CFG_FLOAT=0 -DFXGL_CFG_TEXTURES=8 -DFXGL_CFG_LISTS=4 -DFXGL_CFG_BATCH=48
+GL_M4_OBJ   := $(patsubst gl/%.c,$(GL_OUT)/m4/%.o,$(GL_ES_SRC))
+
+$(GL_OUT)/m4/%.o: gl/%.c $(GL_HDR)
+	@mkdir -p $(dir $@)
+	$(m4f_PREFIX)gcc $(GL_WARN) -Os $(m4f_ARCH) -mgeneral-regs-only -ffreestanding -fno-builtin \
+	    -ffunction-sections -fdata-sections $(GL_ES_CFG) -Iinclude -Igl -c $< -o $@
+
+$(GL_OUT)/es-m4/es.elf: tests/gl/es_m4.c $(GL_M4_OBJ) embedded/fw/semihost.c embedded/fw/startup_cm.c \
+                        embedded/fw/mps2.ld $(EMB)/m4f/libfixel.a $(EMB)/m4f/mem.o
+	@mkdir -p $(dir $@)
+	$(m4f_PREFIX)gcc $(EMB_FW_CFLAGS) -Werror -Os -g $(m4f_ARCH) $(GL_ES_CFG) -Iinclude -Iembedded -Iembedded/fw \
+	    -nostdlib -nostartfiles -Lembedded/fw -T embedded/fw/mps2.ld -Wl,--gc-sections \
+	    tests/gl/es_m4.c embedded/fw/semihost.c embedded/fw/startup_cm.c $(GL_M4_OBJ) \
+	    $(EMB)/m4f/libfixel.a $(EMB)/m4f/mem.o -lgcc -o $@
+
+$(GL_OUT)/es-m4/run.txt: $(GL_OUT)/es-m4/es.elf
+	timeout $(EMB_QEMU_TIMEOUT) $(an386_QEMU) -kernel $< > $@ 2>&1 || { cat $@; mv $@ $@.failed; exit 1; }
+
+$(GL_OUT)/es-host/es: tests/gl/es_m4.c $(GL_ES_SRC) $(GL_HDR) $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(GL_WARN) -O2 -g -DES_HOST $(GL_ES_CFG) -Iinclude -Iembedded -Igl tests/gl/es_m4.c $(GL_ES_SRC) $(LIB) -o $@
+
+$(GL_OUT)/es-host/run.txt: $(GL_OUT)/es-host/es
+	$< > $@
+
+gl-es-m4: $(GL_OUT)/es-host/run.txt $(GL_OUT)/es-m4/run.txt
+	@if [ "$$(grep '^es ' $(GL_OUT)/es-m4/run.txt)" = "$$(grep '^es ' $(GL_OUT)/es-host/run.txt)" ]; \
+	then echo "gl-es-m4: the ES 1.1 program on Cortex-M4 gives the host's bytes: $$(cat $(GL_OUT)/es-host/run.txt)"; \
+	else echo "gl-es-m4: Cortex-M4 DIFFERS from the host"; cat $(GL_OUT)/es-m4/run.txt $(GL_OUT)/es-host/run.txt; exit 1; fi
