@@ -67,7 +67,7 @@ $(GL_OUT)/glcompare: tests/gl/glcompare.c
 gl-test: gl-es-m4 $(GL_OUT)/glcompare $(foreach p,$(GL_PROGS),$(GL_OUT)/mesa/$(p) $(GL_OUT)/fixel/$(p)) \
          $(GL_OUT)/test_gl_api
 	python3 tests/gl/check-enums include/GL/gl.h include/GL/osmesa.h
-	sh tests/gl/check-headers "$(CC)" "$(GL_PC)"
+	sh tests/gl/check-headers "$(CC)" $(GL_PREFIX)/lib/pkgconfig
 	$(GL_OUT)/test_gl_api
 	sh tests/gl/run-programs $(GL_OUT) tests/gl/budgets.txt $(GL_PROGS)
 
