@@ -393,21 +393,21 @@ static inline unsigned fx_bits32(uint32_t v)
 }
 
 /* r = 2^56 / q for q in [2^24, 2^31), held below 2^32, without a 64-bit division: q
- * normalised to qn in [2^31, 2^32), a 17-bit estimate of 2^63 / qn by one 32-bit
- * division (within 2^-15, from above), one Newton step R (2 - qn R / 2^63) in 64-bit
- * products (within 2^-29), shifted back (to r's integer resolution, 2^-25 at worst).
- * Exact integers: every target gets the same r. */
+ * normalised to qn in [2^31, 2^32), an estimate y0 of 2^63 / qn by one 32-bit division
+ * (within 2^-15, below 2^32), one Newton step y0 + y0 (2^63 - qn y0) / 2^63 taken in
+ * 32-bit words: d = 2^31 - the high word of qn y0 (|d| < 2^17, 2^-31 resolution) and
+ * one signed product, within 2^-29; shifted back (to r's integer resolution, 2^-25 at
+ * worst).  The step from below 2^63 / qn stays at or below it, so y1 < 2^32 but at
+ * qn = 2^31 (y1 = 2^32 - 1 there).  Exact integers: every target gets the same r. */
 static FX_ALWAYS_INLINE uint32_t fx_persp_recip(uint32_t q)
 {
     unsigned sh = 32u - fx_bits32(q);                     /* 1..8 */
     uint32_t qn = q << sh;
-    uint64_t est = (uint64_t)(0xFFFFFFFFu / (qn >> 16)) << 15;   /* <= 2^32 */
-    /* e = 2^63 - qn est, |e| < 2^49; e / 2^20 times est stays below 2^62 */
-    uint64_t p = (uint64_t)qn * est, half = (uint64_t)1 << 63;
-    int64_t e = p >= half ? -(int64_t)(p - half) : (int64_t)(half - p);
-    int64_t rn = (int64_t)est + fx_shr64(fx_shr64(e, 20) * (int64_t)est, 43);
-    uint64_t r = (uint64_t)rn >> (7u - sh);   /* q >= 2^24: sh <= 7 */
-    return r > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)r;
+    uint32_t y0 = (0xFFFFFFFFu / (qn >> 16)) << 15;       /* in (2^31, 2^32) */
+    uint32_t hi = (uint32_t)(((uint64_t)qn * y0) >> 32);
+    int32_t d = (int32_t)(0x80000000u - hi);
+    uint32_t y1 = y0 + (uint32_t)(int32_t)fx_shr64((int64_t)(int32_t)(y0 >> 1) * d, 30);
+    return sh <= 7u ? y1 >> (7u - sh) : 0xFFFFFFFFu;   /* q >= 2^24: sh <= 7 */
 }
 
 static FX_ALWAYS_INLINE int32_t fx_persp_value(int32_t aq, uint32_t r)
