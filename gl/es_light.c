@@ -59,6 +59,29 @@ void glLightxv(GLenum light, GLenum pname, const GLfixed *params)
     fx_light(&gl->fx, l, p, params);
 }
 
+void glGetLightxv(GLenum light, GLenum pname, GLfixed *params)
+{
+    fx_enum l = fxgl_map_light(light), p = fxgl_map_light_param(pname);
+    FXGL_CTX(gl);
+    if (!l || !p || p == FX_EMISSION || p == FX_SHININESS || p == FX_AMBIENT_AND_DIFFUSE) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    fx_get_light(&gl->fx, l, p, params);
+}
+
+void glGetMaterialxv(GLenum face, GLenum pname, GLfixed *params)
+{
+    fx_enum p = fxgl_map_light_param(pname);
+    FXGL_CTX(gl);
+    if ((face != GL_FRONT && face != GL_BACK) ||
+        (p != FX_AMBIENT && p != FX_DIFFUSE && p != FX_SPECULAR && p != FX_EMISSION && p != FX_SHININESS)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    fx_get_material(&gl->fx, face == GL_FRONT ? FX_FRONT : FX_BACK, p, params);
+}
+
 void glLightx(GLenum light, GLenum pname, GLfixed param)
 {
     FXGL_CTX(gl);

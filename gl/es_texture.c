@@ -452,6 +452,53 @@ void glTexParameterx(GLenum target, GLenum pname, GLfixed param)
     glTexParameteri(target, pname, param);
 }
 
+/* GL's filter and wrap enums from fixel's: both list them in the same order. */
+static GLint gl_filter(uint16_t f)
+{
+    return f <= FX_LINEAR ? (GLint)(GL_NEAREST + (f - FX_NEAREST))
+                          : (GLint)(GL_NEAREST_MIPMAP_NEAREST + (f - FX_NEAREST_MIPMAP_NEAREST));
+}
+
+static GLint gl_wrap(uint16_t w)
+{
+    return w == FX_REPEAT ? GL_REPEAT : w == FX_CLAMP_TO_EDGE ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT;
+}
+
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
+{
+    const fxgl_texture_object *t;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    t = bound_object(gl);
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: params[0] = gl_filter(t->min_filter); break;
+    case GL_TEXTURE_MAG_FILTER: params[0] = gl_filter(t->mag_filter); break;
+    case GL_TEXTURE_WRAP_S: params[0] = gl_wrap(t->wrap_s); break;
+    case GL_TEXTURE_WRAP_T: params[0] = gl_wrap(t->wrap_t); break;
+    default: fxgl_error(gl, GL_INVALID_ENUM); break;
+    }
+}
+
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params)
+{
+    const fxgl_texture_object *t;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D || (pname != GL_TEXTURE_WIDTH && pname != GL_TEXTURE_HEIGHT)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (level < 0 || level >= FX_MAX_LEVELS) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    t = bound_object(gl);
+    /* an unspecified level is 0 x 0, as GL's */
+    params[0] = !(t->levels >> level & 1u) ? 0 : pname == GL_TEXTURE_WIDTH ? t->width[level] : t->height[level];
+}
+
 /* ---- texture environment ---------------------------------------------------------- */
 static fx_enum map_env_pname(GLenum pname)
 {

@@ -573,6 +573,83 @@ void glCopyTexImage2D(GLenum t, GLint l, GLenum i, GLint x, GLint y, GLsizei w, 
     not_implemented();
 }
 
+void glEdgeFlag(GLboolean flag) { (void)flag; not_implemented(); }
+void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer)
+{
+    (void)format; (void)stride; (void)pointer;
+    not_implemented();
+}
+void glInitNames(void) { not_implemented(); }
+void glLoadName(GLuint name) { (void)name; not_implemented(); }
+void glPushName(GLuint name) { (void)name; not_implemented(); }
+void glPopName(void) { not_implemented(); }
+void glSelectBuffer(GLsizei size, GLuint *buffer) { (void)size; (void)buffer; not_implemented(); }
+void glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer)
+{
+    (void)size; (void)type; (void)buffer;
+    not_implemented();
+}
+void glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points)
+{
+    (void)target; (void)u1; (void)u2; (void)stride; (void)order; (void)points;
+    not_implemented();
+}
+void glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+             GLint vstride, GLint vorder, const GLfloat *points)
+{
+    (void)target; (void)u1; (void)u2; (void)ustride; (void)uorder; (void)v1; (void)v2;
+    (void)vstride; (void)vorder; (void)points;
+    not_implemented();
+}
+void glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2)
+{
+    (void)un; (void)u1; (void)u2; (void)vn; (void)v1; (void)v2;
+    not_implemented();
+}
+void glEvalCoord1f(GLfloat u) { (void)u; not_implemented(); }
+void glEvalCoord2f(GLfloat u, GLfloat v) { (void)u; (void)v; not_implemented(); }
+void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
+{
+    (void)mode; (void)i1; (void)i2; (void)j1; (void)j2;
+    not_implemented();
+}
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid *pixels)
+{
+    (void)target; (void)level; (void)format; (void)type; (void)pixels;
+    not_implemented();
+}
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    (void)target; (void)level; (void)xo; (void)yo; (void)x; (void)y; (void)w; (void)h;
+    not_implemented();
+}
+void glPixelTransferf(GLenum pname, GLfloat param) { (void)pname; (void)param; not_implemented(); }
+void glPixelTransferi(GLenum pname, GLint param) { (void)pname; (void)param; not_implemented(); }
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values)
+{
+    (void)map; (void)mapsize; (void)values;
+    not_implemented();
+}
+
+/* ---- lights and materials read back (the core keeps them) ---------------------------- */
+void glGetLightfv(GLenum light, GLenum pname, GLfloat *params)
+{
+    GLfixed v[4];
+    int i;
+    glGetLightxv(light, pname, v);
+    for (i = 0; i < count_of(pname); i++)
+        params[i] = (GLfloat)float_of_fixed(v[i]);
+}
+
+void glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
+{
+    GLfixed v[4];
+    int i;
+    glGetMaterialxv(face, pname, v);
+    for (i = 0; i < count_of(pname); i++)
+        params[i] = (GLfloat)float_of_fixed(v[i]);
+}
+
 GLint glRenderMode(GLenum mode)
 {
     if (mode != GL_RENDER)

@@ -737,7 +737,36 @@ GLAPI void APIENTRY glRasterPos2i(GLint x, GLint y);
 GLAPI void APIENTRY glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
 GLAPI void APIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
+/* queries of lights, materials and texture objects */
+GLAPI void APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params);
+GLAPI void APIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params);
+GLAPI void APIENTRY glGetLightxv(GLenum light, GLenum pname, GLfixed *params);
+GLAPI void APIENTRY glGetMaterialxv(GLenum face, GLenum pname, GLfixed *params);
+GLAPI void APIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+
 /* calls GL 1.3 has that fixel does not implement: GL_INVALID_OPERATION (docs/gl.md) */
+GLAPI void APIENTRY glEdgeFlag(GLboolean flag);
+GLAPI void APIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
+GLAPI void APIENTRY glInitNames(void);
+GLAPI void APIENTRY glLoadName(GLuint name);
+GLAPI void APIENTRY glPushName(GLuint name);
+GLAPI void APIENTRY glPopName(void);
+GLAPI void APIENTRY glSelectBuffer(GLsizei size, GLuint *buffer);
+GLAPI void APIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer);
+GLAPI void APIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points);
+GLAPI void APIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1,
+                            GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);
+GLAPI void APIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+GLAPI void APIENTRY glEvalCoord1f(GLfloat u);
+GLAPI void APIENTRY glEvalCoord2f(GLfloat u, GLfloat v);
+GLAPI void APIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+GLAPI void APIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid *pixels);
+GLAPI void APIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                                        GLint y, GLsizei width, GLsizei height);
+GLAPI void APIENTRY glPixelTransferf(GLenum pname, GLfloat param);
+GLAPI void APIENTRY glPixelTransferi(GLenum pname, GLint param);
+GLAPI void APIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
 GLAPI void APIENTRY glPushAttrib(GLbitfield mask);
 GLAPI void APIENTRY glPopAttrib(void);
 GLAPI void APIENTRY glLineStipple(GLint factor, GLushort pattern);

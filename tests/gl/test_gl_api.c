@@ -43,6 +43,18 @@ static void errors_and_get(void)
     CHECK(glGetError() == GL_INVALID_OPERATION);
     glPushAttrib(GL_ALL_ATTRIB_BITS);   /* listed as not implemented */
     CHECK(glGetError() == GL_INVALID_OPERATION);
+    glInitNames();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    {
+        GLfloat d[4], spec[4] = { 0.5f, 0.25f, 0.125f, 1.0f };
+        glGetLightfv(GL_LIGHT0, GL_DIFFUSE, d);     /* light 0's default diffuse is white */
+        CHECK(d[0] == 1.0f && d[3] == 1.0f);
+        glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+        glGetMaterialfv(GL_FRONT, GL_SPECULAR, d);
+        CHECK(d[0] == 0.5f && d[1] == 0.25f && d[2] == 0.125f);
+        glGetMaterialfv(GL_BACK, GL_SPECULAR, d);
+        CHECK(d[0] == 0.0f);
+    }
     glGetIntegerv(GL_VIEWPORT, v);
     CHECK(v[0] == 0 && v[1] == 0 && v[2] == W && v[3] == H);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, v);
@@ -95,6 +107,18 @@ static void textures(void)
     CHECK(glGetError() == GL_NO_ERROR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
     CHECK(glGetError() == GL_INVALID_OPERATION);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_MIRRORED_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, &bound);
+    CHECK(bound == GL_MIRRORED_REPEAT);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &bound);
+    CHECK(bound == GL_LINEAR_MIPMAP_NEAREST);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &bound);
+    CHECK(bound == GL_REPEAT);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &bound);
+    CHECK(bound == 8);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &bound);
+    CHECK(bound == 0);
     glDeleteTextures(1, &t[1]);
     CHECK(glIsTexture(t[1]) == GL_FALSE);
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
