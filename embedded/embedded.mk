@@ -62,7 +62,9 @@ EMB_FLASH_BUDGET  ?= 43008
 # -O2 build with the same spans (every format's spans, FX_CFG_FAST_SPANS 2, would be
 # 102 KB at -O2: for hosts).  Both are gates on Cortex-M4: flash within
 # EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
-EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1
+# The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
+# has no room for); the speed profile keeps it.
+EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0
 EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1
 EMB_CORE_OPT_mcu   := $(EMB_PROFILE_size) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_speed := $(EMB_PROFILE_speed) -ffunction-sections -fdata-sections
@@ -119,7 +121,7 @@ $(EMB)/avr/report.txt: $(CORE_SRC) $(wildcard src/*.h) include/fixel.h $(EMB_SCR
 # FX_CFG_* options the core is asked to honour: each built once on the flash target to
 # show what leaving the feature out saves (reported as "not honoured" while no source
 # mentions the option).
-EMB_CFG_OPTIONS := FX_CFG_STENCIL FX_CFG_BLEND FX_CFG_TEXTURE FX_CFG_FOG FX_CFG_ACCUM FX_CFG_BAND FX_CFG_LIGHTING
+EMB_CFG_OPTIONS := FX_CFG_STENCIL FX_CFG_BLEND FX_CFG_TEXTURE FX_CFG_FOG FX_CFG_ACCUM FX_CFG_BAND
 EMB_CFG_HONOURED := $(foreach o,$(EMB_CFG_OPTIONS),$(if $(shell grep -l '$(o)' $(CORE_SRC) $(wildcard src/*.h) include/fixel.h 2>/dev/null),$(o)))
 define EMB_CFG_TEMPLATE
 $(EMB)/cfg-$(1)/core/%.o: src/%.c $$(wildcard src/*.h) $(wildcard include/*.h)

@@ -485,7 +485,7 @@ static void normal_matrix(const fx_context *ctx, fx_light_work *w)
     const int8_t *sh = mv->shift[mv->top];
     int64_t a[3][3], cof[9], v[9], det = 0;
     uint64_t top = 0;
-    int e[3], cs, dshift, up, col_exp[3], exp = INT32_MIN;
+    int e[3], cs, dshift, up, col_exp[3], exp;
     unsigned i, j;
     for (j = 0; j < 3; j++) {
         uint64_t col_top = 0;
@@ -516,10 +516,10 @@ static void normal_matrix(const fx_context *ctx, fx_light_work *w)
     dshift = (int)bits64(abs64(det)) - 31;
     det = dshift >= 0 ? fx_shr64(det, (unsigned)dshift) : det * ((int64_t)1 << -dshift);
     up = 61 - (int)bits64(top);
-    for (j = 0; j < 3; j++) {
+    for (j = 0; j < 3; j++)
         col_exp[j] = e[j] - cs - dshift - up;
-        if (col_exp[j] > exp) exp = col_exp[j];
-    }
+    exp = col_exp[0] > col_exp[1] ? col_exp[0] : col_exp[1];
+    if (col_exp[2] > exp) exp = col_exp[2];
     for (i = 0; i < 9; i++) {
         int down = exp - col_exp[i % 3];
         int64_t q = fx_div_round64(cof[i] * ((int64_t)1 << up), det);   /* below 2^31 */

@@ -29,6 +29,8 @@ FEATURES = [
     ("fog", ["fog.c"], "FX_CFG_FOG"),
     ("accumulation buffer", ["accum.c"], "FX_CFG_ACCUM"),
     ("band (tiled) rendering", ["band.c"], "FX_CFG_BAND"),
+    ("lighting, normals, sphere maps (FX_CFG_LIGHTING: 0 in the size profile, on in -speed)",
+     ["light.c"], None),
 ]
 PREFIX = {"rv32imc": "riscv64-unknown-elf-", "armhf": "arm-linux-gnueabihf-",
           "aarch64": "aarch64-linux-gnu-"}
