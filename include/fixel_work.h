@@ -124,6 +124,14 @@ typedef struct fx_clip_vertex {
     int32_t a[FX_ATTR_COUNT];
 } fx_clip_vertex;
 
+/* An original vertex of a triangle: its precise clip position (FX_W_FRAC fraction bits,
+ * src/fx_xform.h), from which the clipper maps it and builds its cut vertices' positions
+ * and every triangle's w (the rasterizer takes w only as ratios within a triangle, so it
+ * gets w at a common scale with as many bits as fit). */
+typedef struct fx_win_pos {
+    int64_t c[4];
+} fx_win_pos;
+
 /* A clipped polygon vertex as weights of the three triangle vertices, 1.0 ==
  * FX_BARY_ONE: 12 bytes however many attributes there are. */
 #define FX_BARY_ONE ((int32_t)1 << 30)
@@ -222,6 +230,7 @@ typedef struct fx_knot {
 typedef struct fx_work {
     fx_raster raster;                           /* the draw's prepared state */
     fx_clip_vertex clip[3];                     /* the triangle in clip space */
+    fx_win_pos clip_win[3];                     /* and its precise positions */
     fx_bary poly[FX_CLIP_MAX_VERTS];            /* the clipped polygon */
     union {
         fx_bary poly[FX_CLIP_MAX_VERTS];        /* clipping's other buffer */

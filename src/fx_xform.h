@@ -17,14 +17,9 @@ void fx_pmat_mul(const fx_fixed a[16], const int8_t ash[4], const fx_fixed b[16]
 int fx_pmat_apply(const fx_fixed m[16], const int8_t sh[4], const fx_fixed v[4],
                   fx_fixed out[4], int64_t precise[4]);
 
-/* An original vertex of a triangle: its precise clip position with FX_W_FRAC fraction
- * bits, from which the clipper maps it and builds its cut vertices' positions and every
- * triangle's w (the rasterizer takes w only as ratios within a triangle, so it gets w at
- * a common scale with as many bits as fit). */
+/* fx_win_pos (fixel_work.h): an original vertex's precise clip position with
+ * FX_W_FRAC fraction bits. */
 #define FX_W_FRAC 30
-typedef struct fx_win_pos {
-    int64_t c[4];
-} fx_win_pos;
 
 /* The current modelview rounded to S15.16. */
 void fx_modelview_fixed(const fx_context *ctx, fx_fixed out[16]);

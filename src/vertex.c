@@ -215,7 +215,7 @@ static void draw_array_triangle(const vertex_source *src, uint32_t i0, uint32_t 
                                 uint32_t i2)
 {
     fx_clip_vertex *tri = src->raster->work->clip;
-    fx_win_pos win[3];
+    fx_win_pos *win = src->raster->work->clip_win;   /* 96 bytes off the stack */
     load_vertex(src, source_element(src, i0), 0, &tri[0], &win[0]);
     load_vertex(src, source_element(src, i1), 1, &tri[1], &win[1]);
     load_vertex(src, source_element(src, i2), 2, &tri[2], &win[2]);
