@@ -28,7 +28,7 @@ HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools/harness
 OIIO_LIBS     = -lOpenImageIO -lOpenImageIO_Util
 SAN           = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: all lib check check-corpus check-qemu check-core unit unit-san unit-msan unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
+.PHONY: all lib packaging-test check check-corpus check-qemu check-core unit unit-san unit-msan unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
 
 all: lib $(if $(CROSS_COMPILE),,tools)
 
@@ -128,10 +128,19 @@ check-qemu: $(OUT)/embedded/band-host/run.txt $(OUT)/embedded/band-an386/run.txt
 	then echo "check-qemu: Cortex-M4 band frames equal the host's"; \
 	else echo "check-qemu: Cortex-M4 band frames DIFFER from the host's"; exit 1; fi
 
-test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits gl-test
+test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits gl-test packaging-test
 
 clean:
 	rm -rf $(OUT)
+
+# Packaging (issue 22, docs/packaging.md): CMake (add_subdirectory, FetchContent,
+# find_package), the Cortex-M4 toolchain file on picolibc under qemu, meson (subproject,
+# install) and the Debian packages (native, and armhf cross-built), each through a consumer
+# built from scratch in $(OUT)/packaging; the CMake, meson and Debian objects must be the
+# Makefile's (tests/packaging/run.sh).  About 8 minutes on 2 loaded cores, 4 of them
+# dpkg-buildpackage building the tools.
+packaging-test: $(LIB) $(OUT)/embedded/m4f/libfixel.a
+	sh tests/packaging/run.sh $(OUT)/packaging $(LIB) $(OUT)/core $(OUT)/embedded/m4f/core "$(CORE_SRC)" "$(CORE_CFLAGS)"
 
 # Embedded cross builds, checks, qemu runs (docs/embedded.md).
 -include embedded/embedded.mk
