@@ -21,6 +21,11 @@ PACKAGES="$PACKAGES libgpiod-dev debian-archive-keyring qemu-system-x86 busybox-
 PACKAGES="$PACKAGES clang libclang-rt-dev llvm"
 # make bench: gnuplot draws out/bench.png from the CSV (tools/harness/bench-plot).
 PACKAGES="$PACKAGES gnuplot-nox"
+# make packaging-test (docs/packaging.md): cmake and meson (with ninja) for the consumer
+# builds, debhelper and lintian for dpkg-buildpackage and its check, the armhf cross
+# toolchain for the cross-built package, picolibc for the Cortex-M4 consumer.
+PACKAGES="$PACKAGES cmake meson ninja-build debhelper lintian crossbuild-essential-armhf
+  picolibc-arm-none-eabi"
 PACKAGES=$(echo $PACKAGES)
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
