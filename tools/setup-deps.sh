@@ -23,9 +23,10 @@ PACKAGES="$PACKAGES clang libclang-rt-dev llvm"
 PACKAGES="$PACKAGES gnuplot-nox"
 # make packaging-test (docs/packaging.md): cmake and meson (with ninja) for the consumer
 # builds, debhelper and lintian for dpkg-buildpackage and its check, the armhf cross
-# toolchain for the cross-built package, picolibc for the Cortex-M4 consumer.
+# toolchain for the cross-built package, picolibc for the Cortex-M4 consumer; libpng-dev
+# is a build dependency of the fixel-tools package (fixel-lightmap writes PNG through it).
 PACKAGES="$PACKAGES cmake meson ninja-build debhelper lintian crossbuild-essential-armhf
-  picolibc-arm-none-eabi"
+  picolibc-arm-none-eabi libpng-dev"
 PACKAGES=$(echo $PACKAGES)
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
