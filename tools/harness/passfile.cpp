@@ -23,76 +23,8 @@ struct SymName {
 };
 
 const SymName kSymNames[] = {
-    {Sym::DepthTest, "depth_test"}, {Sym::ScissorTest, "scissor_test"},
-    {Sym::CullFace, "cull_face"}, {Sym::PolygonOffsetFill, "polygon_offset_fill"},
-    {Sym::AlphaTest, "alpha_test"}, {Sym::StencilTest, "stencil_test"}, {Sym::Blend, "blend"},
-    {Sym::ColorLogicOp, "color_logic_op"},
-    {Sym::Never, "never"}, {Sym::Less, "less"}, {Sym::Equal, "equal"}, {Sym::Lequal, "lequal"},
-    {Sym::Greater, "greater"}, {Sym::Notequal, "notequal"}, {Sym::Gequal, "gequal"},
-    {Sym::Always, "always"},
-    {Sym::Flat, "flat"}, {Sym::Smooth, "smooth"},
-    {Sym::Front, "front"}, {Sym::Back, "back"}, {Sym::FrontAndBack, "front_and_back"},
-    {Sym::Cw, "cw"}, {Sym::Ccw, "ccw"},
-    {Sym::Modelview, "modelview"}, {Sym::Projection, "projection"}, {Sym::Texture, "texture"},
-    {Sym::Triangles, "triangles"}, {Sym::TriangleStrip, "triangle_strip"},
-    {Sym::TriangleFan, "triangle_fan"}, {Sym::Quads, "quads"},
-    {Sym::Color, "color"}, {Sym::Depth, "depth"}, {Sym::Stencil, "stencil"}, {Sym::Accum, "accum"},
-    {Sym::Softpipe, "softpipe"}, {Sym::Llvmpipe, "llvmpipe"}, {Sym::Both, "both"},
-    {Sym::Rgb565, "rgb565"}, {Sym::Rgb565be, "rgb565be"}, {Sym::Rgba8888, "rgba8888"},
-    {Sym::Xrgb8888, "xrgb8888"},
-    {Sym::Ubyte, "ubyte"}, {Sym::Ushort, "ushort"},
-    {Sym::Float, "float"}, {Sym::Ub, "ub"},
-    {Sym::Keep, "keep"}, {Sym::Zero, "zero"}, {Sym::Replace, "replace"}, {Sym::Incr, "incr"},
-    {Sym::Decr, "decr"}, {Sym::Invert, "invert"}, {Sym::IncrWrap, "incr_wrap"},
-    {Sym::DecrWrap, "decr_wrap"},
-    {Sym::One, "one"}, {Sym::SrcColor, "src_color"}, {Sym::OneMinusSrcColor, "one_minus_src_color"},
-    {Sym::DstColor, "dst_color"}, {Sym::OneMinusDstColor, "one_minus_dst_color"},
-    {Sym::SrcAlpha, "src_alpha"}, {Sym::OneMinusSrcAlpha, "one_minus_src_alpha"},
-    {Sym::DstAlpha, "dst_alpha"}, {Sym::OneMinusDstAlpha, "one_minus_dst_alpha"},
-    {Sym::ConstantColor, "constant_color"},
-    {Sym::OneMinusConstantColor, "one_minus_constant_color"},
-    {Sym::ConstantAlpha, "constant_alpha"},
-    {Sym::OneMinusConstantAlpha, "one_minus_constant_alpha"},
-    {Sym::SrcAlphaSaturate, "src_alpha_saturate"},
-    {Sym::FuncAdd, "func_add"}, {Sym::FuncSubtract, "func_subtract"},
-    {Sym::FuncReverseSubtract, "func_reverse_subtract"}, {Sym::Min, "min"}, {Sym::Max, "max"},
-    {Sym::Clear, "clear"}, {Sym::And, "and"}, {Sym::AndReverse, "and_reverse"},
-    {Sym::Copy, "copy"}, {Sym::AndInverted, "and_inverted"}, {Sym::Noop, "noop"},
-    {Sym::Xor, "xor"}, {Sym::Or, "or"}, {Sym::Nor, "nor"}, {Sym::Equiv, "equiv"},
-    {Sym::OrReverse, "or_reverse"}, {Sym::CopyInverted, "copy_inverted"},
-    {Sym::OrInverted, "or_inverted"}, {Sym::Nand, "nand"}, {Sym::Set, "set"},
-    {Sym::Texture2d, "texture_2d"}, {Sym::Fog, "fog"}, {Sym::TextureGenS, "texture_gen_s"},
-    {Sym::TextureGenT, "texture_gen_t"}, {Sym::TextureGenR, "texture_gen_r"},
-    {Sym::TextureGenQ, "texture_gen_q"},
-    {Sym::Nearest, "nearest"}, {Sym::Linear, "linear"},
-    {Sym::NearestMipmapNearest, "nearest_mipmap_nearest"},
-    {Sym::LinearMipmapNearest, "linear_mipmap_nearest"},
-    {Sym::NearestMipmapLinear, "nearest_mipmap_linear"},
-    {Sym::LinearMipmapLinear, "linear_mipmap_linear"},
-    {Sym::Repeat, "repeat"}, {Sym::ClampToEdge, "clamp_to_edge"},
-    {Sym::MirroredRepeat, "mirrored_repeat"},
-    {Sym::Rgba4444, "rgba4444"}, {Sym::Rgba5551, "rgba5551"}, {Sym::L8, "l8"}, {Sym::A8, "a8"},
-    {Sym::La88, "la88"}, {Sym::P4, "p4"}, {Sym::P8, "p8"},
-    {Sym::TextureEnvMode, "texture_env_mode"}, {Sym::CombineRgb, "combine_rgb"},
-    {Sym::CombineAlpha, "combine_alpha"}, {Sym::Src0Rgb, "src0_rgb"}, {Sym::Src1Rgb, "src1_rgb"},
-    {Sym::Src2Rgb, "src2_rgb"}, {Sym::Src0Alpha, "src0_alpha"}, {Sym::Src1Alpha, "src1_alpha"},
-    {Sym::Src2Alpha, "src2_alpha"}, {Sym::Operand0Rgb, "operand0_rgb"},
-    {Sym::Operand1Rgb, "operand1_rgb"}, {Sym::Operand2Rgb, "operand2_rgb"},
-    {Sym::Operand0Alpha, "operand0_alpha"}, {Sym::Operand1Alpha, "operand1_alpha"},
-    {Sym::Operand2Alpha, "operand2_alpha"}, {Sym::RgbScale, "rgb_scale"},
-    {Sym::AlphaScale, "alpha_scale"},
-    {Sym::Modulate, "modulate"}, {Sym::Decal, "decal"}, {Sym::Add, "add"},
-    {Sym::Combine, "combine"}, {Sym::AddSigned, "add_signed"}, {Sym::Interpolate, "interpolate"},
-    {Sym::Subtract, "subtract"}, {Sym::Dot3Rgb, "dot3_rgb"}, {Sym::Dot3Rgba, "dot3_rgba"},
-    {Sym::Texture0, "texture0"}, {Sym::Texture1, "texture1"}, {Sym::Constant, "constant"},
-    {Sym::PrimaryColor, "primary_color"}, {Sym::Previous, "previous"},
-    {Sym::S, "s"}, {Sym::T, "t"}, {Sym::R, "r"}, {Sym::Q, "q"},
-    {Sym::ObjectLinear, "object_linear"}, {Sym::EyeLinear, "eye_linear"},
-    {Sym::SphereMap, "sphere_map"}, {Sym::ObjectPlane, "object_plane"},
-    {Sym::EyePlane, "eye_plane"},
-    {Sym::Exp, "exp"}, {Sym::Exp2, "exp2"},
-    {Sym::Load, "load"}, {Sym::Mult, "mult"}, {Sym::Return, "return"},
-    {Sym::ClipPlane0, "clip_plane0"}, {Sym::ClipPlane1, "clip_plane1"},
+#define PF_SYM(name, word, fixel, gl) {Sym::name, word},
+#include "symbols.def"
 };
 
 // Sets of words an `e:<set>` argument accepts (terminated by Sym::None).
@@ -215,110 +147,13 @@ struct CmdSpec {
     const char *usage;   // for messages and docs/passes.md
 };
 
+// The rows of commands.def; a word the parser consumes itself carries Op::Snapshot, which
+// it never emits for a word.
 const CmdSpec kCommands[] = {
-    // header (before the first pass and the first drawing command)
-    {"size", Kind::Size, Op::Snapshot, "u u", "", "size W H"},
-    {"color_buffer", Kind::ColorBuffer, Op::Snapshot, "e:format", "", "color_buffer rgb565|rgb565be|rgba8888|xrgb8888"},
-    {"depth_buffer", Kind::DepthBuffer, Op::Snapshot, "u", "", "depth_buffer 0|16|24"},
-    {"stencil_buffer", Kind::StencilBuffer, Op::Snapshot, "u", "", "stencil_buffer 0..8"},
-    {"accum_buffer", Kind::AccumBuffer, Op::Snapshot, "u", "", "accum_buffer 0|16"},
-    {"layers", Kind::Layers, Op::Snapshot, "u", "", "layers N"},
-    // passes and their metadata
-    {"pass", Kind::PassStart, Op::Snapshot, "s", "", "pass NAME"},
-    {"note", Kind::Note, Op::Snapshot, "r", "", "note TEXT..."},
-    {"tolerance", Kind::Tolerance, Op::Snapshot, "", "max=u over=u driver=e:driver", "tolerance [max=LSB] [over=PIXELS] [driver=softpipe|llvmpipe|both]"},
-    {"same_as", Kind::SameAs, Op::Snapshot, "s", "max=u over=u", "same_as PASS [max=LSB] [over=PIXELS]"},
-    // blocks
-    {"repeat", Kind::Repeat, Op::Snapshot, "u", "", "repeat N ... end"},
-    {"begin", Kind::Begin, Op::Snapshot, "e:mode", "window short scale=f colors=e:colors", "begin MODE [window] [short scale=S] [colors=float|ub] ... end"},
-    {"array", Kind::ArrayDecl, Op::Snapshot, "s", "window short scale=f colors=e:colors", "array NAME [window] [short scale=S] [colors=float|ub] ... end"},
-    {"end", Kind::End, Op::Snapshot, "", "", "end"},
-    {"v", Kind::Vertex, Op::Snapshot, "", "", "v X Y [Z [W]] [rgba R G B A]"},
-    {"vertex", Kind::Vertex, Op::Snapshot, "", "", "vertex X Y [Z [W]] [rgba R G B A]"},
-    {"draw_arrays", Kind::DrawArrays, Op::DrawArrays, "s e:mode u u", "", "draw_arrays ARRAY MODE FIRST COUNT"},
-    {"draw_elements", Kind::DrawElements, Op::DrawElements, "s e:mode e:itype? u+", "", "draw_elements ARRAY MODE [ubyte|ushort] I..."},
-    // state
-    {"viewport", Kind::Render, Op::Viewport, "i i u u", "", "viewport X Y W H"},
-    {"depth_range", Kind::Render, Op::DepthRange, "f f", "", "depth_range NEAR FAR"},
-    {"scissor", Kind::Render, Op::Scissor, "i i u u", "", "scissor X Y W H"},
-    {"enable", Kind::Render, Op::Enable, "e:cap", "", "enable CAP"},
-    {"disable", Kind::Render, Op::Disable, "e:cap", "", "disable CAP"},
-    {"clear_color", Kind::Render, Op::ClearColor, "f f f f", "", "clear_color R G B A"},
-    {"clear_depth", Kind::Render, Op::ClearDepth, "f", "", "clear_depth D"},
-    {"clear", Kind::Render, Op::Clear, "e:buffer+", "", "clear color|depth|stencil|accum..."},
-    {"depth_func", Kind::Render, Op::DepthFunc, "e:func", "", "depth_func FUNC"},
-    {"depth_mask", Kind::Render, Op::DepthMask, "b", "", "depth_mask 0|1"},
-    {"color_mask", Kind::Render, Op::ColorMask, "b b b b", "", "color_mask R G B A (0|1 each)"},
-    {"shade_model", Kind::Render, Op::ShadeModel, "e:shade", "", "shade_model flat|smooth"},
-    {"cull_face", Kind::Render, Op::CullFaceMode, "e:face", "", "cull_face front|back|front_and_back"},
-    {"front_face", Kind::Render, Op::FrontFace, "e:winding", "", "front_face cw|ccw"},
-    {"polygon_offset", Kind::Render, Op::PolygonOffset, "f f", "", "polygon_offset FACTOR UNITS"},
-    // per-fragment operations
-    {"alpha_func", Kind::Render, Op::AlphaFunc, "e:func f", "", "alpha_func FUNC REF"},
-    {"stencil_func", Kind::Render, Op::StencilFunc, "e:func i u", "", "stencil_func FUNC REF MASK"},
-    {"stencil_func_separate", Kind::Render, Op::StencilFuncSeparate, "e:face e:func i u", "", "stencil_func_separate FACE FUNC REF MASK"},
-    {"stencil_op", Kind::Render, Op::StencilOp, "e:stencil_op*3", "", "stencil_op SFAIL DPFAIL DPPASS"},
-    {"stencil_op_separate", Kind::Render, Op::StencilOpSeparate, "e:face e:stencil_op*3", "", "stencil_op_separate FACE SFAIL DPFAIL DPPASS"},
-    {"stencil_mask", Kind::Render, Op::StencilMask, "u", "", "stencil_mask MASK"},
-    {"stencil_mask_separate", Kind::Render, Op::StencilMaskSeparate, "e:face u", "", "stencil_mask_separate FACE MASK"},
-    {"clear_stencil", Kind::Render, Op::ClearStencil, "i", "", "clear_stencil S"},
-    {"blend_func", Kind::Render, Op::BlendFunc, "e:sfactor e:dfactor", "", "blend_func SRC DST"},
-    {"blend_func_separate", Kind::Render, Op::BlendFuncSeparate, "e:sfactor e:dfactor e:sfactor e:dfactor", "", "blend_func_separate SRC_RGB DST_RGB SRC_ALPHA DST_ALPHA"},
-    {"blend_equation", Kind::Render, Op::BlendEquation, "e:equation", "", "blend_equation MODE"},
-    {"blend_equation_separate", Kind::Render, Op::BlendEquationSeparate, "e:equation e:equation", "", "blend_equation_separate MODE_RGB MODE_ALPHA"},
-    {"blend_color", Kind::Render, Op::BlendColor, "f f f f", "", "blend_color R G B A"},
-    {"logic_op", Kind::Render, Op::LogicOp, "e:logic_op", "", "logic_op OP"},
-    // matrices
-    {"matrix_mode", Kind::Render, Op::MatrixMode, "e:matrix", "", "matrix_mode modelview|projection|texture"},
-    {"active_texture", Kind::Render, Op::ActiveTexture, "u", "", "active_texture 0|1"},
-    {"load_identity", Kind::Render, Op::LoadIdentity, "", "", "load_identity"},
-    {"push_matrix", Kind::Render, Op::PushMatrix, "", "", "push_matrix"},
-    {"pop_matrix", Kind::Render, Op::PopMatrix, "", "", "pop_matrix"},
-    {"translate", Kind::Render, Op::Translate, "f f f", "", "translate X Y Z"},
-    {"rotate", Kind::Render, Op::Rotate, "f f f f", "", "rotate DEGREES X Y Z"},
-    {"scale", Kind::Render, Op::Scale, "f f f", "", "scale X Y Z"},
-    {"frustum", Kind::Render, Op::Frustum, "f*6", "", "frustum L R B T N F"},
-    {"ortho", Kind::Render, Op::Ortho, "f*6", "", "ortho L R B T N F"},
-    {"load_matrix", Kind::Render, Op::LoadMatrix, "f*16", "", "load_matrix M0..M15 (column-major)"},
-    {"mult_matrix", Kind::Render, Op::MultMatrix, "f*16", "", "mult_matrix M0..M15 (column-major)"},
-    // current vertex attributes
-    {"color", Kind::Render, Op::Color, "f f f f?=1", "", "color R G B [A]"},
-    {"texcoord", Kind::Render, Op::TexCoord, "u f f f?=0 f?=1", "", "texcoord UNIT S T [R [Q]]"},
-    // textures: the block, its lines, and the commands that name a texture
-    {"texture", Kind::TextureDecl, Op::Snapshot, "s e:tex_format u u", "palette=e:palette_format mipmaps", "texture NAME FORMAT W H [palette=rgb565|rgba8888] [mipmaps] ... end"},
-    {"level", Kind::TexLevel, Op::Snapshot, "u", "", "level L"},
-    {"texels", Kind::TexTexels, Op::Snapshot, "r", "", "texels HEX..."},
-    {"fill", Kind::TexFill, Op::Snapshot, "s", "", "fill HEX"},
-    {"checker", Kind::TexChecker, Op::Snapshot, "s s", "size=u", "checker HEX0 HEX1 [size=N]"},
-    {"gradient", Kind::TexGradient, Op::Snapshot, "s s s s", "", "gradient HEX00 HEX10 HEX01 HEX11"},
-    {"noise", Kind::TexNoise, Op::Snapshot, "u s? s?", "", "noise SEED [HEX_LO HEX_HI]"},
-    {"palette", Kind::TexPalette, Op::Snapshot, "r", "", "palette HEX..."},
-    {"palette_ramp", Kind::TexPaletteRamp, Op::Snapshot, "s s", "", "palette_ramp HEX_FIRST HEX_LAST"},
-    {"bind_texture", Kind::TexRef, Op::BindTexture, "s", "", "bind_texture NAME|none"},
-    {"texture_filter", Kind::TexRef, Op::TextureFilter, "s e:min_filter e:mag_filter", "", "texture_filter NAME MIN MAG"},
-    {"texture_wrap", Kind::TexRef, Op::TextureWrap, "s e:wrap e:wrap", "", "texture_wrap NAME WRAP_S WRAP_T"},
-    // texture environment and coordinate generation (the active unit)
-    {"tex_env", Kind::Render, Op::TexEnv, "e:env_pname s", "", "tex_env PNAME VALUE"},
-    {"tex_env_color", Kind::Render, Op::TexEnvColor, "f f f f", "", "tex_env_color R G B A"},
-    {"texgen_mode", Kind::Render, Op::TexGenMode, "e:texgen_coord e:texgen_mode", "", "texgen_mode s|t|r|q object_linear|eye_linear|sphere_map"},
-    {"texgen_plane", Kind::Render, Op::TexGenPlane, "e:texgen_coord e:texgen_plane f f f f", "", "texgen_plane s|t|r|q object_plane|eye_plane A B C D"},
-    // fog
-    {"fog_mode", Kind::Render, Op::FogMode, "e:fog_mode", "", "fog_mode linear|exp|exp2"},
-    {"fog_params", Kind::Render, Op::FogParams, "f f f", "", "fog_params DENSITY START END"},
-    {"fog_density", Kind::Render, Op::FogDensity, "f", "", "fog_density D"},
-    {"fog_start", Kind::Render, Op::FogStart, "f", "", "fog_start S"},
-    {"fog_end", Kind::Render, Op::FogEnd, "f", "", "fog_end E"},
-    {"fog_color", Kind::Render, Op::FogColor, "f f f f", "", "fog_color R G B A"},
-    // accumulation buffer
-    {"accum", Kind::Render, Op::Accum, "e:accum_op f", "", "accum accum|load|add|mult|return VALUE"},
-    {"clear_accum", Kind::Render, Op::ClearAccum, "f f f f", "", "clear_accum R G B A"},
-    {"accum_saturate", Kind::Render, Op::AccumSaturate, "b", "", "accum_saturate 0|1 (fixel only)"},
-    // testing aids
-    {"force_general_spans", Kind::Render, Op::ForceGeneralSpans, "b", "", "force_general_spans 0|1 (fixel only)"},
-    // user clip planes and colour buffers (docs/multipass.md)
-    {"clip_plane", Kind::Render, Op::ClipPlane, "u f f f f", "", "clip_plane 0|1 A B C D"},
-    {"draw_buffer", Kind::Render, Op::DrawBuffer, "e:draw_buffer", "", "draw_buffer front|back"},
-    {"swap_buffers", Kind::Render, Op::SwapBuffers, "", "", "swap_buffers"},
+#define PF_WORD(word, kind, args, opts, usage) {word, Kind::kind, Op::Snapshot, args, opts, usage},
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) \
+    {word, Kind::kind, Op::op, args, opts, usage},
+#include "commands.def"
 };
 
 // ---- compiled signatures ---------------------------------------------------------------
@@ -487,6 +322,7 @@ bool to_fixed(double v, int32_t *x) {
 // Converts one token per spec; returns "" or an error message.
 std::string convert(const ArgSpec &a, const std::string &t, Arg *out) {
     out->set = true;
+    out->type = a.type;
     out->s = t;
     switch (a.type) {
     case 'f':

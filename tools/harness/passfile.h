@@ -5,10 +5,9 @@
 // All syntax checks, range checks, quad splitting and repeat unrolling happen here; a
 // renderer only maps each command onto its API.
 //
-// Adding a command: add an Op (renderers switch over Op without a default, so -Wall
-// names every renderer that does not handle it yet), any new words to Sym and
-// kSymNames, a row to kCommands in passfile.cpp, and the calls in render_fixel.cpp and
-// render_gl.cpp.  Document it in docs/passes.md.
+// The command set and the words are tables (commands.def, symbols.def) that this parser
+// and both renderers expand (run-fuzz checks fuzz_api.c against the first); adding a
+// command starts there (docs/passes.md 9).
 #ifndef FIXEL_TOOLS_PASSFILE_H
 #define FIXEL_TOOLS_PASSFILE_H
 
@@ -18,153 +17,29 @@
 
 namespace pf {
 
-// Every symbolic word an argument, an option value or a flag can take.  A word may
-// belong to several sets (see kSets in passfile.cpp).
+// Every symbolic word an argument, an option value or a flag can take (symbols.def).
 enum class Sym : uint16_t {
     None = 0,
-    // capabilities (enable / disable)
-    DepthTest, ScissorTest, CullFace, PolygonOffsetFill, AlphaTest, StencilTest, Blend,
-    ColorLogicOp,
-    // comparison functions
-    Never, Less, Equal, Lequal, Greater, Notequal, Gequal, Always,
-    // shading
-    Flat, Smooth,
-    // faces and windings
-    Front, Back, FrontAndBack, Cw, Ccw,
-    // matrix modes
-    Modelview, Projection, Texture,
-    // primitives
-    Triangles, TriangleStrip, TriangleFan, Quads,
-    // buffers (clear)
-    Color, Depth, Stencil, Accum,
-    // reference drivers (tolerance driver=)
-    Softpipe, Llvmpipe, Both,
-    // colour buffer formats
-    Rgb565, Rgb565be, Rgba8888, Xrgb8888,
-    // index types
-    Ubyte, Ushort,
-    // colour encodings of vertex blocks (colors=)
-    Float, Ub,
-    // stencil operations (Zero is also a blend factor, Invert also a logic op)
-    Keep, Zero, Replace, Incr, Decr, Invert, IncrWrap, DecrWrap,
-    // blend factors (and Zero)
-    One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor, SrcAlpha, OneMinusSrcAlpha,
-    DstAlpha, OneMinusDstAlpha, ConstantColor, OneMinusConstantColor, ConstantAlpha,
-    OneMinusConstantAlpha, SrcAlphaSaturate,
-    // blend equations
-    FuncAdd, FuncSubtract, FuncReverseSubtract, Min, Max,
-    // logic ops (and Invert), in the order of GL's table
-    Clear, And, AndReverse, Copy, AndInverted, Noop, Xor, Or, Nor, Equiv, OrReverse,
-    CopyInverted, OrInverted, Nand, Set,
-    // texturing and fog capabilities (enable / disable; texture_2d and texture_gen_* act on
-    // the active unit)
-    Texture2d, Fog, TextureGenS, TextureGenT, TextureGenR, TextureGenQ,
-    // texture filters (Linear is also a fog mode)
-    Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear,
-    LinearMipmapLinear,
-    // texture wraps
-    Repeat, ClampToEdge, MirroredRepeat,
-    // texture formats besides Rgb565 and Rgba8888
-    Rgba4444, Rgba5551, L8, A8, La88, P4, P8,
-    // tex_env parameter names
-    TextureEnvMode, CombineRgb, CombineAlpha, Src0Rgb, Src1Rgb, Src2Rgb, Src0Alpha, Src1Alpha,
-    Src2Alpha, Operand0Rgb, Operand1Rgb, Operand2Rgb, Operand0Alpha, Operand1Alpha,
-    Operand2Alpha, RgbScale, AlphaScale,
-    // environment modes (and Replace, Blend, Add) and combine functions (and Replace,
-    // Modulate, Add)
-    Modulate, Decal, Add, Combine, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba,
-    // combine sources (and Texture)
-    Texture0, Texture1, Constant, PrimaryColor, Previous,
-    // texgen coordinates, modes and planes
-    S, T, R, Q, ObjectLinear, EyeLinear, SphereMap, ObjectPlane, EyePlane,
-    // fog modes (and Linear)
-    Exp, Exp2,
-    // accumulation operations (and Accum, Add)
-    Load, Mult, Return,
-    // user clip planes (enable / disable)
-    ClipPlane0, ClipPlane1,
+#define PF_SYM(name, word, fixel, gl) name,
+#include "symbols.def"
     Count_
 };
 
 const char *sym_name(Sym s);
 
-// Drawing and state commands: what the renderers execute.
+// Drawing and state commands: what the renderers execute, one per PF_OP and PF_INTERNAL
+// row of commands.def (whose args strings give each Command's arguments).
 enum class Op : uint8_t {
-    Viewport,       // a: i x, i y, u w, u h
-    DepthRange,     // a: f near, f far
-    Scissor,        // a: i x, i y, u w, u h
-    Enable,         // a: e cap
-    Disable,        // a: e cap
-    ClearColor,     // a: f r, f g, f b, f a
-    ClearDepth,     // a: f d
-    Clear,          // a: e buffer...  (one or more)
-    DepthFunc,      // a: e func
-    DepthMask,      // a: b
-    ColorMask,      // a: b r, b g, b b, b a
-    ShadeModel,     // a: e flat|smooth
-    CullFaceMode,   // a: e front|back|front_and_back
-    FrontFace,      // a: e cw|ccw
-    PolygonOffset,  // a: f factor, f units
-    AlphaFunc,      // a: e func, f ref
-    StencilFunc,    // a: e func, i ref, u mask
-    StencilFuncSeparate,  // a: e face, e func, i ref, u mask
-    StencilOp,      // a: e sfail, e dpfail, e dppass
-    StencilOpSeparate,    // a: e face, e sfail, e dpfail, e dppass
-    StencilMask,    // a: u mask
-    StencilMaskSeparate,  // a: e face, u mask
-    ClearStencil,   // a: i s
-    BlendFunc,      // a: e src, e dst
-    BlendFuncSeparate,    // a: e src_rgb, e dst_rgb, e src_alpha, e dst_alpha
-    BlendEquation,  // a: e mode
-    BlendEquationSeparate,  // a: e mode_rgb, e mode_alpha
-    BlendColor,     // a: f r g b a
-    LogicOp,        // a: e op
-    MatrixMode,     // a: e modelview|projection|texture
-    ActiveTexture,  // a: u unit
-    LoadIdentity,
-    PushMatrix,
-    PopMatrix,
-    Translate,      // a: f x y z
-    Rotate,         // a: f degrees, f x y z
-    Scale,          // a: f x y z
-    Frustum,        // a: f l r b t n f
-    Ortho,          // a: f l r b t n f
-    LoadMatrix,     // a: 16 f, column-major
-    MultMatrix,     // a: 16 f, column-major
-    Color,          // a: f r g b a  (the current colour)
-    // texturing (textures are File::textures; Command::texture indexes them, -1 = none)
-    BindTexture,    // texture (the active unit)
-    TextureFilter,  // texture; a: e min, e mag
-    TextureWrap,    // texture; a: e wrap_s, e wrap_t
-    TexEnv,         // a: e pname, then a[1].e (a word) or a[1].i (rgb_scale, alpha_scale)
-    TexEnvColor,    // a: f r g b a
-    TexCoord,       // a: u unit, f s t r q (r = 0, q = 1 when not written)
-    TexGenMode,     // a: e coord (s t r q), e mode
-    TexGenPlane,    // a: e coord, e object_plane|eye_plane, f a b c d
-    // fog
-    FogMode,        // a: e linear|exp|exp2
-    FogParams,      // a: f density, f start, f end
-    FogDensity,     // a: f
-    FogStart,       // a: f
-    FogEnd,         // a: f
-    FogColor,       // a: f r g b a
-    // accumulation buffer
-    Accum,          // a: e op, f value
-    ClearAccum,     // a: f r g b a
-    AccumSaturate,  // a: b  (fixel only)
-    ForceGeneralSpans,  // a: b  (fixel only)
-    ClipPlane,      // a: u plane (0 or 1), f a b c d
-    DrawBuffer,     // a: e front|back
-    SwapBuffers,
-    DrawArrays,     // array, mode, first, count
-    DrawElements,   // array, mode, itype, idx8/idx16
-    Snapshot        // end of pass `pass`: store the back colour buffer as its image
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) op,
+#define PF_INTERNAL(op, fixel, gl) op,
+#include "commands.def"
 };
 
 // One parsed argument.  Numbers keep the value as written (f, what GL gets) and its
 // S15.16 form (x = round(f * 65536), what fixel gets); integers and booleans are in i.
 struct Arg {
     bool set = false;
+    char type = 0;                // the signature's type letter (f i u b s e r), once set
     double f = 0.0;
     int32_t x = 0;
     int64_t i = 0;

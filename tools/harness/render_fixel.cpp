@@ -18,147 +18,25 @@ const uint32_t kAccumBit = 0x0200u;   // GL's value, until fixel.h defines FX_AC
 #endif
 
 fx_enum fx_of(pf::Sym s) {
-    using pf::Sym;
     switch (s) {
-    case Sym::DepthTest: return FX_DEPTH_TEST;
-    case Sym::ScissorTest: return FX_SCISSOR_TEST;
-    case Sym::CullFace: return FX_CULL_FACE;
-    case Sym::PolygonOffsetFill: return FX_POLYGON_OFFSET_FILL;
-    case Sym::AlphaTest: return FX_ALPHA_TEST;
-    case Sym::StencilTest: return FX_STENCIL_TEST;
-    case Sym::Blend: return FX_BLEND;
-    case Sym::ColorLogicOp: return FX_COLOR_LOGIC_OP;
-    case Sym::Never: return FX_NEVER;
-    case Sym::Less: return FX_LESS;
-    case Sym::Equal: return FX_EQUAL;
-    case Sym::Lequal: return FX_LEQUAL;
-    case Sym::Greater: return FX_GREATER;
-    case Sym::Notequal: return FX_NOTEQUAL;
-    case Sym::Gequal: return FX_GEQUAL;
-    case Sym::Always: return FX_ALWAYS;
-    case Sym::Flat: return FX_FLAT;
-    case Sym::Smooth: return FX_SMOOTH;
-    case Sym::Front: return FX_FRONT;
-    case Sym::Back: return FX_BACK;
-    case Sym::FrontAndBack: return FX_FRONT_AND_BACK;
-    case Sym::Cw: return FX_CW;
-    case Sym::Ccw: return FX_CCW;
-    case Sym::Modelview: return FX_MODELVIEW;
-    case Sym::Projection: return FX_PROJECTION;
-    case Sym::Texture: return FX_TEXTURE;
-    case Sym::Triangles: return FX_TRIANGLES;
-    case Sym::TriangleStrip: return FX_TRIANGLE_STRIP;
-    case Sym::TriangleFan: return FX_TRIANGLE_FAN;
-    case Sym::Ubyte: return FX_UNSIGNED_BYTE;
-    case Sym::Ushort: return FX_UNSIGNED_SHORT;
-    case Sym::Keep: return FX_KEEP;
-    case Sym::Zero: return FX_ZERO;
-    case Sym::Replace: return FX_REPLACE;
-    case Sym::Incr: return FX_INCR;
-    case Sym::Decr: return FX_DECR;
-    case Sym::Invert: return FX_INVERT;
-    case Sym::IncrWrap: return FX_INCR_WRAP;
-    case Sym::DecrWrap: return FX_DECR_WRAP;
-    case Sym::One: return FX_FACTOR_ONE;
-    case Sym::SrcColor: return FX_SRC_COLOR;
-    case Sym::OneMinusSrcColor: return FX_ONE_MINUS_SRC_COLOR;
-    case Sym::DstColor: return FX_DST_COLOR;
-    case Sym::OneMinusDstColor: return FX_ONE_MINUS_DST_COLOR;
-    case Sym::SrcAlpha: return FX_SRC_ALPHA;
-    case Sym::OneMinusSrcAlpha: return FX_ONE_MINUS_SRC_ALPHA;
-    case Sym::DstAlpha: return FX_DST_ALPHA;
-    case Sym::OneMinusDstAlpha: return FX_ONE_MINUS_DST_ALPHA;
-    case Sym::ConstantColor: return FX_CONSTANT_COLOR;
-    case Sym::OneMinusConstantColor: return FX_ONE_MINUS_CONSTANT_COLOR;
-    case Sym::ConstantAlpha: return FX_CONSTANT_ALPHA;
-    case Sym::OneMinusConstantAlpha: return FX_ONE_MINUS_CONSTANT_ALPHA;
-    case Sym::SrcAlphaSaturate: return FX_SRC_ALPHA_SATURATE;
-    case Sym::FuncAdd: return FX_FUNC_ADD;
-    case Sym::FuncSubtract: return FX_FUNC_SUBTRACT;
-    case Sym::FuncReverseSubtract: return FX_FUNC_REVERSE_SUBTRACT;
-    case Sym::Min: return FX_MIN;
-    case Sym::Max: return FX_MAX;
-    case Sym::Clear: return FX_CLEAR;
-    case Sym::And: return FX_AND;
-    case Sym::AndReverse: return FX_AND_REVERSE;
-    case Sym::Copy: return FX_COPY;
-    case Sym::AndInverted: return FX_AND_INVERTED;
-    case Sym::Noop: return FX_NOOP;
-    case Sym::Xor: return FX_XOR;
-    case Sym::Or: return FX_OR;
-    case Sym::Nor: return FX_NOR;
-    case Sym::Equiv: return FX_EQUIV;
-    case Sym::OrReverse: return FX_OR_REVERSE;
-    case Sym::CopyInverted: return FX_COPY_INVERTED;
-    case Sym::OrInverted: return FX_OR_INVERTED;
-    case Sym::Nand: return FX_NAND;
-    case Sym::Set: return FX_SET;
-    case Sym::Texture2d: return FX_TEXTURE_2D;
-    case Sym::Fog: return FX_FOG;
-    case Sym::TextureGenS: return FX_TEXTURE_GEN_S;
-    case Sym::TextureGenT: return FX_TEXTURE_GEN_T;
-    case Sym::TextureGenR: return FX_TEXTURE_GEN_R;
-    case Sym::TextureGenQ: return FX_TEXTURE_GEN_Q;
-    case Sym::Nearest: return FX_NEAREST;
-    case Sym::Linear: return FX_LINEAR;
-    case Sym::NearestMipmapNearest: return FX_NEAREST_MIPMAP_NEAREST;
-    case Sym::LinearMipmapNearest: return FX_LINEAR_MIPMAP_NEAREST;
-    case Sym::NearestMipmapLinear: return FX_NEAREST_MIPMAP_LINEAR;
-    case Sym::LinearMipmapLinear: return FX_LINEAR_MIPMAP_LINEAR;
-    case Sym::Repeat: return FX_REPEAT;
-    case Sym::ClampToEdge: return FX_CLAMP_TO_EDGE;
-    case Sym::MirroredRepeat: return FX_MIRRORED_REPEAT;
-    case Sym::TextureEnvMode: return FX_TEXTURE_ENV_MODE;
-    case Sym::CombineRgb: return FX_COMBINE_RGB;
-    case Sym::CombineAlpha: return FX_COMBINE_ALPHA;
-    case Sym::Src0Rgb: return FX_SRC0_RGB;
-    case Sym::Src1Rgb: return FX_SRC1_RGB;
-    case Sym::Src2Rgb: return FX_SRC2_RGB;
-    case Sym::Src0Alpha: return FX_SRC0_ALPHA;
-    case Sym::Src1Alpha: return FX_SRC1_ALPHA;
-    case Sym::Src2Alpha: return FX_SRC2_ALPHA;
-    case Sym::Operand0Rgb: return FX_OPERAND0_RGB;
-    case Sym::Operand1Rgb: return FX_OPERAND1_RGB;
-    case Sym::Operand2Rgb: return FX_OPERAND2_RGB;
-    case Sym::Operand0Alpha: return FX_OPERAND0_ALPHA;
-    case Sym::Operand1Alpha: return FX_OPERAND1_ALPHA;
-    case Sym::Operand2Alpha: return FX_OPERAND2_ALPHA;
-    case Sym::RgbScale: return FX_RGB_SCALE;
-    case Sym::AlphaScale: return FX_ALPHA_SCALE;
-    case Sym::Modulate: return FX_MODULATE;
-    case Sym::Decal: return FX_DECAL;
-    case Sym::Add: return FX_ADD;
-    case Sym::Combine: return FX_COMBINE;
-    case Sym::AddSigned: return FX_ADD_SIGNED;
-    case Sym::Interpolate: return FX_INTERPOLATE;
-    case Sym::Subtract: return FX_SUBTRACT;
-    case Sym::Dot3Rgb: return FX_DOT3_RGB;
-    case Sym::Dot3Rgba: return FX_DOT3_RGBA;
-    case Sym::Texture0: return FX_TEXTURE0;
-    case Sym::Texture1: return FX_TEXTURE1;
-    case Sym::Constant: return FX_CONSTANT;
-    case Sym::PrimaryColor: return FX_PRIMARY_COLOR;
-    case Sym::Previous: return FX_PREVIOUS;
-    case Sym::S: return FX_TEXTURE_GEN_S;   // texgen coordinates name their enables
-    case Sym::T: return FX_TEXTURE_GEN_T;
-    case Sym::R: return FX_TEXTURE_GEN_R;
-    case Sym::Q: return FX_TEXTURE_GEN_Q;
-    case Sym::ObjectLinear: return FX_OBJECT_LINEAR;
-    case Sym::EyeLinear: return FX_EYE_LINEAR;
-    case Sym::SphereMap: return FX_SPHERE_MAP;
-    case Sym::ObjectPlane: return FX_OBJECT_LINEAR;   // fx_texgen_plane takes the mode
-    case Sym::EyePlane: return FX_EYE_LINEAR;
-    case Sym::Exp: return FX_EXP;
-    case Sym::Exp2: return FX_EXP2;
-    case Sym::Accum: return FX_ACCUM_OP;
-    case Sym::Load: return FX_LOAD;
-    case Sym::Mult: return FX_MULT;
-    case Sym::Return: return FX_RETURN;
-    case Sym::ClipPlane0: return FX_CLIP_PLANE0;
-    case Sym::ClipPlane1: return FX_CLIP_PLANE1;
+#define PF_SYM(name, word, fixel, gl) \
+    case pf::Sym::name: return static_cast<fx_enum>(fixel);
+#include "symbols.def"
     default: return static_cast<fx_enum>(0);   // fixel flags FX_INVALID_ENUM
     }
 }
+
+// One argument as a `call(fn)` row hands it to fixel: numbers in S15.16, words as fixel
+// enums, integers and booleans as they are.
+struct FixelArg {
+    const pf::Arg &a;
+    template <typename T>
+    operator T() const {
+        if (a.type == 'f') return static_cast<T>(a.x);
+        if (a.type == 'e') return static_cast<T>(fx_of(a.e));
+        return static_cast<T>(a.i);
+    }
+};
 
 fx_format texture_format(pf::Sym s) {
     switch (s) {
@@ -519,202 +397,188 @@ bool FixelRenderer::end_frame(std::string &err) {
 bool FixelRenderer::run(const SnapFn *snap, std::string &err) {
     fx_context *ctx = ctx_.get();
     using pf::Op;
+    snap_ = snap;
     start_ = std::chrono::steady_clock::now();
     if (band_rows_ > 0 && !begin_frame(err)) return false;
     for (const pf::Command &c : f_.cmds) {
         if (over_limit(c, err)) return false;
-        const std::vector<pf::Arg> &a = c.a;
         switch (c.op) {
-        case Op::Viewport:
-            fx_viewport(ctx, static_cast<int32_t>(a[0].i), static_cast<int32_t>(a[1].i),
-                        static_cast<int32_t>(a[2].i), static_cast<int32_t>(a[3].i));
-            break;
-        case Op::DepthRange: fx_depth_range(ctx, a[0].x, a[1].x); break;
-        case Op::Scissor:
-            fx_scissor(ctx, static_cast<int32_t>(a[0].i), static_cast<int32_t>(a[1].i),
-                       static_cast<int32_t>(a[2].i), static_cast<int32_t>(a[3].i));
-            break;
-        case Op::Enable: fx_enable(ctx, fx_of(a[0].e)); break;
-        case Op::Disable: fx_disable(ctx, fx_of(a[0].e)); break;
-        case Op::ClearColor: fx_clear_color(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
-        case Op::ClearDepth: fx_clear_depth(ctx, a[0].x); break;
-        case Op::Clear: {
-            uint32_t mask = 0;
-            for (const pf::Arg &b : a) {
-                switch (b.e) {
-                case pf::Sym::Color: mask |= FX_COLOR_BUFFER_BIT; break;
-                case pf::Sym::Depth: mask |= FX_DEPTH_BUFFER_BIT; break;
-                case pf::Sym::Stencil: mask |= FX_STENCIL_BUFFER_BIT; break;
-                default: mask |= kAccumBit; break;
-                }
-            }
-            fx_clear(ctx, mask);
-            break;
-        }
-        case Op::DepthFunc: fx_depth_func(ctx, fx_of(a[0].e)); break;
-        case Op::DepthMask: fx_depth_mask(ctx, static_cast<int>(a[0].i)); break;
-        case Op::ColorMask:
-            fx_color_mask(ctx, static_cast<int>(a[0].i), static_cast<int>(a[1].i),
-                          static_cast<int>(a[2].i), static_cast<int>(a[3].i));
-            break;
-        case Op::ShadeModel: fx_shade_model(ctx, fx_of(a[0].e)); break;
-        case Op::CullFaceMode: fx_cull_face(ctx, fx_of(a[0].e)); break;
-        case Op::FrontFace: fx_front_face(ctx, fx_of(a[0].e)); break;
-        case Op::PolygonOffset: fx_polygon_offset(ctx, a[0].x, a[1].x); break;
-        case Op::AlphaFunc: fx_alpha_func(ctx, fx_of(a[0].e), a[1].x); break;
-        case Op::StencilFunc:
-            fx_stencil_func(ctx, fx_of(a[0].e), static_cast<int32_t>(a[1].i),
-                            static_cast<uint32_t>(a[2].i));
-            break;
-        case Op::StencilFuncSeparate:
-            fx_stencil_func_separate(ctx, fx_of(a[0].e), fx_of(a[1].e), static_cast<int32_t>(a[2].i),
-                                     static_cast<uint32_t>(a[3].i));
-            break;
-        case Op::StencilOp: fx_stencil_op(ctx, fx_of(a[0].e), fx_of(a[1].e), fx_of(a[2].e)); break;
-        case Op::StencilOpSeparate:
-            fx_stencil_op_separate(ctx, fx_of(a[0].e), fx_of(a[1].e), fx_of(a[2].e), fx_of(a[3].e));
-            break;
-        case Op::StencilMask: fx_stencil_mask(ctx, static_cast<uint32_t>(a[0].i)); break;
-        case Op::StencilMaskSeparate:
-            fx_stencil_mask_separate(ctx, fx_of(a[0].e), static_cast<uint32_t>(a[1].i));
-            break;
-        case Op::ClearStencil: fx_clear_stencil(ctx, static_cast<int32_t>(a[0].i)); break;
-        case Op::BlendFunc: fx_blend_func(ctx, fx_of(a[0].e), fx_of(a[1].e)); break;
-        case Op::BlendFuncSeparate:
-            fx_blend_func_separate(ctx, fx_of(a[0].e), fx_of(a[1].e), fx_of(a[2].e), fx_of(a[3].e));
-            break;
-        case Op::BlendEquation: fx_blend_equation(ctx, fx_of(a[0].e)); break;
-        case Op::BlendEquationSeparate:
-            fx_blend_equation_separate(ctx, fx_of(a[0].e), fx_of(a[1].e));
-            break;
-        case Op::BlendColor: fx_blend_color(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
-        case Op::LogicOp: fx_logic_op(ctx, fx_of(a[0].e)); break;
-        case Op::MatrixMode: fx_matrix_mode(ctx, fx_of(a[0].e)); break;
-        case Op::ActiveTexture:
-            active_ = static_cast<uint8_t>(a[0].i);
-            fx_active_texture(ctx, active_);
-            break;
-        case Op::LoadIdentity: fx_load_identity(ctx); break;
-        case Op::PushMatrix: fx_push_matrix(ctx); break;
-        case Op::PopMatrix: fx_pop_matrix(ctx); break;
-        case Op::Translate: fx_translate(ctx, a[0].x, a[1].x, a[2].x); break;
-        case Op::Rotate: fx_rotate(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
-        case Op::Scale: fx_scale(ctx, a[0].x, a[1].x, a[2].x); break;
-        case Op::Frustum: fx_frustum(ctx, a[0].x, a[1].x, a[2].x, a[3].x, a[4].x, a[5].x); break;
-        case Op::Ortho: fx_ortho(ctx, a[0].x, a[1].x, a[2].x, a[3].x, a[4].x, a[5].x); break;
-        case Op::LoadMatrix:
-        case Op::MultMatrix: {
-            fx_fixed m[16];
-            for (int k = 0; k < 16; k++) m[k] = a[static_cast<size_t>(k)].x;
-            if (c.op == Op::LoadMatrix)
-                fx_load_matrix(ctx, m);
-            else
-                fx_mult_matrix(ctx, m);
-            break;
-        }
-        case Op::Color:
-            for (int k = 0; k < 4; k++) current_[k] = a[static_cast<size_t>(k)].x;
-            fx_color(ctx, a[0].x, a[1].x, a[2].x, a[3].x);
-            break;
-        case Op::BindTexture:
-            bound_[active_] = c.texture;
-            fx_bind_texture(ctx, c.texture < 0 ? nullptr : &tex_[static_cast<size_t>(c.texture)].tex);
-            break;
-        case Op::TextureFilter:
-        case Op::TextureWrap: {
-            fx_texture *t = &tex_[static_cast<size_t>(c.texture)].tex;
-            fx_error fe = c.op == Op::TextureFilter ? fx_texture_filter(t, fx_of(a[1].e), fx_of(a[2].e))
-                                                    : fx_texture_wrap(t, fx_of(a[1].e), fx_of(a[2].e));
-            if (fe != FX_NO_ERROR) {
-                err = f_.path + ":" + std::to_string(c.line) + ": fixel returned " + fx_error_name(fe) +
-                      " in '" + c.name + "'";
-                return false;
-            }
-            // fixel's units hold a copy: rebind where the texture is bound
-            for (uint8_t u = 0; u < FX_TEXTURE_UNITS; u++) {
-                if (bound_[u] != c.texture) continue;
-                fx_active_texture(ctx, u);
-                fx_bind_texture(ctx, t);
-            }
-            fx_active_texture(ctx, active_);
-            break;
-        }
-        case Op::TexEnv:
-            if (a[0].e == pf::Sym::RgbScale || a[0].e == pf::Sym::AlphaScale)
-                fx_tex_env(ctx, fx_of(a[0].e), static_cast<int32_t>(a[1].i));
-            else
-                fx_tex_env(ctx, fx_of(a[0].e), static_cast<int32_t>(fx_of(a[1].e)));
-            break;
-        case Op::TexEnvColor: fx_tex_env_color(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
-        case Op::TexCoord: {
-            uint8_t u = static_cast<uint8_t>(a[0].i);
-            for (int k = 0; k < 4; k++) current_tc_[u][k] = a[static_cast<size_t>(k) + 1].x;
-            fx_texcoord(ctx, u, a[1].x, a[2].x, a[3].x, a[4].x);
-            break;
-        }
-        case Op::TexGenMode: fx_texgen_mode(ctx, fx_of(a[0].e), fx_of(a[1].e)); break;
-        case Op::TexGenPlane: {
-            fx_fixed pl[4] = {a[2].x, a[3].x, a[4].x, a[5].x};
-            fx_texgen_plane(ctx, fx_of(a[0].e), fx_of(a[1].e), pl);
-            break;
-        }
-        case Op::FogMode: fx_fog_mode(ctx, fx_of(a[0].e)); break;
-        case Op::FogParams:
-        case Op::FogDensity:
-        case Op::FogStart:
-        case Op::FogEnd:
-            // fixel sets the three at once: keep the others as they are
-            if (c.op == Op::FogParams)
-                for (int k = 0; k < 3; k++) fog_[k] = a[static_cast<size_t>(k)].x;
-            else
-                fog_[c.op == Op::FogDensity ? 0 : c.op == Op::FogStart ? 1 : 2] = a[0].x;
-            fx_fog_params(ctx, fog_[0], fog_[1], fog_[2]);
-            break;
-        case Op::FogColor: fx_fog_color(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
-        case Op::Accum: fx_accum(ctx, fx_of(a[0].e), a[1].x); break;
-        case Op::ClearAccum: fx_clear_accum(ctx, a[0].x, a[1].x, a[2].x, a[3].x); break;
-        case Op::AccumSaturate: fx_accum_saturate(ctx, static_cast<int>(a[0].i)); break;
-        case Op::ForceGeneralSpans:
-            if (!force_general_) fx_force_general_spans(ctx, static_cast<int>(a[0].i));
-            break;
-        case Op::ClipPlane: {
-            fx_fixed eq[4] = {a[1].x, a[2].x, a[3].x, a[4].x};
-            fx_clip_plane(ctx, a[0].i ? FX_CLIP_PLANE1 : FX_CLIP_PLANE0, eq);
-            break;
-        }
-        case Op::DrawBuffer: fx_draw_buffer(ctx, fx_of(a[0].e)); break;
-        case Op::SwapBuffers:
-            // the images are taken of back_: it follows the exchange.  Band mode cannot
-            // swap inside a frame (FX_INVALID_OPERATION): the frame so far is finished,
-            // and the next one's bands load from and store to the exchanged frame buffers.
-            if (band_rows_ > 0) {
-                if (!end_frame(err)) return false;
-                std::swap(back_, front_);
-                if (!begin_frame(err)) return false;
-            } else {
-                fx_swap_buffers(ctx);
-                std::swap(back_, front_);
-            }
-            break;
-        case Op::DrawArrays:
-        case Op::DrawElements: {
-            if (!draw(c, err)) return false;
-            const fx_raster &r = ctx->work.raster;
-            spans_.insert(std::make_tuple(int(r.span_kind), int(r.fast_case), int(r.color_format)));
-            break;
-        }
-        case Op::Snapshot:
-            if (band_rows_ > 0 && !frame_per_pass_) break;   // one frame: no images
-            if (band_rows_ > 0 && (!end_frame(err) || !begin_frame(err))) return false;
-            if (snap) {
-                std::vector<uint8_t> rgba;
-                px::to_rgba8(f_.color_format, static_cast<const uint8_t *>(back_.data),
-                             back_.width, back_.height, back_.stride, rgba);
-                if (!(*snap)(f_.passes[static_cast<size_t>(c.pass)], rgba, err)) return false;
-            }
-            break;
+#define FX_RUN_call(fn) \
+    if (!pf::call_command<FixelArg>(fn, ctx, c, err)) return false; \
+    PF_SKIP
+#define FX_RUN_own(op) \
+    if (!op_##op(c, err)) return false;
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) \
+    case Op::op: PF_COLUMN(FX_RUN_, fixel, op) break;
+#define PF_INTERNAL(op, fixel, gl) \
+    case Op::op: PF_COLUMN(FX_RUN_, fixel, op) break;
+#include "commands.def"
+#undef FX_RUN_call
+#undef FX_RUN_own
         }
         if (!check(&c, "", err)) return false;
     }
     return band_rows_ == 0 || end_frame(err);
+}
+
+// ---- the commands a call(fn) does not do (commands.def's `own` rows) --------------------
+bool FixelRenderer::op_Clear(const pf::Command &c, std::string &) {
+    uint32_t mask = 0;
+    for (const pf::Arg &b : c.a) {
+        switch (b.e) {
+        case pf::Sym::Color: mask |= FX_COLOR_BUFFER_BIT; break;
+        case pf::Sym::Depth: mask |= FX_DEPTH_BUFFER_BIT; break;
+        case pf::Sym::Stencil: mask |= FX_STENCIL_BUFFER_BIT; break;
+        default: mask |= kAccumBit; break;
+        }
+    }
+    fx_clear(ctx_.get(), mask);
+    return true;
+}
+
+bool FixelRenderer::op_ActiveTexture(const pf::Command &c, std::string &) {
+    active_ = static_cast<uint8_t>(c.a[0].i);
+    fx_active_texture(ctx_.get(), active_);
+    return true;
+}
+
+void FixelRenderer::matrix_of(const pf::Command &c, fx_fixed m[16]) {
+    for (int k = 0; k < 16; k++) m[k] = c.a[static_cast<size_t>(k)].x;
+}
+
+bool FixelRenderer::op_LoadMatrix(const pf::Command &c, std::string &) {
+    fx_fixed m[16];
+    matrix_of(c, m);
+    fx_load_matrix(ctx_.get(), m);
+    return true;
+}
+
+bool FixelRenderer::op_MultMatrix(const pf::Command &c, std::string &) {
+    fx_fixed m[16];
+    matrix_of(c, m);
+    fx_mult_matrix(ctx_.get(), m);
+    return true;
+}
+
+bool FixelRenderer::op_Color(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    for (int k = 0; k < 4; k++) current_[k] = a[static_cast<size_t>(k)].x;
+    fx_color(ctx_.get(), a[0].x, a[1].x, a[2].x, a[3].x);
+    return true;
+}
+
+bool FixelRenderer::op_BindTexture(const pf::Command &c, std::string &) {
+    bound_[active_] = c.texture;
+    fx_bind_texture(ctx_.get(), c.texture < 0 ? nullptr : &tex_[static_cast<size_t>(c.texture)].tex);
+    return true;
+}
+
+// texture_filter and texture_wrap: fixel's units hold a copy of a texture, so the change
+// is followed by a rebind on every unit that has it bound (GL's texture objects).
+bool FixelRenderer::texture_changed(const pf::Command &c, fx_error fe, std::string &err) {
+    if (fe != FX_NO_ERROR) {
+        err = f_.path + ":" + std::to_string(c.line) + ": fixel returned " + fx_error_name(fe) +
+              " in '" + c.name + "'";
+        return false;
+    }
+    fx_context *ctx = ctx_.get();
+    for (uint8_t u = 0; u < FX_TEXTURE_UNITS; u++) {
+        if (bound_[u] != c.texture) continue;
+        fx_active_texture(ctx, u);
+        fx_bind_texture(ctx, &tex_[static_cast<size_t>(c.texture)].tex);
+    }
+    fx_active_texture(ctx, active_);
+    return true;
+}
+
+bool FixelRenderer::op_TextureFilter(const pf::Command &c, std::string &err) {
+    fx_texture *t = &tex_[static_cast<size_t>(c.texture)].tex;
+    return texture_changed(c, fx_texture_filter(t, fx_of(c.a[1].e), fx_of(c.a[2].e)), err);
+}
+
+bool FixelRenderer::op_TextureWrap(const pf::Command &c, std::string &err) {
+    fx_texture *t = &tex_[static_cast<size_t>(c.texture)].tex;
+    return texture_changed(c, fx_texture_wrap(t, fx_of(c.a[1].e), fx_of(c.a[2].e)), err);
+}
+
+bool FixelRenderer::op_TexEnv(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    if (a[0].e == pf::Sym::RgbScale || a[0].e == pf::Sym::AlphaScale)
+        fx_tex_env(ctx_.get(), fx_of(a[0].e), static_cast<int32_t>(a[1].i));
+    else
+        fx_tex_env(ctx_.get(), fx_of(a[0].e), static_cast<int32_t>(fx_of(a[1].e)));
+    return true;
+}
+
+bool FixelRenderer::op_TexCoord(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    uint8_t u = static_cast<uint8_t>(a[0].i);
+    for (int k = 0; k < 4; k++) current_tc_[u][k] = a[static_cast<size_t>(k) + 1].x;
+    fx_texcoord(ctx_.get(), u, a[1].x, a[2].x, a[3].x, a[4].x);
+    return true;
+}
+
+bool FixelRenderer::op_TexGenPlane(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    fx_fixed pl[4] = {a[2].x, a[3].x, a[4].x, a[5].x};
+    fx_texgen_plane(ctx_.get(), fx_of(a[0].e), fx_of(a[1].e), pl);
+    return true;
+}
+
+// fixel sets density, start and end at once: a command that sets one keeps the others.
+bool FixelRenderer::set_fog(int first, const pf::Command &c) {
+    for (size_t k = 0; k < c.a.size(); k++) fog_[static_cast<size_t>(first) + k] = c.a[k].x;
+    fx_fog_params(ctx_.get(), fog_[0], fog_[1], fog_[2]);
+    return true;
+}
+
+bool FixelRenderer::op_FogParams(const pf::Command &c, std::string &) { return set_fog(0, c); }
+bool FixelRenderer::op_FogDensity(const pf::Command &c, std::string &) { return set_fog(0, c); }
+bool FixelRenderer::op_FogStart(const pf::Command &c, std::string &) { return set_fog(1, c); }
+bool FixelRenderer::op_FogEnd(const pf::Command &c, std::string &) { return set_fog(2, c); }
+
+bool FixelRenderer::op_ForceGeneralSpans(const pf::Command &c, std::string &) {
+    if (!force_general_) fx_force_general_spans(ctx_.get(), static_cast<int>(c.a[0].i));
+    return true;
+}
+
+bool FixelRenderer::op_ClipPlane(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    fx_fixed eq[4] = {a[1].x, a[2].x, a[3].x, a[4].x};
+    fx_clip_plane(ctx_.get(), a[0].i ? FX_CLIP_PLANE1 : FX_CLIP_PLANE0, eq);
+    return true;
+}
+
+// The images are taken of back_: it follows the exchange.  Band mode cannot swap inside a
+// frame (FX_INVALID_OPERATION): the frame so far is finished, and the next one's bands
+// load from and store to the exchanged frame buffers.
+bool FixelRenderer::op_SwapBuffers(const pf::Command &, std::string &err) {
+    if (band_rows_ > 0) {
+        if (!end_frame(err)) return false;
+        std::swap(back_, front_);
+        return begin_frame(err);
+    }
+    fx_swap_buffers(ctx_.get());
+    std::swap(back_, front_);
+    return true;
+}
+
+bool FixelRenderer::draw_and_note(const pf::Command &c, std::string &err) {
+    if (!draw(c, err)) return false;
+    const fx_raster &r = ctx_->work.raster;
+    spans_.insert(std::make_tuple(int(r.span_kind), int(r.fast_case), int(r.color_format)));
+    return true;
+}
+
+bool FixelRenderer::op_DrawArrays(const pf::Command &c, std::string &err) { return draw_and_note(c, err); }
+bool FixelRenderer::op_DrawElements(const pf::Command &c, std::string &err) { return draw_and_note(c, err); }
+
+bool FixelRenderer::op_Snapshot(const pf::Command &c, std::string &err) {
+    if (band_rows_ > 0 && !frame_per_pass_) return true;   // one frame: no images
+    if (band_rows_ > 0 && (!end_frame(err) || !begin_frame(err))) return false;
+    if (!snap_) return true;
+    std::vector<uint8_t> rgba;
+    px::to_rgba8(f_.color_format, static_cast<const uint8_t *>(back_.data), back_.width,
+                 back_.height, back_.stride, rgba);
+    return (*snap_)(f_.passes[static_cast<size_t>(c.pass)], rgba, err);
 }

@@ -47,6 +47,20 @@ public:
     void frame_bytes(std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const;
 
 private:
+    // One handler per `own` row of commands.def's fixel column (render_fixel.cpp).
+#define FX_DECLARE_call(fn) PF_SKIP
+#define FX_DECLARE_own(op) bool op_##op(const pf::Command &c, std::string &err);
+#define FX_DECLARE_none(op)
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) PF_COLUMN(FX_DECLARE_, fixel, op)
+#define PF_INTERNAL(op, fixel, gl) PF_COLUMN(FX_DECLARE_, fixel, op)
+#include "commands.def"
+#undef FX_DECLARE_call
+#undef FX_DECLARE_own
+#undef FX_DECLARE_none
+    static void matrix_of(const pf::Command &c, fx_fixed m[16]);
+    bool texture_changed(const pf::Command &c, fx_error fe, std::string &err);
+    bool set_fog(int first, const pf::Command &c);
+    bool draw_and_note(const pf::Command &c, std::string &err);
     bool check(const pf::Command *c, const char *what, std::string &err);
     bool over_limit(const pf::Command &c, std::string &err);
     bool draw_parts(const pf::Command &c, fx_enum mode, const fx_window_vertex *wv,
@@ -58,6 +72,7 @@ private:
     static int band_done(void *user, const fx_context *ctx, uint16_t first_row, uint16_t rows);
 
     const pf::File &f_;
+    const SnapFn *snap_ = nullptr;   // run()'s, for op_Snapshot
     std::unique_ptr<fx_context> ctx_;
     std::vector<uint8_t> mem_back_, mem_front_, mem_depth_, mem_stencil_, mem_accum_;
     fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};

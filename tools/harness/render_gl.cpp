@@ -14,145 +14,25 @@
 namespace {
 
 GLenum gl_of(pf::Sym s) {
-    using pf::Sym;
     switch (s) {
-    case Sym::DepthTest: return GL_DEPTH_TEST;
-    case Sym::ScissorTest: return GL_SCISSOR_TEST;
-    case Sym::CullFace: return GL_CULL_FACE;
-    case Sym::PolygonOffsetFill: return GL_POLYGON_OFFSET_FILL;
-    case Sym::AlphaTest: return GL_ALPHA_TEST;
-    case Sym::StencilTest: return GL_STENCIL_TEST;
-    case Sym::Blend: return GL_BLEND;
-    case Sym::ColorLogicOp: return GL_COLOR_LOGIC_OP;
-    case Sym::Never: return GL_NEVER;
-    case Sym::Less: return GL_LESS;
-    case Sym::Equal: return GL_EQUAL;
-    case Sym::Lequal: return GL_LEQUAL;
-    case Sym::Greater: return GL_GREATER;
-    case Sym::Notequal: return GL_NOTEQUAL;
-    case Sym::Gequal: return GL_GEQUAL;
-    case Sym::Always: return GL_ALWAYS;
-    case Sym::Flat: return GL_FLAT;
-    case Sym::Smooth: return GL_SMOOTH;
-    case Sym::Front: return GL_FRONT;
-    case Sym::Back: return GL_BACK;
-    case Sym::FrontAndBack: return GL_FRONT_AND_BACK;
-    case Sym::Cw: return GL_CW;
-    case Sym::Ccw: return GL_CCW;
-    case Sym::Modelview: return GL_MODELVIEW;
-    case Sym::Projection: return GL_PROJECTION;
-    case Sym::Texture: return GL_TEXTURE;
-    case Sym::Triangles: return GL_TRIANGLES;
-    case Sym::TriangleStrip: return GL_TRIANGLE_STRIP;
-    case Sym::TriangleFan: return GL_TRIANGLE_FAN;
-    case Sym::Keep: return GL_KEEP;
-    case Sym::Zero: return GL_ZERO;
-    case Sym::Replace: return GL_REPLACE;
-    case Sym::Incr: return GL_INCR;
-    case Sym::Decr: return GL_DECR;
-    case Sym::Invert: return GL_INVERT;
-    case Sym::IncrWrap: return GL_INCR_WRAP;
-    case Sym::DecrWrap: return GL_DECR_WRAP;
-    case Sym::One: return GL_ONE;
-    case Sym::SrcColor: return GL_SRC_COLOR;
-    case Sym::OneMinusSrcColor: return GL_ONE_MINUS_SRC_COLOR;
-    case Sym::DstColor: return GL_DST_COLOR;
-    case Sym::OneMinusDstColor: return GL_ONE_MINUS_DST_COLOR;
-    case Sym::SrcAlpha: return GL_SRC_ALPHA;
-    case Sym::OneMinusSrcAlpha: return GL_ONE_MINUS_SRC_ALPHA;
-    case Sym::DstAlpha: return GL_DST_ALPHA;
-    case Sym::OneMinusDstAlpha: return GL_ONE_MINUS_DST_ALPHA;
-    case Sym::ConstantColor: return GL_CONSTANT_COLOR;
-    case Sym::OneMinusConstantColor: return GL_ONE_MINUS_CONSTANT_COLOR;
-    case Sym::ConstantAlpha: return GL_CONSTANT_ALPHA;
-    case Sym::OneMinusConstantAlpha: return GL_ONE_MINUS_CONSTANT_ALPHA;
-    case Sym::SrcAlphaSaturate: return GL_SRC_ALPHA_SATURATE;
-    case Sym::FuncAdd: return GL_FUNC_ADD;
-    case Sym::FuncSubtract: return GL_FUNC_SUBTRACT;
-    case Sym::FuncReverseSubtract: return GL_FUNC_REVERSE_SUBTRACT;
-    case Sym::Min: return GL_MIN;
-    case Sym::Max: return GL_MAX;
-    case Sym::Clear: return GL_CLEAR;
-    case Sym::And: return GL_AND;
-    case Sym::AndReverse: return GL_AND_REVERSE;
-    case Sym::Copy: return GL_COPY;
-    case Sym::AndInverted: return GL_AND_INVERTED;
-    case Sym::Noop: return GL_NOOP;
-    case Sym::Xor: return GL_XOR;
-    case Sym::Or: return GL_OR;
-    case Sym::Nor: return GL_NOR;
-    case Sym::Equiv: return GL_EQUIV;
-    case Sym::OrReverse: return GL_OR_REVERSE;
-    case Sym::CopyInverted: return GL_COPY_INVERTED;
-    case Sym::OrInverted: return GL_OR_INVERTED;
-    case Sym::Nand: return GL_NAND;
-    case Sym::Set: return GL_SET;
-    case Sym::Texture2d: return GL_TEXTURE_2D;
-    case Sym::Fog: return GL_FOG;
-    case Sym::TextureGenS: return GL_TEXTURE_GEN_S;
-    case Sym::TextureGenT: return GL_TEXTURE_GEN_T;
-    case Sym::TextureGenR: return GL_TEXTURE_GEN_R;
-    case Sym::TextureGenQ: return GL_TEXTURE_GEN_Q;
-    case Sym::Nearest: return GL_NEAREST;
-    case Sym::Linear: return GL_LINEAR;
-    case Sym::NearestMipmapNearest: return GL_NEAREST_MIPMAP_NEAREST;
-    case Sym::LinearMipmapNearest: return GL_LINEAR_MIPMAP_NEAREST;
-    case Sym::NearestMipmapLinear: return GL_NEAREST_MIPMAP_LINEAR;
-    case Sym::LinearMipmapLinear: return GL_LINEAR_MIPMAP_LINEAR;
-    case Sym::Repeat: return GL_REPEAT;
-    case Sym::ClampToEdge: return GL_CLAMP_TO_EDGE;
-    case Sym::MirroredRepeat: return GL_MIRRORED_REPEAT;
-    case Sym::TextureEnvMode: return GL_TEXTURE_ENV_MODE;
-    case Sym::CombineRgb: return GL_COMBINE_RGB;
-    case Sym::CombineAlpha: return GL_COMBINE_ALPHA;
-    case Sym::Src0Rgb: return GL_SRC0_RGB;
-    case Sym::Src1Rgb: return GL_SRC1_RGB;
-    case Sym::Src2Rgb: return GL_SRC2_RGB;
-    case Sym::Src0Alpha: return GL_SRC0_ALPHA;
-    case Sym::Src1Alpha: return GL_SRC1_ALPHA;
-    case Sym::Src2Alpha: return GL_SRC2_ALPHA;
-    case Sym::Operand0Rgb: return GL_OPERAND0_RGB;
-    case Sym::Operand1Rgb: return GL_OPERAND1_RGB;
-    case Sym::Operand2Rgb: return GL_OPERAND2_RGB;
-    case Sym::Operand0Alpha: return GL_OPERAND0_ALPHA;
-    case Sym::Operand1Alpha: return GL_OPERAND1_ALPHA;
-    case Sym::Operand2Alpha: return GL_OPERAND2_ALPHA;
-    case Sym::RgbScale: return GL_RGB_SCALE;
-    case Sym::AlphaScale: return GL_ALPHA_SCALE;
-    case Sym::Modulate: return GL_MODULATE;
-    case Sym::Decal: return GL_DECAL;
-    case Sym::Add: return GL_ADD;
-    case Sym::Combine: return GL_COMBINE;
-    case Sym::AddSigned: return GL_ADD_SIGNED;
-    case Sym::Interpolate: return GL_INTERPOLATE;
-    case Sym::Subtract: return GL_SUBTRACT;
-    case Sym::Dot3Rgb: return GL_DOT3_RGB;
-    case Sym::Dot3Rgba: return GL_DOT3_RGBA;
-    case Sym::Texture0: return GL_TEXTURE0;
-    case Sym::Texture1: return GL_TEXTURE1;
-    case Sym::Constant: return GL_CONSTANT;
-    case Sym::PrimaryColor: return GL_PRIMARY_COLOR;
-    case Sym::Previous: return GL_PREVIOUS;
-    case Sym::S: return GL_S;
-    case Sym::T: return GL_T;
-    case Sym::R: return GL_R;
-    case Sym::Q: return GL_Q;
-    case Sym::ObjectLinear: return GL_OBJECT_LINEAR;
-    case Sym::EyeLinear: return GL_EYE_LINEAR;
-    case Sym::SphereMap: return GL_SPHERE_MAP;
-    case Sym::ObjectPlane: return GL_OBJECT_PLANE;
-    case Sym::EyePlane: return GL_EYE_PLANE;
-    case Sym::Exp: return GL_EXP;
-    case Sym::Exp2: return GL_EXP2;
-    case Sym::Accum: return GL_ACCUM;
-    case Sym::Load: return GL_LOAD;
-    case Sym::Mult: return GL_MULT;
-    case Sym::Return: return GL_RETURN;
-    case Sym::ClipPlane0: return GL_CLIP_PLANE0;
-    case Sym::ClipPlane1: return GL_CLIP_PLANE1;
+#define PF_SYM(name, word, fixel, gl) \
+    case pf::Sym::name: return static_cast<GLenum>(gl);
+#include "symbols.def"
     default: return GL_NONE;
     }
 }
+
+// One argument as a `call(fn)` row hands it to GL: numbers as written, words as GL enums,
+// integers and booleans as they are.
+struct GLArg {
+    const pf::Arg &a;
+    template <typename T>
+    operator T() const {
+        if (a.type == 'f') return static_cast<T>(a.f);
+        if (a.type == 'e') return static_cast<T>(gl_of(a.e));
+        return static_cast<T>(a.i);
+    }
+};
 
 // Uploads level l of a texture in the GL format and type matching fixel's: the same
 // bits, so GL converts them to its colours as it does for any such image.  Palette
@@ -527,182 +407,191 @@ bool GLRenderer::snapshot(const pf::Command &c, const SnapFn &snap, std::string 
 
 bool GLRenderer::run(const SnapFn *snap, std::string &err) {
     using pf::Op;
+    snap_ = snap;
     for (const pf::Command &c : f_.cmds) {
-        const std::vector<pf::Arg> &a = c.a;
         switch (c.op) {
-        case Op::Viewport:
-            glViewport(static_cast<GLint>(a[0].i), static_cast<GLint>(a[1].i),
-                       static_cast<GLsizei>(a[2].i), static_cast<GLsizei>(a[3].i));
-            break;
-        case Op::DepthRange: glDepthRange(a[0].f, a[1].f); break;
-        case Op::Scissor:
-            glScissor(static_cast<GLint>(a[0].i), static_cast<GLint>(a[1].i),
-                      static_cast<GLsizei>(a[2].i), static_cast<GLsizei>(a[3].i));
-            break;
-        case Op::Enable: glEnable(gl_of(a[0].e)); break;
-        case Op::Disable: glDisable(gl_of(a[0].e)); break;
-        case Op::ClearColor:
-            glClearColor(static_cast<GLfloat>(a[0].f), static_cast<GLfloat>(a[1].f),
-                         static_cast<GLfloat>(a[2].f), static_cast<GLfloat>(a[3].f));
-            break;
-        case Op::ClearDepth: glClearDepth(a[0].f); break;
-        case Op::Clear: {
-            GLbitfield mask = 0;
-            for (const pf::Arg &b : a) {
-                switch (b.e) {
-                case pf::Sym::Color: mask |= GL_COLOR_BUFFER_BIT; break;
-                case pf::Sym::Depth: mask |= GL_DEPTH_BUFFER_BIT; break;
-                case pf::Sym::Stencil: mask |= GL_STENCIL_BUFFER_BIT; break;
-                default: mask |= GL_ACCUM_BUFFER_BIT; break;
-                }
-            }
-            glClear(mask);
-            break;
-        }
-        case Op::DepthFunc: glDepthFunc(gl_of(a[0].e)); break;
-        case Op::DepthMask: glDepthMask(a[0].i ? GL_TRUE : GL_FALSE); break;
-        case Op::ColorMask:
-            glColorMask(a[0].i ? GL_TRUE : GL_FALSE, a[1].i ? GL_TRUE : GL_FALSE,
-                        a[2].i ? GL_TRUE : GL_FALSE, a[3].i ? GL_TRUE : GL_FALSE);
-            break;
-        case Op::ShadeModel: glShadeModel(gl_of(a[0].e)); break;
-        case Op::CullFaceMode: glCullFace(gl_of(a[0].e)); break;
-        case Op::FrontFace: glFrontFace(gl_of(a[0].e)); break;
-        case Op::PolygonOffset:
-            glPolygonOffset(static_cast<GLfloat>(a[0].f), static_cast<GLfloat>(a[1].f));
-            break;
-        case Op::AlphaFunc: glAlphaFunc(gl_of(a[0].e), static_cast<GLfloat>(a[1].f)); break;
-        case Op::StencilFunc:
-            glStencilFunc(gl_of(a[0].e), static_cast<GLint>(a[1].i), static_cast<GLuint>(a[2].i));
-            break;
-        case Op::StencilFuncSeparate:
-            glStencilFuncSeparate(gl_of(a[0].e), gl_of(a[1].e), static_cast<GLint>(a[2].i),
-                                  static_cast<GLuint>(a[3].i));
-            break;
-        case Op::StencilOp: glStencilOp(gl_of(a[0].e), gl_of(a[1].e), gl_of(a[2].e)); break;
-        case Op::StencilOpSeparate:
-            glStencilOpSeparate(gl_of(a[0].e), gl_of(a[1].e), gl_of(a[2].e), gl_of(a[3].e));
-            break;
-        case Op::StencilMask: glStencilMask(static_cast<GLuint>(a[0].i)); break;
-        case Op::StencilMaskSeparate:
-            glStencilMaskSeparate(gl_of(a[0].e), static_cast<GLuint>(a[1].i));
-            break;
-        case Op::ClearStencil: glClearStencil(static_cast<GLint>(a[0].i)); break;
-        case Op::BlendFunc: glBlendFunc(gl_of(a[0].e), gl_of(a[1].e)); break;
-        case Op::BlendFuncSeparate:
-            glBlendFuncSeparate(gl_of(a[0].e), gl_of(a[1].e), gl_of(a[2].e), gl_of(a[3].e));
-            break;
-        case Op::BlendEquation: glBlendEquation(gl_of(a[0].e)); break;
-        case Op::BlendEquationSeparate: glBlendEquationSeparate(gl_of(a[0].e), gl_of(a[1].e)); break;
-        case Op::BlendColor:
-            glBlendColor(static_cast<GLfloat>(a[0].f), static_cast<GLfloat>(a[1].f),
-                         static_cast<GLfloat>(a[2].f), static_cast<GLfloat>(a[3].f));
-            break;
-        case Op::LogicOp: glLogicOp(gl_of(a[0].e)); break;
-        case Op::MatrixMode: glMatrixMode(gl_of(a[0].e)); break;
-        case Op::ActiveTexture:
-            active_ = static_cast<int>(a[0].i);
-            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + a[0].i));
-            break;
-        case Op::LoadIdentity: glLoadIdentity(); break;
-        case Op::PushMatrix: glPushMatrix(); break;
-        case Op::PopMatrix: glPopMatrix(); break;
-        case Op::Translate: glTranslated(a[0].f, a[1].f, a[2].f); break;
-        case Op::Rotate: glRotated(a[0].f, a[1].f, a[2].f, a[3].f); break;
-        case Op::Scale: glScaled(a[0].f, a[1].f, a[2].f); break;
-        case Op::Frustum: glFrustum(a[0].f, a[1].f, a[2].f, a[3].f, a[4].f, a[5].f); break;
-        case Op::Ortho: glOrtho(a[0].f, a[1].f, a[2].f, a[3].f, a[4].f, a[5].f); break;
-        case Op::LoadMatrix:
-        case Op::MultMatrix: {
-            GLdouble m[16];
-            for (int k = 0; k < 16; k++) m[k] = a[static_cast<size_t>(k)].f;
-            if (c.op == Op::LoadMatrix)
-                glLoadMatrixd(m);
-            else
-                glMultMatrixd(m);
-            break;
-        }
-        case Op::Color: glColor4d(a[0].f, a[1].f, a[2].f, a[3].f); break;
-        case Op::BindTexture:
-            glBindTexture(GL_TEXTURE_2D, c.texture < 0 ? 0 : tex_ids_[static_cast<size_t>(c.texture)]);
-            break;
-        case Op::TextureFilter:
-        case Op::TextureWrap: {
-            // on the named texture object, whatever the active unit has bound
-            GLint prev = 0;
-            glGetIntegerv(GL_TEXTURE_BINDING_2D, &prev);
-            glBindTexture(GL_TEXTURE_2D, tex_ids_[static_cast<size_t>(c.texture)]);
-            bool filter = c.op == Op::TextureFilter;
-            glTexParameteri(GL_TEXTURE_2D, filter ? GL_TEXTURE_MIN_FILTER : GL_TEXTURE_WRAP_S,
-                            static_cast<GLint>(gl_of(a[1].e)));
-            glTexParameteri(GL_TEXTURE_2D, filter ? GL_TEXTURE_MAG_FILTER : GL_TEXTURE_WRAP_T,
-                            static_cast<GLint>(gl_of(a[2].e)));
-            glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(prev));
-            break;
-        }
-        case Op::TexEnv:
-            if (a[0].e == pf::Sym::RgbScale || a[0].e == pf::Sym::AlphaScale)
-                glTexEnvf(GL_TEXTURE_ENV, gl_of(a[0].e), static_cast<GLfloat>(a[1].i));
-            else
-                glTexEnvi(GL_TEXTURE_ENV, gl_of(a[0].e), static_cast<GLint>(gl_of(a[1].e)));
-            break;
-        case Op::TexEnvColor: {
-            GLfloat col[4];
-            for (int k = 0; k < 4; k++) col[k] = static_cast<GLfloat>(a[static_cast<size_t>(k)].f);
-            glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, col);
-            break;
-        }
-        case Op::TexCoord:
-            glMultiTexCoord4d(static_cast<GLenum>(GL_TEXTURE0 + a[0].i), a[1].f, a[2].f, a[3].f, a[4].f);
-            break;
-        case Op::TexGenMode: glTexGeni(gl_of(a[0].e), GL_TEXTURE_GEN_MODE, static_cast<GLint>(gl_of(a[1].e))); break;
-        case Op::TexGenPlane: {
-            GLdouble pl[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
-            glTexGendv(gl_of(a[0].e), gl_of(a[1].e), pl);
-            break;
-        }
-        case Op::FogMode: glFogi(GL_FOG_MODE, static_cast<GLint>(gl_of(a[0].e))); break;
-        case Op::FogParams:
-            glFogf(GL_FOG_DENSITY, static_cast<GLfloat>(a[0].f));
-            glFogf(GL_FOG_START, static_cast<GLfloat>(a[1].f));
-            glFogf(GL_FOG_END, static_cast<GLfloat>(a[2].f));
-            break;
-        case Op::FogDensity: glFogf(GL_FOG_DENSITY, static_cast<GLfloat>(a[0].f)); break;
-        case Op::FogStart: glFogf(GL_FOG_START, static_cast<GLfloat>(a[0].f)); break;
-        case Op::FogEnd: glFogf(GL_FOG_END, static_cast<GLfloat>(a[0].f)); break;
-        case Op::FogColor: {
-            GLfloat col[4];
-            for (int k = 0; k < 4; k++) col[k] = static_cast<GLfloat>(a[static_cast<size_t>(k)].f);
-            glFogfv(GL_FOG_COLOR, col);
-            break;
-        }
-        case Op::Accum: glAccum(gl_of(a[0].e), static_cast<GLfloat>(a[1].f)); break;
-        case Op::ClearAccum:
-            glClearAccum(static_cast<GLfloat>(a[0].f), static_cast<GLfloat>(a[1].f),
-                         static_cast<GLfloat>(a[2].f), static_cast<GLfloat>(a[3].f));
-            break;
-        case Op::AccumSaturate:        // fixel only: Mesa always wraps
-        case Op::ForceGeneralSpans:    // fixel only
-            break;
-        case Op::ClipPlane: {
-            GLdouble eq[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
-            glClipPlane(a[0].i ? GL_CLIP_PLANE1 : GL_CLIP_PLANE0, eq);
-            break;
-        }
-        case Op::DrawBuffer: {
-            bool front = a[0].e == pf::Sym::Front;
-            if (front != drawing_front_) exchange_color();
-            drawing_front_ = front;
-            break;
-        }
-        case Op::SwapBuffers: exchange_color(); break;
-        case Op::DrawArrays:
-        case Op::DrawElements: draw(c); break;
-        case Op::Snapshot:
-            if (snap && !snapshot(c, *snap, err)) return false;
-            break;
+#define GL_RUN_call(fn) \
+    if (!pf::call_command<GLArg>(fn, c, err)) return false; \
+    PF_SKIP
+#define GL_RUN_own(op) \
+    if (!op_##op(c, err)) return false;
+#define GL_RUN_none(op)
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) \
+    case Op::op: PF_COLUMN(GL_RUN_, gl, op) break;
+#define PF_INTERNAL(op, fixel, gl) \
+    case Op::op: PF_COLUMN(GL_RUN_, gl, op) break;
+#include "commands.def"
+#undef GL_RUN_call
+#undef GL_RUN_own
+#undef GL_RUN_none
         }
         if (!check(&c, "", err)) return false;
     }
     return true;
+}
+
+// ---- the commands a call(fn) does not do (commands.def's `own` rows) --------------------
+bool GLRenderer::op_Clear(const pf::Command &c, std::string &) {
+    GLbitfield mask = 0;
+    for (const pf::Arg &b : c.a) {
+        switch (b.e) {
+        case pf::Sym::Color: mask |= GL_COLOR_BUFFER_BIT; break;
+        case pf::Sym::Depth: mask |= GL_DEPTH_BUFFER_BIT; break;
+        case pf::Sym::Stencil: mask |= GL_STENCIL_BUFFER_BIT; break;
+        default: mask |= GL_ACCUM_BUFFER_BIT; break;
+        }
+    }
+    glClear(mask);
+    return true;
+}
+
+bool GLRenderer::op_ActiveTexture(const pf::Command &c, std::string &) {
+    active_ = static_cast<int>(c.a[0].i);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + c.a[0].i));
+    return true;
+}
+
+bool GLRenderer::op_LoadMatrix(const pf::Command &c, std::string &) {
+    GLdouble m[16];
+    for (int k = 0; k < 16; k++) m[k] = c.a[static_cast<size_t>(k)].f;
+    glLoadMatrixd(m);
+    return true;
+}
+
+bool GLRenderer::op_MultMatrix(const pf::Command &c, std::string &) {
+    GLdouble m[16];
+    for (int k = 0; k < 16; k++) m[k] = c.a[static_cast<size_t>(k)].f;
+    glMultMatrixd(m);
+    return true;
+}
+
+bool GLRenderer::op_BindTexture(const pf::Command &c, std::string &) {
+    glBindTexture(GL_TEXTURE_2D, c.texture < 0 ? 0 : tex_ids_[static_cast<size_t>(c.texture)]);
+    return true;
+}
+
+// texture_filter and texture_wrap act on the named texture object, whatever the active
+// unit has bound.
+void GLRenderer::texture_parameters(const pf::Command &c, unsigned first, unsigned second) {
+    GLint prev = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &prev);
+    glBindTexture(GL_TEXTURE_2D, tex_ids_[static_cast<size_t>(c.texture)]);
+    glTexParameteri(GL_TEXTURE_2D, first, static_cast<GLint>(gl_of(c.a[1].e)));
+    glTexParameteri(GL_TEXTURE_2D, second, static_cast<GLint>(gl_of(c.a[2].e)));
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(prev));
+}
+
+bool GLRenderer::op_TextureFilter(const pf::Command &c, std::string &) {
+    texture_parameters(c, GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER);
+    return true;
+}
+
+bool GLRenderer::op_TextureWrap(const pf::Command &c, std::string &) {
+    texture_parameters(c, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T);
+    return true;
+}
+
+bool GLRenderer::op_TexEnv(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    if (a[0].e == pf::Sym::RgbScale || a[0].e == pf::Sym::AlphaScale)
+        glTexEnvf(GL_TEXTURE_ENV, gl_of(a[0].e), static_cast<GLfloat>(a[1].i));
+    else
+        glTexEnvi(GL_TEXTURE_ENV, gl_of(a[0].e), static_cast<GLint>(gl_of(a[1].e)));
+    return true;
+}
+
+static void colour_of(const pf::Command &c, GLfloat col[4]) {
+    for (int k = 0; k < 4; k++) col[k] = static_cast<GLfloat>(c.a[static_cast<size_t>(k)].f);
+}
+
+bool GLRenderer::op_TexEnvColor(const pf::Command &c, std::string &) {
+    GLfloat col[4];
+    colour_of(c, col);
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, col);
+    return true;
+}
+
+bool GLRenderer::op_TexCoord(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    glMultiTexCoord4d(static_cast<GLenum>(GL_TEXTURE0 + a[0].i), a[1].f, a[2].f, a[3].f, a[4].f);
+    return true;
+}
+
+bool GLRenderer::op_TexGenMode(const pf::Command &c, std::string &) {
+    glTexGeni(gl_of(c.a[0].e), GL_TEXTURE_GEN_MODE, static_cast<GLint>(gl_of(c.a[1].e)));
+    return true;
+}
+
+bool GLRenderer::op_TexGenPlane(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    GLdouble pl[4] = {a[2].f, a[3].f, a[4].f, a[5].f};
+    glTexGendv(gl_of(a[0].e), gl_of(a[1].e), pl);
+    return true;
+}
+
+bool GLRenderer::op_FogMode(const pf::Command &c, std::string &) {
+    glFogi(GL_FOG_MODE, static_cast<GLint>(gl_of(c.a[0].e)));
+    return true;
+}
+
+bool GLRenderer::op_FogParams(const pf::Command &c, std::string &) {
+    glFogf(GL_FOG_DENSITY, static_cast<GLfloat>(c.a[0].f));
+    glFogf(GL_FOG_START, static_cast<GLfloat>(c.a[1].f));
+    glFogf(GL_FOG_END, static_cast<GLfloat>(c.a[2].f));
+    return true;
+}
+
+bool GLRenderer::op_FogDensity(const pf::Command &c, std::string &) {
+    glFogf(GL_FOG_DENSITY, static_cast<GLfloat>(c.a[0].f));
+    return true;
+}
+
+bool GLRenderer::op_FogStart(const pf::Command &c, std::string &) {
+    glFogf(GL_FOG_START, static_cast<GLfloat>(c.a[0].f));
+    return true;
+}
+
+bool GLRenderer::op_FogEnd(const pf::Command &c, std::string &) {
+    glFogf(GL_FOG_END, static_cast<GLfloat>(c.a[0].f));
+    return true;
+}
+
+bool GLRenderer::op_FogColor(const pf::Command &c, std::string &) {
+    GLfloat col[4];
+    colour_of(c, col);
+    glFogfv(GL_FOG_COLOR, col);
+    return true;
+}
+
+bool GLRenderer::op_ClipPlane(const pf::Command &c, std::string &) {
+    const std::vector<pf::Arg> &a = c.a;
+    GLdouble eq[4] = {a[1].f, a[2].f, a[3].f, a[4].f};
+    glClipPlane(a[0].i ? GL_CLIP_PLANE1 : GL_CLIP_PLANE0, eq);
+    return true;
+}
+
+bool GLRenderer::op_DrawBuffer(const pf::Command &c, std::string &) {
+    bool front = c.a[0].e == pf::Sym::Front;
+    if (front != drawing_front_) exchange_color();
+    drawing_front_ = front;
+    return true;
+}
+
+bool GLRenderer::op_SwapBuffers(const pf::Command &, std::string &) {
+    exchange_color();
+    return true;
+}
+
+bool GLRenderer::op_DrawArrays(const pf::Command &c, std::string &) {
+    draw(c);
+    return true;
+}
+
+bool GLRenderer::op_DrawElements(const pf::Command &c, std::string &) {
+    draw(c);
+    return true;
+}
+
+bool GLRenderer::op_Snapshot(const pf::Command &c, std::string &err) {
+    return !snap_ || snapshot(c, *snap_, err);
 }

@@ -30,6 +30,17 @@ public:
     const std::vector<long> &edge_hits() const { return edge_hits_; }
 
 private:
+    // One handler per `own` row of commands.def's GL column (render_gl.cpp).
+#define GL_DECLARE_call(fn) PF_SKIP
+#define GL_DECLARE_own(op) bool op_##op(const pf::Command &c, std::string &err);
+#define GL_DECLARE_none(op)
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) PF_COLUMN(GL_DECLARE_, gl, op)
+#define PF_INTERNAL(op, fixel, gl) PF_COLUMN(GL_DECLARE_, gl, op)
+#include "commands.def"
+#undef GL_DECLARE_call
+#undef GL_DECLARE_own
+#undef GL_DECLARE_none
+    void texture_parameters(const pf::Command &c, unsigned first, unsigned second);
     bool check(const pf::Command *c, const char *what, std::string &err);
     void draw(const pf::Command &c);
     void draw_vertices(const pf::Command &c);
@@ -38,6 +49,7 @@ private:
     void exchange_color();
 
     const pf::File &f_;
+    const SnapFn *snap_ = nullptr;   // run()'s, for op_Snapshot
     osmesa_context *ctx_ = nullptr;
     bool native565_ = false;
     std::vector<uint8_t> mem_;
