@@ -68,8 +68,10 @@
  *                       FX_INVALID_OPERATION, FX_LIGHTING, FX_LIGHT0..7, FX_COLOR_MATERIAL,
  *                       FX_NORMALIZE and FX_RESCALE_NORMAL are invalid enums and
  *                       FX_SPHERE_MAP is refused as without it.  The context keeps the
- *                       lighting state (about 1 KB) either way, so its layout does not
- *                       depend on the option.  Flash: docs/lighting.md
+ *                       lighting state (about 1.4 KB with its scratch) either way, so
+ *                       its layout does not depend on the option.  Flash of light.c on
+ *                       Cortex-M4: 6.3 KB at -Os, 7.4 KB at -O2; the size profile of
+ *                       `make embedded` builds with 0 (docs/lighting.md)
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:

@@ -652,6 +652,38 @@ static void test_matrices(void)
     EXPECT("M12", fx_clip_plane(&ctx, FX_CLIP_PLANE1, identity), FX_INVALID_OPERATION);
 }
 
+/* ---- lighting ------------------------------------------------------------------------------ */
+static void test_lighting(void)
+{
+    fx_fixed v[4] = {FX_ONE, FX_ONE, FX_ONE, FX_ONE}, big = FX_FIXED(129), neg = -1;
+    fx_fixed cut = FX_FIXED(90) + 1, out[4] = {7, 7, 7, 7};
+    setup();
+    EXPECT("L1", fx_light(&ctx, (fx_enum)(FX_LIGHT7 + 1), FX_DIFFUSE, v), FX_INVALID_ENUM);
+    EXPECT("L1", fx_light(&ctx, FX_LIGHT0, FX_EMISSION, v), FX_INVALID_ENUM);
+    EXPECT("L2", fx_light(&ctx, FX_LIGHT0, FX_POSITION, NULL), FX_INVALID_VALUE);
+    EXPECT("L2", fx_light(&ctx, FX_LIGHT1, FX_SPOT_EXPONENT, &big), FX_INVALID_VALUE);
+    EXPECT("L2", fx_light(&ctx, FX_LIGHT1, FX_SPOT_CUTOFF, &cut), FX_INVALID_VALUE);
+    EXPECT("L2", fx_light(&ctx, FX_LIGHT1, FX_LINEAR_ATTENUATION, &neg), FX_INVALID_VALUE);
+    OK("L2", fx_light(&ctx, FX_LIGHT1, FX_SPOT_CUTOFF, &(fx_fixed){FX_FIXED(180)}));
+    EXPECT("L3", fx_get_light(&ctx, FX_LIGHT0, FX_SHININESS, out), FX_INVALID_ENUM);
+    EXPECT("L3", fx_get_light(&ctx, FX_LIGHT0, FX_DIFFUSE, NULL), FX_INVALID_VALUE);
+    CHECK_EQ(out[0], 7);
+    EXPECT("L4", fx_material(&ctx, FX_CCW, FX_DIFFUSE, v), FX_INVALID_ENUM);
+    EXPECT("L4", fx_material(&ctx, FX_FRONT, FX_SPOT_CUTOFF, v), FX_INVALID_ENUM);
+    EXPECT("L5", fx_material(&ctx, FX_BACK, FX_SHININESS, &big), FX_INVALID_VALUE);
+    EXPECT("L5", fx_material(&ctx, FX_BACK, FX_AMBIENT, NULL), FX_INVALID_VALUE);
+    EXPECT("L6", fx_get_material(&ctx, FX_FRONT_AND_BACK, FX_AMBIENT, out), FX_INVALID_ENUM);
+    EXPECT("L6", fx_get_material(&ctx, FX_FRONT, FX_AMBIENT_AND_DIFFUSE, out), FX_INVALID_ENUM);
+    EXPECT("L6", fx_get_material(&ctx, FX_FRONT, FX_AMBIENT, NULL), FX_INVALID_VALUE);
+    EXPECT("L7", fx_light_model(&ctx, FX_AMBIENT, v), FX_INVALID_ENUM);
+    EXPECT("L7", fx_light_model(&ctx, FX_LIGHT_MODEL_AMBIENT, NULL), FX_INVALID_VALUE);
+    EXPECT("L8", fx_color_material(&ctx, FX_CW, FX_DIFFUSE), FX_INVALID_ENUM);
+    EXPECT("L8", fx_color_material(&ctx, FX_FRONT, FX_SHININESS), FX_INVALID_ENUM);
+    EXPECT("L9", fx_normal_array(&ctx, FX_UNSIGNED_SHORT, 0, 1, 0, v), FX_INVALID_ENUM);
+    EXPECT("L9", fx_normal_array(&ctx, FX_BYTE, -1, 1, 0, v), FX_INVALID_VALUE);
+    OK("L9", fx_normal_array(&ctx, FX_SHORT, 0, 1, FX_ONE, NULL));
+}
+
 /* ---- geometry ------------------------------------------------------------------------------ */
 static void test_geometry(void)
 {
@@ -832,6 +864,7 @@ int main(void)
     test_accum();
     test_band();
     test_matrices();
+    test_lighting();
     test_geometry();
     test_extremes();
     check_rows_named();
