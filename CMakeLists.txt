@@ -12,7 +12,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # ---- build options (include/fixel.h, BUILD OPTIONS); sizes are flash on Cortex-M4 -Os,
-# measured by make embedded (docs/embedded.md section 2).  ON leaves fixel.h's default (1);
+# measured by make embedded (docs/embedded.md section 3).  ON leaves fixel.h's default (1);
 # OFF compiles the library with -DFX_CFG_<X>=0.  The options change only the library's
 # objects (the context's layout does not depend on them), so consumers need no define.
 set(FX_CFG_STENCIL ON CACHE BOOL "stencil planes and test (OFF saves about 1.8 KB)")
