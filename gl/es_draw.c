@@ -112,16 +112,20 @@ void glRotatex(GLfixed angle, GLfixed x, GLfixed y, GLfixed z)
 
 void glFrustumx(GLfixed l, GLfixed r, GLfixed b, GLfixed t, GLfixed n, GLfixed f)
 {
+    int32_t a[6];
     FXGL_CTX(gl);
-    if (!outside_begin(gl))
+    a[0] = l; a[1] = r; a[2] = b; a[3] = t; a[4] = n; a[5] = f;
+    if (fxgl_record(gl, FXGL_OP_FRUSTUM, 6, a) || !outside_begin(gl))
         return;
     fx_frustum(&gl->fx, l, r, b, t, n, f);
 }
 
 void glOrthox(GLfixed l, GLfixed r, GLfixed b, GLfixed t, GLfixed n, GLfixed f)
 {
+    int32_t a[6];
     FXGL_CTX(gl);
-    if (!outside_begin(gl))
+    a[0] = l; a[1] = r; a[2] = b; a[3] = t; a[4] = n; a[5] = f;
+    if (fxgl_record(gl, FXGL_OP_ORTHO, 6, a) || !outside_begin(gl))
         return;
     fx_ortho(&gl->fx, l, r, b, t, n, f);
 }
@@ -452,6 +456,20 @@ void fxgl_end(fxgl_context *gl)
     fx_normal(&gl->fx, gl->normal[0], gl->normal[1], gl->normal[2]);
 }
 
+/* An enabled array with a NULL pointer: refused rather than read (no buffer objects). */
+static int enabled_without_pointer(const fxgl_context *gl)
+{
+    int u;
+    if ((gl->vertex_array.enabled && !gl->vertex_array.pointer) ||
+        (gl->color_array.enabled && !gl->color_array.pointer) ||
+        (gl->normal_array.enabled && !gl->normal_array.pointer))
+        return 1;
+    for (u = 0; u < FX_TEXTURE_UNITS; u++)
+        if (gl->texcoord_array[u].enabled && !gl->texcoord_array[u].pointer)
+            return 1;
+    return 0;
+}
+
 static int draw_ok(fxgl_context *gl, GLenum mode, GLsizei count)
 {
     if (count < 0) {
@@ -462,11 +480,11 @@ static int draw_ok(fxgl_context *gl, GLenum mode, GLsizei count)
         fxgl_error(gl, GL_INVALID_ENUM);
         return 0;
     }
-    if (gl->prim != FXGL_NO_PRIM) {
+    if (gl->prim != FXGL_NO_PRIM || enabled_without_pointer(gl)) {
         fxgl_error(gl, GL_INVALID_OPERATION);
         return 0;
     }
-    return gl->vertex_array.enabled && gl->vertex_array.pointer;
+    return gl->vertex_array.enabled;
 }
 
 void glDrawArrays(GLenum mode, GLint first, GLsizei count)
@@ -515,6 +533,10 @@ void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indic
 void glArrayElement(GLint i)
 {
     FXGL_CTX(gl);
+    if (enabled_without_pointer(gl)) {
+        fxgl_error(gl, GL_INVALID_OPERATION);
+        return;
+    }
     if (gl->vertex_array.enabled && i >= 0)
         array_element(gl, (uint32_t)i);
 }

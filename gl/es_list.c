@@ -1,7 +1,8 @@
 /* libfixel-gl: display lists (integer only).  A list is the calls it records, their
  * arguments converted to S15.16 once, in the pool: a header word (op, argument count)
- * then the arguments; glCallList plays them back through the same entry points.
- * Texture uploads are not recorded (glTexImage2D executes at once, docs/gl.md). */
+ * then the arguments; glCallList plays them back through the same entry points.  The
+ * calls of fxgl_op are recorded; every other call executes at once, also under
+ * GL_COMPILE (docs/gl.md section 2). */
 #include <string.h>
 #include "fxgl_internal.h"
 
@@ -176,6 +177,8 @@ static void play(fxgl_context *gl, fxgl_op op, const int32_t *a)
     case FXGL_OP_CULL_FACE: glCullFace((GLenum)a[0]); break;
     case FXGL_OP_ALPHA_FUNC: glAlphaFuncx((GLenum)a[0], a[1]); break;
     case FXGL_OP_ACTIVE_TEXTURE: glActiveTexture((GLenum)a[0]); break;
+    case FXGL_OP_FRUSTUM: glFrustumx(a[0], a[1], a[2], a[3], a[4], a[5]); break;
+    case FXGL_OP_ORTHO: glOrthox(a[0], a[1], a[2], a[3], a[4], a[5]); break;
     }
 }
 
@@ -206,7 +209,7 @@ void glCallLists(GLsizei n, GLenum type, const GLvoid *lists)
 {
     GLsizei i;
     FXGL_CTX(gl);
-    if (n < 0) {
+    if (n < 0 || (n > 0 && !lists)) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }

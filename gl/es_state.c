@@ -33,7 +33,7 @@ void fxgl_pool_release(fxgl_context *gl, const void *block, uint32_t bytes)
         gl->pool_used -= rounded;
 }
 
-static void set_identity_defaults(fxgl_context *gl)
+static void set_gl_defaults(fxgl_context *gl)
 {
     int u;
     gl->depth_func = GL_LESS;
@@ -73,7 +73,7 @@ void fxgl_init(fxgl_context *gl, void *pool, uint32_t pool_bytes)
     fx_init(&gl->fx);
     gl->pool = (uint8_t *)pool;
     gl->pool_bytes = pool ? pool_bytes : 0;
-    set_identity_defaults(gl);
+    set_gl_defaults(gl);
     for (i = 0; i < FXGL_CFG_TEXTURES; i++) {
         fxgl_texture_object *t = &gl->textures[i];
         t->min_filter = FX_NEAREST_MIPMAP_LINEAR;

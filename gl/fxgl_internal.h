@@ -71,7 +71,7 @@ typedef enum fxgl_op {
     FXGL_OP_LIGHT_MODEL, FXGL_OP_BIND_TEXTURE, FXGL_OP_SHADE_MODEL, FXGL_OP_CALL_LIST,
     FXGL_OP_BLEND_FUNC, FXGL_OP_DEPTH_FUNC, FXGL_OP_DEPTH_MASK, FXGL_OP_COLOR_MATERIAL,
     FXGL_OP_TEX_ENV, FXGL_OP_FRONT_FACE, FXGL_OP_CULL_FACE, FXGL_OP_ALPHA_FUNC,
-    FXGL_OP_ACTIVE_TEXTURE
+    FXGL_OP_ACTIVE_TEXTURE, FXGL_OP_FRUSTUM, FXGL_OP_ORTHO
 } fxgl_op;
 int fxgl_record(fxgl_context *gl, fxgl_op op, int n, const int32_t *args);
 /* The recorded forms of glBegin, glEnd and glVertex (es_list.c). */

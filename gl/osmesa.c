@@ -46,7 +46,6 @@ OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depth_bits, GLint sten
     c = (OSMesaContext)calloc(1, sizeof *c);
     if (!c)
         return NULL;
-    c->gl.pool = NULL;
     fxgl_init(&c->gl, malloc(OSMESA_POOL_BYTES), OSMESA_POOL_BYTES);
     if (!c->gl.pool) {
         free(c);

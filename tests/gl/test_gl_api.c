@@ -243,6 +243,15 @@ static void lists(void)
     glEndList();
     glDeleteLists(l, 2);
     CHECK(glIsList(l) == GL_FALSE && glIsList(l + 1) == GL_FALSE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, NULL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    CHECK(glGetError() == GL_INVALID_OPERATION);      /* enabled arrays without memory */
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glCallLists(2, GL_UNSIGNED_BYTE, NULL);
+    CHECK(glGetError() == GL_INVALID_VALUE);
     OSMesaDestroyContext(c);
 }
 
