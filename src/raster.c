@@ -924,10 +924,12 @@ static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0
                 return;
             fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
         }
-        if (y == row0)
-            fx_edges_start(t, t->left.value, y);
-        else
-            fx_edges_up(t, t->left.value, t->left.step_q);
+        if (t->planes != 0) {   /* none for a fill */
+            if (y == row0)
+                fx_edges_start(t, t->left.value, y);
+            else
+                fx_edges_up(t, t->left.value, t->left.step_q);
+        }
         x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
         x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
         if (x0 < x1)
