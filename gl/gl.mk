@@ -78,9 +78,10 @@ $(GL_OUT)/test_gl_api: tests/gl/test_gl_api.c $(GL_SRC) gl/osmesa.c $(GL_HDR) $(
 	$(CC) -std=c99 -O1 -g -Wall -Wextra -Werror -Iinclude -Igl $(SAN) $< $(GL_SRC) gl/osmesa.c $(LIB) -lm -o $@
 
 # ---- the ES 1.1 program on Cortex-M4 (qemu mps2-an386) against the host ------------------
-# libfixel-gl's integer part (es_*.c, FXGL_CFG_FLOAT 0) built as the core is for the M4
-# size profile, -mgeneral-regs-only proving it integer-only; a smaller context (8 texture
-# objects, 4 lists, 48-vertex batches) from static memory.  Both builds must print the
+# libfixel-gl's integer part (es_*.c, FXGL_CFG_FLOAT 0) at -Os for Cortex-M4,
+# -mgeneral-regs-only proving it integer-only, linked with the speed-profile core
+# (m4f-speed: the size profile leaves lighting out, docs/embedded.md section 3); a
+# smaller context (8 texture objects, 4 lists, 48-vertex batches) in static memory.  Both builds must print the
 # same "es" line (colour buffer and glReadPixels hashes).  About 5 s.
 GL_ES_CFG   := -DFXGL_CFG_FLOAT=0 -DFXGL_CFG_TEXTURES=8 -DFXGL_CFG_LISTS=4 -DFXGL_CFG_BATCH=48
 GL_M4_OBJ   := $(patsubst gl/%.c,$(GL_OUT)/m4/%.o,$(GL_ES_SRC))
@@ -91,12 +92,12 @@ $(GL_OUT)/m4/%.o: gl/%.c $(GL_HDR)
 	    -ffunction-sections -fdata-sections $(GL_ES_CFG) -Iinclude -Igl -c $< -o $@
 
 $(GL_OUT)/es-m4/es.elf: tests/gl/es_m4.c $(GL_M4_OBJ) embedded/fw/semihost.c embedded/fw/startup_cm.c \
-                        embedded/fw/mps2.ld $(EMB)/m4f/libfixel.a $(EMB)/m4f/mem.o
+                        embedded/fw/mps2.ld $(EMB)/m4f-speed/libfixel.a $(EMB)/m4f-speed/mem.o
 	@mkdir -p $(dir $@)
 	$(m4f_PREFIX)gcc $(EMB_FW_CFLAGS) -Werror -Os -g $(m4f_ARCH) $(GL_ES_CFG) -Iinclude -Iembedded -Iembedded/fw \
 	    -nostdlib -nostartfiles -Lembedded/fw -T embedded/fw/mps2.ld -Wl,--gc-sections \
 	    tests/gl/es_m4.c embedded/fw/semihost.c embedded/fw/startup_cm.c $(GL_M4_OBJ) \
-	    $(EMB)/m4f/libfixel.a $(EMB)/m4f/mem.o -lgcc -o $@
+	    $(EMB)/m4f-speed/libfixel.a $(EMB)/m4f-speed/mem.o -lgcc -o $@
 
 $(GL_OUT)/es-m4/run.txt: $(GL_OUT)/es-m4/es.elf
 	timeout $(EMB_QEMU_TIMEOUT) $(an386_QEMU) -kernel $< > $@ 2>&1 || { cat $@; mv $@ $@.failed; exit 1; }
