@@ -45,6 +45,7 @@ over the budget may not exceed the floor's (softpipe vs llvmpipe) over that budg
 (a 1-LSB difference becomes any difference through them).
 """
 import argparse
+import functools
 import json
 import os
 import random
@@ -52,6 +53,9 @@ import re
 import subprocess
 import sys
 from fractions import Fraction as Fr
+
+import passlib
+from passlib import unit
 
 ALL_FEATURES = ("spine", "fragment", "texture", "fog", "accum")
 
@@ -89,18 +93,8 @@ EXP5 = [(v << 3) | (v >> 2) for v in range(32)]
 EXP6 = [(v << 2) | (v >> 4) for v in range(64)]
 
 
-def num(v):
-    """A dyadic number written exactly."""
-    v = Fr(v)
-    if v.denominator == 1:
-        return "%d" % v.numerator
-    s = "%.12f" % float(v)
-    return s.rstrip("0").rstrip(".")
-
-
-def unit(k):
-    """k/255: fixel's S15.16 value rounds to the byte k, GL's float is k/255."""
-    return "%.12g" % (k / 255.0)
+# Dyadic numbers (floats or Fractions) written exactly.
+num = functools.partial(passlib.num, places=12)
 
 
 def supported_features(bin_dir):
