@@ -128,7 +128,7 @@ check-qemu: $(OUT)/embedded/band-host/run.txt $(OUT)/embedded/band-an386/run.txt
 	then echo "check-qemu: Cortex-M4 band frames equal the host's"; \
 	else echo "check-qemu: Cortex-M4 band frames DIFFER from the host's"; exit 1; fi
 
-test: deps check-core unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits gl-test packaging-test
+test: deps check-core corpus-check unit unit-san unit-msan unit-cfg examples conformance fuzz-short differential band-check span-check mipmap-test embedded port-test test-vm lightmap-test lightmap-e2e tool-limits gl-test packaging-test
 
 clean:
 	rm -rf $(OUT)

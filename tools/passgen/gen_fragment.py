@@ -1086,6 +1086,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="tests/passes")
     args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
     files = [gen_stencil_ops(), gen_stencil_funcs(), gen_stencil_masks()]
     files += [gen_stencil_planes(n) for n in (1, 2, 4, 8)]
     files += [gen_stencil_two_sided(), gen_fragment_misc(), gen_fragment_random()]
