@@ -307,6 +307,87 @@ static void osmesa_formats(void)
     OSMesaDestroyContext(c);
 }
 
+/* Every state call with an enum outside its set (and a few bad values) sets its error
+ * and changes nothing glGet can see. */
+#define BAD 0x7777u
+static const GLenum watched[] = {
+    GL_VIEWPORT, GL_SCISSOR_BOX, GL_DEPTH_FUNC, GL_DEPTH_WRITEMASK, GL_COLOR_WRITEMASK,
+    GL_SHADE_MODEL, GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_MATRIX_MODE, GL_BLEND_SRC,
+    GL_BLEND_DST, GL_BLEND_EQUATION, GL_ALPHA_TEST_FUNC, GL_LOGIC_OP_MODE, GL_FOG_MODE,
+    GL_ACTIVE_TEXTURE, GL_CLIENT_ACTIVE_TEXTURE, GL_TEXTURE_BINDING_2D, GL_UNPACK_ALIGNMENT,
+    GL_PACK_ALIGNMENT, GL_COLOR_CLEAR_VALUE, GL_DEPTH_CLEAR_VALUE, GL_MODELVIEW_MATRIX,
+    GL_PROJECTION_MATRIX, GL_DEPTH_TEST, GL_BLEND, GL_LIGHTING, GL_TEXTURE_2D,
+};
+
+static void snapshot(GLint *out)
+{
+    size_t i;
+    for (i = 0; i < sizeof watched / sizeof watched[0]; i++)
+        glGetIntegerv(watched[i], out + 16 * i);
+}
+
+static void bad_input(void)
+{
+    static GLint before[16 * sizeof watched / sizeof watched[0]], after[sizeof before / sizeof before[0]];
+    static const GLfloat v4[4] = { 1, 2, 3, 4 };
+    static const GLdouble d4[4] = { 1, 2, 3, 4 };
+    static unsigned char texels[16];
+    int i;
+    OSMesaContext c = make(OSMESA_RGBA, 16, 8, 16, px, GL_UNSIGNED_BYTE);
+    memset(before, 0, sizeof before);
+    memset(after, 0, sizeof after);
+    snapshot(before);
+#define TRY(call, err) do { call; if (glGetError() != (err)) { \
+    printf("FAIL bad_input: %s did not set 0x%x\n", #call, (unsigned)(err)); failures++; } } while (0)
+    TRY(glDepthFunc(BAD), GL_INVALID_ENUM);
+    TRY(glShadeModel(BAD), GL_INVALID_ENUM);
+    TRY(glCullFace(BAD), GL_INVALID_ENUM);
+    TRY(glFrontFace(BAD), GL_INVALID_ENUM);
+    TRY(glMatrixMode(BAD), GL_INVALID_ENUM);
+    TRY(glBlendFunc(BAD, GL_ONE), GL_INVALID_ENUM);
+    TRY(glBlendEquation(BAD), GL_INVALID_ENUM);
+    TRY(glAlphaFunc(BAD, 0.5f), GL_INVALID_ENUM);
+    TRY(glLogicOp(BAD), GL_INVALID_ENUM);
+    TRY(glStencilFunc(BAD, 0, 0xFF), GL_INVALID_ENUM);
+    TRY(glStencilOp(GL_KEEP, BAD, GL_KEEP), GL_INVALID_ENUM);
+    TRY(glFogi(GL_FOG_MODE, (GLint)BAD), GL_INVALID_ENUM);
+    TRY(glFogf(GL_FOG_DENSITY, -1.0f), GL_INVALID_VALUE);
+    TRY(glActiveTexture(GL_TEXTURE0 + 2), GL_INVALID_ENUM);
+    TRY(glClientActiveTexture(BAD), GL_INVALID_ENUM);
+    TRY(glBindTexture(BAD, 3), GL_INVALID_ENUM);
+    TRY(glPixelStorei(GL_UNPACK_ALIGNMENT, 3), GL_INVALID_VALUE);
+    TRY(glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)BAD), GL_INVALID_ENUM);
+    TRY(glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels), GL_INVALID_VALUE);
+    TRY(glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4096, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels), GL_INVALID_VALUE);
+    TRY(glLightfv(BAD, GL_DIFFUSE, v4), GL_INVALID_ENUM);
+    TRY(glMaterialfv(GL_FRONT, GL_SPOT_DIRECTION, v4), GL_INVALID_ENUM);
+    TRY(glLightModelfv(BAD, v4), GL_INVALID_ENUM);
+    TRY(glColorMaterial(GL_FRONT, GL_SHININESS), GL_INVALID_ENUM);
+    TRY(glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, (GLint)BAD), GL_INVALID_ENUM);
+    TRY(glClipPlane(GL_CLIP_PLANE0 + 4, d4), GL_INVALID_ENUM);
+    TRY(glEnableClientState(BAD), GL_INVALID_ENUM);
+    TRY(glClear(0x1u), GL_INVALID_VALUE);
+    TRY(glAccum(BAD, 1.0f), GL_INVALID_ENUM);
+    TRY(glDrawArrays(BAD, 0, 3), GL_INVALID_ENUM);
+    TRY(glDrawArrays(GL_TRIANGLES, 0, -1), GL_INVALID_VALUE);
+    TRY(glDrawElements(GL_TRIANGLES, 3, GL_FLOAT, texels), GL_INVALID_ENUM);
+    TRY(glReadPixels(0, 0, 1, 1, BAD, GL_UNSIGNED_BYTE, texels), GL_INVALID_ENUM);
+    TRY(glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, texels), GL_INVALID_OPERATION);
+    TRY(glCopyPixels(0, 0, 1, 1, BAD), GL_INVALID_ENUM);
+    TRY(glNewList(0, GL_COMPILE), GL_INVALID_VALUE);
+    TRY(glCallLists(1, BAD, texels), GL_INVALID_ENUM);
+    TRY(glGetString(BAD), GL_INVALID_ENUM);
+#undef TRY
+    snapshot(after);
+    for (i = 0; i < (int)(sizeof before / sizeof before[0]); i++)
+        if (before[i] != after[i]) {
+            printf("FAIL bad_input: glGet 0x%x value %d changed (%d -> %d)\n",
+                   (unsigned)watched[i / 16], i % 16, before[i], after[i]);
+            failures++;
+        }
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     errors_and_get();
@@ -315,10 +396,11 @@ int main(void)
     batches();
     lists();
     osmesa_formats();
+    bad_input();
     if (failures) {
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats pass\n");
+    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input pass\n");
     return 0;
 }
