@@ -21,6 +21,9 @@ PACKAGES="$PACKAGES libgpiod-dev debian-archive-keyring qemu-system-x86 busybox-
 PACKAGES="$PACKAGES clang libclang-rt-dev llvm"
 # make bench: gnuplot draws out/bench.png from the CSV (tools/harness/bench-plot).
 PACKAGES="$PACKAGES gnuplot-nox"
+# fixel-lightmap (docs/lightmap.md): libpng for its pages (OpenImageIO's start-up is too
+# slow for it); make lightmap-test loads its OBJ output with assimp (assimp-utils).
+PACKAGES="$PACKAGES libpng-dev assimp-utils"
 # make packaging-test (docs/packaging.md): cmake and meson (with ninja) for the consumer
 # builds, debhelper and lintian for dpkg-buildpackage and its check, the armhf cross
 # toolchain for the cross-built package, picolibc for the Cortex-M4 consumer; libpng-dev

@@ -23,6 +23,7 @@
 
 #include "image_io.h"
 #include "lightmap.h"
+#include "meshes.h"
 #include "output.h"
 
 using namespace lm;
@@ -111,11 +112,12 @@ int chart_count(const std::string &file, double angle = 2, double distance = -1)
     return int(r.charts.size());
 }
 
-int chart_count_text(const std::string &text, double angle = 2, double distance = -1) {
+int chart_count_text(const std::string &text, double angle = 2, double distance = -1, double weld = -1) {
     Mesh m = parse(text);
     Options o = small_options();
     o.chart.angle_deg = angle;
     o.chart.distance = distance;
+    o.chart.weld = weld;
     Result r;
     if (!layout_ok(m, o, r)) return -1;
     check_one_chart_per_face(m, r, "inline");
@@ -175,8 +177,14 @@ void test_grouping() {
     // Distance tolerance: a step of 0.0005 along a shared edge.
     std::string step = "v 0 0 0\nv 1 0 0\nv 1 0 -1\nv 0 0 -1\nv 1 0.0005 0\nv 2 0.0005 0\nv 2 0.0005 -1\n"
                        "v 1 0.0005 -1\nf 1 2 3 4\nf 5 6 7 8\n";
-    CHECK(chart_count_text(step, 2, 1e-3) == 1, "0.0005 step, 1e-3 tolerance: %d", chart_count_text(step, 2, 1e-3));
-    CHECK(chart_count_text(step, 2, 1e-4) == 2, "0.0005 step, 1e-4 tolerance: %d", chart_count_text(step, 2, 1e-4));
+    // The step's edges meet only when welded (0.0005 apart): the distance tolerance alone
+    // does not weld them (issue 19: raising --distance must not change the connectivity).
+    CHECK(chart_count_text(step, 2, 1e-3, 1e-3) == 1, "0.0005 step, 1e-3 tolerance and welding: %d",
+          chart_count_text(step, 2, 1e-3, 1e-3));
+    CHECK(chart_count_text(step, 2, 1e-4, 1e-3) == 2, "0.0005 step, 1e-4 tolerance: %d",
+          chart_count_text(step, 2, 1e-4, 1e-3));
+    CHECK(chart_count_text(step, 2, 1e-3) == 2, "0.0005 step, 1e-3 tolerance, default welding: %d",
+          chart_count_text(step, 2, 1e-3));
     // A staircase: parallel but not coplanar treads never merge.
     std::string stairs = "v 0 0 0\nv 1 0 0\nv 1 0 -1\nv 0 0 -1\nv 1 0.2 -1\nv 0 0.2 -1\nv 1 0.2 -2\nv 0 0.2 -2\n"
                          "f 1 2 3 4\nf 4 3 5 6\nf 6 5 7 8\n";
@@ -747,7 +755,14 @@ void test_lights() {
     CHECK(lights_error("point 1 2 3 attenuation=0,0,0\n", "bad.lights:1: attenuation: all three are zero"), "att");
     CHECK(lights_error("point 1 2 3 angle=3\n", "bad.lights:1: point: unknown option angle="), "option");
     CHECK(lights_error("directional 0 0 0\n", "bad.lights:1: directional: the direction is zero"), "dir");
-    CHECK(lights_error("spot 0 0 0\n", "bad.lights:1: unknown statement 'spot'"), "unknown");
+    CHECK(lights_error("lamp 0 0 0\n", "bad.lights:1: unknown statement 'lamp'"), "unknown");
+    CHECK(lights_error("spot 0 0 0\n", "bad.lights:1: usage: spot X Y Z DX DY DZ"), "spot without a direction");
+    CHECK(lights_error("spot 0 0 0 0 0 0\n", "spot: the direction is zero"), "spot direction");
+    CHECK(lights_error("spot 0 0 0 0 -1 0 cutoff=91\n", "cutoff= takes 0..90"), "spot cutoff");
+    CHECK(lights_error("spot 0 0 0 0 -1 0 exponent=-1\n", "exponent= takes 0..128"), "spot exponent");
+    CHECK(lights_error("point 0 0 0 cutoff=10\n", "point: unknown option cutoff="), "cutoff on a point");
+    CHECK(lights_error("emissive 2\n", "usage: emissive"), "emissive positional");
+    CHECK(lights_error("emissive samples=0\n", "samples= takes an integer"), "emissive samples");
     CHECK(lights_error("point 1 2 3 samples=0\n", "samples= takes an integer"), "samples");
     CHECK(lights_error("fog density=0.5\n", "fog needs height"), "fog");
     CHECK(lights_error("point 1 2 3 intensity=-1\n", "intensity must not be negative"), "negative");
@@ -826,6 +841,145 @@ void test_cli() {
     // A chart larger than the page is scaled down, with a warning.
     rc = run(g_tool + " " + g_data + "/plane_split.obj -o " + dir + " -t 100 --atlas 64 --no-pass", out);
     CHECK(rc == 0 && out.find("does not fit a 64x64 page") != std::string::npos, "big chart: %s", out.c_str());
+}
+
+// ---- curved meshes (issue 19) ----------------------------------------------------------
+
+// Bilinear sample of a page's irradiance at page coordinates (texel centres at +0.5), as
+// GL_LINEAR reads it: the four texels around, clamped to the page.
+Vec3 bilinear(const Page &pg, Vec2 q) {
+    double fx = q.x - 0.5, fy = q.y - 0.5;
+    int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+    double ax = fx - x0, ay = fy - y0;
+    Vec3 out{};
+    for (int k = 0; k < 4; k++) {
+        int x = std::min(std::max(x0 + (k & 1), 0), pg.w - 1), y = std::min(std::max(y0 + (k >> 1), 0), pg.h - 1);
+        double w = ((k & 1) ? ax : 1 - ax) * ((k >> 1) ? ay : 1 - ay);
+        const float *t = &pg.texel[(size_t(y) * size_t(pg.w) + size_t(x)) * 4];
+        out = out + Vec3{t[0], t[1], t[2]} * w;
+    }
+    return out;
+}
+
+struct Seams {
+    size_t edges = 0;   // edges between faces of different charts
+    double max = 0, mean = 0, p99 = 0;  // in 8-bit steps of the light map (overbright 1)
+};
+
+// Facet seams: along every edge where two charts meet, the light map as each side's
+// bilinear filter reads it at 1/4, 1/2 and 3/4 of the edge.  What a render shows there.
+Seams seams(const Mesh &m, const Result &r) {
+    std::map<std::pair<int32_t, int32_t>, std::vector<uint32_t>> edge_faces;
+    for (size_t f = 0; f < m.faces.size(); f++) {
+        if (r.face_chart[f] < 0) continue;
+        const Face &fc = m.faces[f];
+        for (uint32_t k = 0; k < fc.count; k++) {
+            int32_t a = r.geo.weld[size_t(m.corners[fc.first + k].v)];
+            int32_t b = r.geo.weld[size_t(m.corners[fc.first + (k + 1) % fc.count].v)];
+            edge_faces[{std::min(a, b), std::max(a, b)}].push_back(uint32_t(f));
+        }
+    }
+    Seams s;
+    double sum = 0;
+    size_t samples = 0;
+    std::vector<double> all;
+    for (const auto &e : edge_faces) {
+        if (e.second.size() != 2) continue;
+        uint32_t f1 = e.second[0], f2 = e.second[1];
+        const Chart &c1 = r.charts[size_t(r.face_chart[f1])], &c2 = r.charts[size_t(r.face_chart[f2])];
+        if (&c1 == &c2) continue;
+        s.edges++;
+        Vec3 A = m.positions[size_t(e.first.first)], B = m.positions[size_t(e.first.second)];
+        for (double t : {0.25, 0.5, 0.75}) {
+            Vec3 P = A + (B - A) * t;
+            Vec3 e1 = bilinear(r.pages[size_t(c1.page)], chart_to_page(c1, chart_local(c1, P)));
+            Vec3 e2 = bilinear(r.pages[size_t(c2.page)], chart_to_page(c2, chart_local(c2, P)));
+            double d = 255 * std::max({std::fabs(e1.x - e2.x), std::fabs(e1.y - e2.y), std::fabs(e1.z - e2.z)});
+            s.max = std::max(s.max, d);
+            all.push_back(d);
+            sum += d;
+            samples++;
+        }
+    }
+    s.mean = samples ? sum / double(samples) : 0;
+    std::sort(all.begin(), all.end());
+    if (!all.empty()) s.p99 = all[all.size() * 99 / 100];
+    return s;
+}
+
+// Two triangles of one chart covering the same point of its rectangle (a fold): tested at
+// 4 x 4 points a texel.
+size_t chart_overlaps(const Mesh &m, const Result &r) {
+    size_t bad = 0;
+    for (const Chart &c : r.charts) {
+        const int W = placed_w(c) * 4, H = placed_h(c) * 4;
+        std::vector<int32_t> owner(size_t(W) * size_t(H), -1);
+        for (uint32_t f : c.faces)
+            for (uint32_t ti = r.geo.face_tri_first[f]; ti < r.geo.face_tri_first[f] + r.geo.face_tri_count[f]; ti++) {
+                Vec2 q[3];
+                for (int k = 0; k < 3; k++) {
+                    Vec2 p = chart_to_page(c, chart_local(c, m.positions[size_t(m.corners[r.geo.tris[ti].c[k]].v)]));
+                    q[k] = Vec2{(p.x - c.x) * 4, (p.y - c.y) * 4};
+                }
+                double a2 = cross(q[1] - q[0], q[2] - q[0]), sg = a2 > 0 ? 1 : -1;
+                for (int y = 0; y < H; y++)
+                    for (int x = 0; x < W; x++) {
+                        Vec2 p{x + 0.5, y + 0.5};
+                        if (sg * cross(q[1] - q[0], p - q[0]) <= 1e-9 || sg * cross(q[2] - q[1], p - q[1]) <= 1e-9 ||
+                            sg * cross(q[0] - q[2], p - q[2]) <= 1e-9)
+                            continue;
+                        int32_t &o = owner[size_t(y) * size_t(W) + size_t(x)];
+                        if (o >= 0 && o != int32_t(f)) bad++;
+                        o = int32_t(f);
+                    }
+            }
+    }
+    return bad;
+}
+
+const char *kTeapotLights = "ambient 0.1 0.1 0.1\ndirectional -0.4 -1 -0.6 intensity=0.8\n";
+
+void test_curved() {
+    Mesh m = parse(meshes::teapot());
+    Scene sc;
+    std::string err;
+    CHECK(parse_lights("teapot.lights", kTeapotLights, sc, err), "%s", err.c_str());
+    // Welding is not the coplanarity distance (the issue: at 0.02 most faces went).
+    for (double d : {0.005, 0.02}) {
+        Options o = small_options();
+        o.chart.distance = d;
+        Result r;
+        if (layout_ok(m, o, r))
+            CHECK(r.geo.degenerate_count == 0, "teapot, --distance %g: %u of %zu faces degenerate", d,
+                  r.geo.degenerate_count, m.faces.size());
+    }
+    // The seed's charts against curved ones at the same density: 64 texels a unit, about
+    // 6 a face side (at 16, a texel or two a face as in the issue, the curved charts
+    // reach 52%: their 1-texel border ring is a quarter of a 13 x 13 chart).
+    Options o = small_options();
+    o.chart.texels_per_unit = 64;
+    o.pack.page_w = o.pack.page_h = 2048;
+    o.pack.padding = 1;
+    Result seed, curved;
+    if (!layout_ok(m, o, seed) || !bake(m, sc, o, seed, err)) return;
+    o.chart.chart_angle_deg = 45;
+    if (!layout_ok(m, o, curved) || !bake(m, sc, o, curved, err)) return;
+    check_one_chart_per_face(m, curved, "curved teapot");
+    check_layout_geometry(m, curved, o.pack.padding, "curved teapot");
+    Seams ss = seams(m, seed), cs = seams(m, curved);
+    size_t folds = chart_overlaps(m, curved);
+    std::printf("  curved: teapot %zu faces; seed charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB "
+                "on %zu edges; 45-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "
+                "%zu folds\n",
+                m.faces.size(), seed.charts.size(), 100 * utilisation(seed.stats), ss.max, ss.p99, ss.mean, ss.edges,
+                curved.charts.size(), 100 * utilisation(curved.stats), cs.max, cs.p99, cs.mean, cs.edges, folds);
+    CHECK(utilisation(curved.stats) >= 0.60, "curved teapot utilisation %.3f", utilisation(curved.stats));
+    CHECK(curved.charts.size() * 10 < seed.charts.size(), "curved charts %zu vs %zu", curved.charts.size(),
+          seed.charts.size());
+    CHECK(folds == 0, "%zu texel points covered twice in a chart", folds);
+    // Where charts meet, both sides' bilinear filters read the same light within a few
+    // steps on average (the largest differences are shadow edges crossing a seam).
+    CHECK(cs.mean < 4, "curved teapot seams: mean %.2f LSB", cs.mean);
 }
 
 // ---- timing ----------------------------------------------------------------------------
@@ -1004,7 +1158,7 @@ void test_fuzz(int iterations) {
 
 int main(int argc, char **argv) {
     int fuzz = 0;
-    std::string only;
+    std::string only, write_meshes;
     for (int i = 1; i < argc; i++) {
         std::string a = argv[i];
         if (a == "--data" && i + 1 < argc) g_data = argv[++i];
@@ -1012,12 +1166,30 @@ int main(int argc, char **argv) {
         else if (a == "--tool" && i + 1 < argc) g_tool = argv[++i];
         else if (a == "--fuzz" && i + 1 < argc) fuzz = std::atoi(argv[++i]);
         else if (a == "--only" && i + 1 < argc) only = argv[++i];
+        else if (a == "--write-meshes" && i + 1 < argc) write_meshes = argv[++i];
         else {
-            std::fprintf(stderr, "usage: lightmap-test --data DIR --out DIR [--tool BIN] [--fuzz N] [--only NAME]\n");
+            std::fprintf(stderr, "usage: lightmap-test --data DIR --out DIR [--tool BIN] [--fuzz N] [--only NAME]\n"
+                                 "       lightmap-test --write-meshes DIR\n");
             return 2;
         }
     }
     std::string err;
+    if (!write_meshes.empty()) {
+        // the generated meshes as OBJ files, for the gallery and command-line runs
+        if (!img::make_dirs(write_meshes, err)) {
+            std::fprintf(stderr, "%s\n", err.c_str());
+            return 1;
+        }
+        for (auto &mesh : {std::make_pair("teapot.obj", meshes::teapot()), std::make_pair("statue.obj", meshes::statue())}) {
+            std::string path = img::join(write_meshes, mesh.first);
+            std::ofstream(path) << mesh.second;
+            if (!std::ifstream(path)) {
+                std::fprintf(stderr, "%s: cannot write\n", path.c_str());
+                return 1;
+            }
+        }
+        return 0;
+    }
     if (!img::make_dirs(g_out, err)) {
         std::fprintf(stderr, "%s\n", err.c_str());
         return 1;
@@ -1030,6 +1202,7 @@ int main(int argc, char **argv) {
         {"grouping", test_grouping}, {"packer", test_packer},   {"layout", test_layout_geometry},
         {"lambert", test_lambert},   {"shadow", test_shadow},   {"bake", test_bake_properties},
         {"obj", test_obj},           {"lights", test_lights},   {"cli", test_cli},
+        {"curved", test_curved},
         {"timing", test_timing},     {"fuzz", [&] { test_fuzz(fuzz); }},
     };
     if (fuzz > 0 && only.empty()) only = "fuzz";  // the sanitizer run: fuzz plus the quick tests

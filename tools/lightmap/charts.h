@@ -28,16 +28,28 @@ struct Geometry {
     std::vector<Tri> tris;            // ear-clipped polygons, non-degenerate faces only
     std::vector<uint32_t> face_tri_first, face_tri_count;
     std::vector<int32_t> weld;        // position -> welded representative (-1 unused)
+    // Per corner, the shading normal: its vn (unit), else, in a smoothing group (`s N`),
+    // the area-weighted mean of the group's face normals at its welded vertex, else 0
+    // (the face normal is used).
+    std::vector<Vec3> corner_normal;
     uint32_t degenerate_count = 0;
-    double distance = 0;              // the distance tolerance in use (welding, coplanarity)
+    double distance = 0;              // the coplanarity tolerance in use
+    double weld_distance = 0;         // the welding tolerance in use (connectivity, degenerate faces)
 };
 
 struct ChartOptions {
     double angle_deg = 2.0;      // coplanar: normals within this angle of the chart's
     double distance = -1;        // coplanar: corners this close to the chart's plane;
                                  // < 0: 1e-4 of the mesh's bounding-box diagonal
+    double weld = -1;            // positions this close are one vertex; < 0: 1e-5 of the diagonal
+    // > 0: curved charts.  A chart grows across every edge-connected face whose normal is
+    // within this many degrees of its seed face's (no plane-distance test), is projected
+    // on its own plane, and is split back into coplanar sets if its projection folds over
+    // itself.  0: the seed's coplanar sets (angle_deg and distance).
+    double chart_angle_deg = 0;
     double texels_per_unit = 8;
-    bool plane_projection = false;  // false: the seed's dominant axis plane
+    bool plane_projection = false;  // false: the seed's dominant axis plane (curved charts
+                                    // are always projected on their own plane)
     int page_w = 256, page_h = 256; // charts larger than a page are scaled down to fit
     bool allow_rotate = true;
 };
@@ -58,8 +70,8 @@ struct Chart {
 };
 
 // Normals, areas, welding, triangulation, degenerate faces (appended to `warnings` as
-// file:line).  distance_tol < 0: 1e-4 of the bounding-box diagonal.
-void build_geometry(const Mesh &mesh, double distance_tol, Geometry &geo,
+// file:line).  distance_tol < 0: 1e-4 of the bounding-box diagonal; weld_tol < 0: 1e-5 of it.
+void build_geometry(const Mesh &mesh, double distance_tol, double weld_tol, Geometry &geo,
                     std::vector<std::string> &warnings);
 
 // Groups the faces into charts.  face_chart[f] is the chart of face f (-1: degenerate).

@@ -9,12 +9,15 @@
 LM_DIR      := tools/lightmap
 LM_OUT      := $(OUT)/lightmap
 LM_LIB_SRC  := $(filter-out $(LM_DIR)/main.cpp,$(wildcard $(LM_DIR)/*.cpp))
-LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/harness/image_io.h
+LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/harness/image_io.h tools/harness/output_file.h
 # No fused multiply-adds: the same bake on every architecture the compiler targets.
 LM_CXXFLAGS  = $(HOST_CXXFLAGS) -I$(LM_DIR) -ffp-contract=off -pthread
-LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/image_io.o \
-               $(LM_OUT)/obj/output_file.o
+# The builder writes its PNGs through libpng (tools/lightmap/png_io.h: OpenImageIO's start-up
+# alone took 0.6 s and 130 MB); the tests read them back through OpenImageIO.
+LM_LIBS     := -lpng
+LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/output_file.o
 LM_TEST_SRC := tests/lightmap/test_lightmap.cpp
+LM_TEST_HDR := tests/lightmap/meshes.h
 
 $(LM_OUT)/obj/%.o: $(LM_DIR)/%.cpp $(LM_HDR)
 	@mkdir -p $(dir $@)
@@ -29,10 +32,10 @@ $(LM_OUT)/obj/output_file.o: tools/harness/output_file.cpp tools/harness/output_
 	$(CXX) $(LM_CXXFLAGS) -c $< -o $@
 
 $(OUT)/fixel-lightmap: $(LM_OUT)/obj/main.o $(LM_OBJ)
-	$(CXX) $(LM_CXXFLAGS) $^ $(OIIO_LIBS) -o $@
+	$(CXX) $(LM_CXXFLAGS) $^ $(LM_LIBS) -o $@
 
-$(LM_OUT)/lightmap-test: $(LM_TEST_SRC) $(LM_OBJ) $(LM_HDR)
-	$(CXX) $(LM_CXXFLAGS) $(LM_TEST_SRC) $(LM_OBJ) $(OIIO_LIBS) -o $@
+$(LM_OUT)/lightmap-test: $(LM_TEST_SRC) $(LM_TEST_HDR) $(LM_OBJ) $(LM_OUT)/obj/image_io.o $(LM_HDR)
+	$(CXX) $(LM_CXXFLAGS) $(LM_TEST_SRC) $(LM_OBJ) $(LM_OUT)/obj/image_io.o $(LM_LIBS) $(OIIO_LIBS) -o $@
 
 # The same tests and the builder under ASan + UBSan, for the fuzz run (OpenImageIO itself
 # stays uninstrumented).
@@ -42,12 +45,12 @@ $(LM_OUT)/san/%.o: $(LM_DIR)/%.cpp $(LM_HDR)
 	@mkdir -p $(dir $@)
 	$(CXX) $(LM_CXXFLAGS) -O1 $(SAN) -c $< -o $@
 
-$(LM_OUT)/san/test_lightmap.o: $(LM_TEST_SRC) $(LM_HDR)
+$(LM_OUT)/san/test_lightmap.o: $(LM_TEST_SRC) $(LM_TEST_HDR) $(LM_HDR)
 	@mkdir -p $(dir $@)
 	$(CXX) $(LM_CXXFLAGS) -O1 $(SAN) -c $< -o $@
 
 $(LM_OUT)/lightmap-test-san: $(LM_OUT)/san/test_lightmap.o $(LM_SAN_OBJ) $(LM_OUT)/obj/image_io.o $(LM_OUT)/obj/output_file.o
-	$(CXX) $(LM_CXXFLAGS) $(SAN) $^ $(OIIO_LIBS) -o $@
+	$(CXX) $(LM_CXXFLAGS) $(SAN) $^ $(LM_LIBS) $(OIIO_LIBS) -o $@
 
 .PHONY: lightmap-test lightmap-demo lightmap-e2e
 lightmap-test: $(OUT)/fixel-lightmap $(LM_OUT)/lightmap-test $(LM_OUT)/lightmap-test-san

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -97,19 +98,44 @@ struct Parser {
             }
             return true;
         }
-        if (k == "point" || k == "directional") {
+        if (k == "emissive") {
+            if (!pos.empty()) return fail("usage: emissive [intensity=I] [samples=N]");
+            for (auto &o : opt) {
+                if (o.first == "intensity") {
+                    if (!nums(o.first, o.second, &sc.emissive_intensity, 1) ||
+                        !nonneg("intensity", sc.emissive_intensity))
+                        return false;
+                } else if (o.first == "samples") {
+                    if (!count(o.first, o.second, sc.emissive_samples, 1, kMaxSamples)) return false;
+                } else {
+                    return fail("emissive: unknown option " + o.first + "= (intensity, samples)");
+                }
+            }
+            return true;
+        }
+        if (k == "point" || k == "spot" || k == "directional") {
             Light L;
             L.line = line;
-            double p[3];
-            bool point = k == "point";
-            if (!positional(p, 3, point ? "point X Y Z [color=R,G,B] [intensity=I] [attenuation=C,L,Q] "
-                                          "[radius=R] [samples=N] [range=D]"
-                                        : "directional DX DY DZ [color=R,G,B] [intensity=I] [angle=DEG] "
-                                          "[samples=N]"))
+            double p[6];
+            // point and spot share their options; a spot adds its direction and cone
+            bool point = k != "directional", spot = k == "spot";
+            if (!positional(p, spot ? 6 : 3,
+                            spot ? "spot X Y Z DX DY DZ [cutoff=DEG] [exponent=E] [color=R,G,B] [intensity=I] "
+                                   "[attenuation=C,L,Q] [radius=R] [samples=N] [range=D]"
+                            : point ? "point X Y Z [color=R,G,B] [intensity=I] [attenuation=C,L,Q] "
+                                      "[radius=R] [samples=N] [range=D]"
+                                    : "directional DX DY DZ [color=R,G,B] [intensity=I] [angle=DEG] "
+                                      "[samples=N]"))
                 return false;
-            L.kind = point ? Light::Point : Light::Directional;
+            L.kind = spot ? Light::Spot : point ? Light::Point : Light::Directional;
             if (point) {
                 L.position = Vec3{p[0], p[1], p[2]};
+                if (spot) {
+                    Vec3 d{p[3], p[4], p[5]};
+                    if (length(d) < 1e-12) return fail("spot: the direction is zero");
+                    L.direction = normalize(d);
+                    L.cutoff = 45;
+                }
             } else {
                 Vec3 d{p[0], p[1], p[2]};
                 if (length(d) < 1e-12) return fail("directional: the direction is zero");
@@ -138,13 +164,21 @@ struct Parser {
                     if (!nums(key, o.second, &L.radius, 1) || !nonneg("radius", L.radius)) return false;
                 } else if (point && key == "range") {
                     if (!nums(key, o.second, &L.range, 1) || !nonneg("range", L.range)) return false;
+                } else if (spot && key == "cutoff") {
+                    // GL's range: 0..90 degrees (180, no cone, is a point light)
+                    if (!nums(key, o.second, &L.cutoff, 1)) return false;
+                    if (L.cutoff < 0 || L.cutoff > 90) return fail("cutoff= takes 0..90 degrees");
+                } else if (spot && key == "exponent") {
+                    if (!nums(key, o.second, &L.exponent, 1)) return false;
+                    if (L.exponent < 0 || L.exponent > 128) return fail("exponent= takes 0..128");
                 } else if (!point && key == "angle") {
                     if (!nums(key, o.second, &L.angle, 1)) return false;
                     if (L.angle < 0 || L.angle >= 90) return fail("angle= takes 0 <= degrees < 90");
                 } else {
                     return fail(k + ": unknown option " + key + "=" +
-                                (point ? " (color, intensity, attenuation, radius, samples, range)"
-                                       : " (color, intensity, angle, samples)"));
+                                (spot    ? " (cutoff, exponent, color, intensity, attenuation, radius, samples, range)"
+                                 : point ? " (color, intensity, attenuation, radius, samples, range)"
+                                         : " (color, intensity, angle, samples)"));
                 }
             }
             if (point && L.att_c == 0 && L.att_l == 0 && L.att_q == 0)
@@ -181,7 +215,7 @@ struct Parser {
             sc.fog = f;
             return true;
         }
-        return fail("unknown statement '" + k + "' (ambient, point, directional, fog)");
+        return fail("unknown statement '" + k + "' (ambient, point, spot, directional, emissive, fog)");
     }
 };
 
@@ -217,6 +251,11 @@ bool parse_lights(const std::string &name, const std::string &text, Scene &scene
 }
 
 bool read_lights(const std::string &path, Scene &scene, std::string &err) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        err = path + ": is a directory, not a lights file";
+        return false;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         err = path + ": cannot open (" + std::strerror(errno) + ")";

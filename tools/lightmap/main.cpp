@@ -26,9 +26,15 @@ const char *kUsage =
     "      --max-pages N          fail rather than write more pages (default 64)\n"
     "      --no-trim              keep every page at the full atlas size\n"
     "      --angle DEG            coplanar: normals within DEG degrees (default 2)\n"
-    "      --distance D           coplanar and welding distance (default 1e-4 x diagonal)\n"
+    "      --distance D           coplanar: corners within D of the plane (default 1e-4 x diagonal)\n"
+    "      --weld D               positions within D are one vertex (default 1e-5 x diagonal)\n"
+    "      --chart-angle DEG      curved charts: grow across faces within DEG of the seed face\n"
+    "                             (0..45, default 0: coplanar sets only)\n"
     "      --projection axis|plane  dominant axis plane (the seed's, default) or the chart's plane\n"
     "      --overbright 1|2|4     store irradiance / K; the pass draws with COMBINE scale K\n"
+    "      --gamma srgb|G         8-bit pages through the sRGB curve or a power 1/G (default linear)\n"
+    "      --bounces N            diffuse interreflection: N bounces (0..16, default 0)\n"
+    "      --bounce-samples N     gather rays per texel and bounce (default 64)\n"
     "      --samples N            shadow/occlusion rays per texel for every soft light\n"
     "      --bias B               shadow ray offset (default 1e-4 x diagonal)\n"
     "      --flat-normals         light with face normals even where the OBJ has vn\n"
@@ -90,6 +96,25 @@ bool parse_list(const char *s, double *v, int min, int max, int &n) {
     return n >= min;
 }
 
+// The atlas in figures, last line of every run: how much of what it allocates the
+// polygons use, and how the charts are made.
+void print_summary(const lm::Result &res) {
+    size_t single = 0, faces = 0, largest = 0;
+    for (const lm::Chart &c : res.charts) {
+        faces += c.faces.size();
+        single += c.faces.size() == 1;
+        largest = std::max(largest, c.faces.size());
+    }
+    const lm::BakeStats &s = res.stats;
+    std::printf("atlas: %zu charts (%zu of one face, %.1f faces a chart, the largest %zu) on %zu page%s, "
+                "utilisation %.1f%% (%llu texels inside polygons / %llu in charts), pages %.1f%% full%s\n",
+                res.charts.size(), single, res.charts.empty() ? 0.0 : double(faces) / double(res.charts.size()),
+                largest, res.page_w.size(), res.page_w.size() == 1 ? "" : "s", 100 * lm::utilisation(s),
+                (unsigned long long)s.inside, (unsigned long long)s.texels,
+                s.page_texels ? 100.0 * double(s.texels) / double(s.page_texels) : 0.0,
+                s.emissive_faces ? (", " + std::to_string(s.emissive_faces) + " emissive faces").c_str() : "");
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -143,6 +168,25 @@ int main(int argc, char **argv) {
         } else if (a == "--distance") {
             if (!value(v) || !parse_num(v, opt.chart.distance) || opt.chart.distance < 0)
                 return usage_error(a + " needs a distance >= 0");
+        } else if (a == "--weld") {
+            if (!value(v) || !parse_num(v, opt.chart.weld) || opt.chart.weld < 0)
+                return usage_error(a + " needs a distance >= 0");
+        } else if (a == "--chart-angle") {
+            // beyond 45 degrees a face could turn more than 90 from the chart's mean normal
+            if (!value(v) || !parse_num(v, opt.chart.chart_angle_deg) || opt.chart.chart_angle_deg < 0 ||
+                opt.chart.chart_angle_deg > 45)
+                return usage_error(a + " needs 0..45 degrees");
+        } else if (a == "--bounces") {
+            if (!value(v) || !parse_int(v, opt.bake.bounces, 0, 16)) return usage_error(a + " needs 0..16");
+        } else if (a == "--bounce-samples") {
+            if (!value(v) || !parse_int(v, opt.bake.bounce_samples, 1, 4096)) return usage_error(a + " needs 1..4096");
+        } else if (a == "--gamma") {
+            if (!value(v)) return usage_error(a + " needs srgb or a gamma 0.1..10");
+            if (!std::strcmp(v, "srgb")) {
+                out.curve.srgb = true;
+            } else if (!parse_num(v, out.curve.gamma) || out.curve.gamma < 0.1 || out.curve.gamma > 10) {
+                return usage_error(a + " needs srgb or a gamma 0.1..10");
+            }
         } else if (a == "--projection") {
             if (!value(v)) return usage_error(a + " needs axis or plane");
             if (!std::strcmp(v, "axis")) opt.chart.plane_projection = false;
@@ -240,6 +284,8 @@ int main(int argc, char **argv) {
         for (size_t i = 0; i < warnings.size() && i < kShow; i++) std::fprintf(stderr, "warning: %s\n", warnings[i].c_str());
         if (warnings.size() > kShow) std::fprintf(stderr, "warning: ... and %zu more\n", warnings.size() - kShow);
     };
+    std::vector<lm::Material> materials;
+    lm::read_materials(mesh, materials, warnings);
     lm::Result res;
     if (!lm::layout(mesh, opt, res, err)) {
         warnings.insert(warnings.end(), res.warnings.begin(), res.warnings.end());
@@ -247,7 +293,7 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "fixel-lightmap: %s\n", err.c_str());
         return 1;
     }
-    if (!lm::bake(mesh, scene, opt, res, err)) {
+    if (!lm::bake(mesh, scene, opt, res, err, &materials)) {
         std::fprintf(stderr, "fixel-lightmap: %s\n", err.c_str());
         return 1;
     }
@@ -271,6 +317,7 @@ int main(int argc, char **argv) {
         std::printf("layout %.3f s, bvh %.3f s, bake %.3f s (%llu rays), total %.3f s\n", res.stats.seconds_layout,
                     res.stats.seconds_bvh, res.stats.seconds_bake, (unsigned long long)res.stats.rays, total);
         for (const std::string &f : files) std::printf("wrote %s\n", f.c_str());
+        print_summary(res);
     }
     // stdout on a full disk or a closed pipe: the run is not reported as a success
     if (std::fflush(stdout) != 0 || std::ferror(stdout)) {

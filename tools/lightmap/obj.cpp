@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +14,7 @@ namespace {
 
 const double kMaxCoord = 1e7;   // |coordinate| limit: keeps areas and grids finite
 const uint32_t kMaxCorners = 4096;  // corners of one polygon
+const std::string kExtensionPrefix = "#lm ";  // the comment that carries vl and fl
 // Memory bounded by bytes (issue 17, T2): the file, a logical line, and the elements
 // the later stages multiply (each face costs charts, BVH nodes and bake samples).
 const size_t kMaxFileBytes = size_t(256) << 20;
@@ -307,18 +309,30 @@ bool parse_obj(const std::string &name, const std::string &text, Mesh &mesh, std
         } else {
             joined += l;
         }
+        // The builder's second UV set rides in comments (`#lm vl ...`, `#lm fl ...`), which
+        // every OBJ reader skips: the only lines that are not comments to this reader.
+        size_t lead = joined.find_first_not_of(" \t");
+        bool extension = lead != std::string::npos && joined.compare(lead, kExtensionPrefix.size(), kExtensionPrefix) == 0;
+        if (extension) joined.erase(0, lead + kExtensionPrefix.size());
         size_t hash = joined.find('#');
         if (hash != std::string::npos) joined.resize(hash);
         r.line = first_line;
         tokenize(joined, tok);
         joined.clear();
         if (tok.empty()) continue;
+        if (extension && tok[0] != "vl" && tok[0] != "fl") return r.fail("'#lm' takes vl or fl");
         if (!r.statement(tok)) return false;
     }
     return r.finish();
 }
 
 bool read_obj(const std::string &path, Mesh &mesh, std::string &err) {
+    // a directory opens as an empty stream on Linux: it would read as a mesh of no faces
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        err = path + ": is a directory, not an OBJ file";
+        return false;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         err = path + ": cannot open (" + std::strerror(errno) + ")";
@@ -358,19 +372,28 @@ bool read_mtl(const std::string &path, std::vector<Material> &out, std::string &
             m.name = t[1];
             for (size_t i = 2; i < t.size(); i++) m.name += " " + t[i];
             out.push_back(m);
-        } else if (t[0] == "Kd" && t.size() >= 4 && !out.empty()) {
+        } else if ((t[0] == "Kd" || t[0] == "Ke") && t.size() >= 4 && !out.empty()) {
             double c[3];
             for (int i = 0; i < 3; i++)
-                if (!Reader::number(t[i + 1], c[i])) {
-                    err = path + ":" + std::to_string(line) + ": bad Kd";
+                if (!Reader::number(t[i + 1], c[i]) || c[i] < 0) {
+                    err = path + ":" + std::to_string(line) + ": bad " + t[0] + " (three numbers >= 0)";
                     return false;
                 }
-            out.back().kd = Vec3{c[0], c[1], c[2]};
+            (t[0] == "Kd" ? out.back().kd : out.back().ke) = Vec3{c[0], c[1], c[2]};
         } else if (t[0] == "map_Kd" && t.size() >= 2 && !out.empty()) {
             out.back().map_kd = t.back();  // options (-s, -o ...) come before the file name
         }
     }
     return true;
+}
+
+void read_materials(const Mesh &mesh, std::vector<Material> &out, std::vector<std::string> &warnings) {
+    std::filesystem::path dir = std::filesystem::path(mesh.path).parent_path();
+    for (const std::string &lib : mesh.mtllibs) {
+        std::string err;
+        if (!read_mtl((dir / lib).string(), out, err))
+            warnings.push_back(err + " (its materials reflect white and emit nothing)");
+    }
 }
 
 std::string fmt_num(double v) {

@@ -3,7 +3,8 @@
 // Read: v (w and vertex colours ignored), vt, vn, f with any number of corners and the
 // v, v/vt, v//vn, v/vt/vn forms (negative = relative), o, g, usemtl, mtllib, s, `\` line
 // continuation; l, p and the free-form statements are counted and ignored.  The builder's
-// own extension statements (`vl`, `fl`, see docs/lightmap.md) are read back too.
+// own extension statements (`#lm vl`, `#lm fl`, see docs/lightmap.md: comments to every
+// other reader) are read back too, as are the bare `vl`, `fl` of earlier versions.
 // Errors are `file:line: message`; faces with fewer than 3 corners are reported as
 // degenerate and skipped.
 #ifndef FIXEL_LIGHTMAP_OBJ_H
@@ -52,10 +53,15 @@ bool parse_obj(const std::string &name, const std::string &text, Mesh &mesh, std
 struct Material {
     std::string name;
     Vec3 kd{1, 1, 1};
+    Vec3 ke{0, 0, 0};    // emission: faces of this material are area lights
     std::string map_kd;  // as written, resolved against the .mtl's directory by the caller
 };
-// Reads the newmtl / Kd / map_Kd statements of an MTL file (missing file: false, err set).
+// Reads the newmtl / Kd / Ke / map_Kd statements of an MTL file (missing file: false, err set).
 bool read_mtl(const std::string &path, std::vector<Material> &out, std::string &err);
+
+// The materials of every `mtllib` of the mesh (paths relative to the OBJ); a library that
+// cannot be read is a warning (its materials are white, not emissive).
+void read_materials(const Mesh &mesh, std::vector<Material> &out, std::vector<std::string> &warnings);
 
 // Formats a double so that it reads back exactly (shortest of %.9g/%.17g that round-trips).
 std::string fmt_num(double v);

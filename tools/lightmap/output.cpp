@@ -8,8 +8,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "image_io.h"
 #include "output_file.h"
+#include "png_io.h"
 
 namespace lm {
 
@@ -54,6 +54,15 @@ bool write_text(outf::Staged &set, const std::string &path, const std::string &t
     return set.stage(path, text, err);
 }
 
+// A page or fog map as PNG, staged with the other outputs.
+bool stage_png(outf::Staged &set, const std::string &path, int w, int h, const std::vector<uint8_t> &rgba,
+               std::string &err) {
+    std::vector<uint8_t> png;
+    return encode_png(path, w, h, rgba, png, err) && set.stage(path, png.data(), png.size(), err);
+}
+
+std::string join(const std::string &dir, const std::string &name) { return (fs::path(dir) / name).string(); }
+
 const char *axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
 
 }  // namespace
@@ -62,9 +71,10 @@ std::string obj_with_lightmap_uvs(const Mesh &m, const Result &res, const std::v
                                   const std::string &header) {
     std::ostringstream o;
     o << header;
-    o << "# Second UV set (fixel-lightmap extension, docs/lightmap.md): `vl S T` are light-map\n"
-         "# texture vertices (1-based, like vt; t = 0 is the bottom row of the page), and the\n"
-         "# `fl PAGE L1 .. Ln` after each face gives its page and the vl index of each corner.\n";
+    o << "# Second UV set (fixel-lightmap extension, docs/lightmap.md), in comments that other\n"
+         "# OBJ readers skip: `#lm vl S T` are light-map texture vertices (1-based, like vt;\n"
+         "# t = 0 is the bottom row of the page), and the `#lm fl PAGE L1 .. Ln` after each face\n"
+         "# gives its page and the vl index of each corner.\n";
     for (size_t p = 0; p < page_files.size(); p++)
         o << "# page " << p << ": " << page_files[p] << " " << res.page_w[p] << "x" << res.page_h[p] << "\n";
     for (const std::string &l : m.mtllibs) o << "mtllib " << l << "\n";
@@ -94,7 +104,7 @@ std::string obj_with_lightmap_uvs(const Mesh &m, const Result &res, const std::v
             corner_vl[fc.first + k] = it->second;
         }
     }
-    for (const Vec2 &t : vl) o << "vl " << fmt_num(t.x) << " " << fmt_num(t.y) << "\n";
+    for (const Vec2 &t : vl) o << "#lm vl " << fmt_num(t.x) << " " << fmt_num(t.y) << "\n";
     int32_t obj = -2, grp = -2, mat = -2, smooth = -1;
     for (size_t f = 0; f < m.faces.size(); f++) {
         const Face &fc = m.faces[f];
@@ -121,7 +131,7 @@ std::string obj_with_lightmap_uvs(const Mesh &m, const Result &res, const std::v
             if (c.vt >= 0) o << c.vt + 1;
             if (c.vn >= 0) o << "/" << c.vn + 1;
         }
-        o << "\nfl " << res.charts[size_t(res.face_chart[f])].page;
+        o << "\n#lm fl " << res.charts[size_t(res.face_chart[f])].page;
         for (uint32_t k = 0; k < fc.count; k++) o << " " << corner_vl[fc.first + k] + 1;
         o << "\n";
     }
@@ -138,6 +148,9 @@ std::string charts_json(const Mesh &m, const Result &res, const std::vector<std:
           << ", \"rotate\": " << (opt->pack.rotate ? "true" : "false")
           << ", \"angle_tolerance\": " << fmt_num(opt->chart.angle_deg)
           << ", \"distance_tolerance\": " << fmt_num(res.geo.distance)
+          << ", \"weld_distance\": " << fmt_num(res.geo.weld_distance)
+          << ", \"chart_angle\": " << fmt_num(opt->chart.chart_angle_deg)
+          << ", \"bounces\": " << opt->bake.bounces << ", \"bounce_samples\": " << opt->bake.bounce_samples
           << ", \"projection\": " << (opt->chart.plane_projection ? "\"plane\"" : "\"axis\"")
           << ", \"overbright\": " << fmt_num(opt->bake.overbright) << "},\n";
     }
@@ -175,7 +188,9 @@ std::string charts_json(const Mesh &m, const Result &res, const std::vector<std:
     o << "\n  ],\n  \"stats\": {\"faces\": " << m.faces.size() << ", \"degenerate\": " << res.geo.degenerate_count
       << ", \"triangles\": " << res.geo.tris.size() << ", \"charts\": " << res.charts.size()
       << ", \"pages\": " << res.page_w.size() << ", \"texels\": " << res.stats.texels
-      << ", \"sampled\": " << res.stats.sampled << ", \"rays\": " << res.stats.rays << "}\n}\n";
+      << ", \"sampled\": " << res.stats.sampled << ", \"inside\": " << res.stats.inside
+      << ", \"page_texels\": " << res.stats.page_texels << ", \"utilisation\": " << fmt_num(utilisation(res.stats))
+      << ", \"emissive_faces\": " << res.stats.emissive_faces << ", \"rays\": " << res.stats.rays << "}\n}\n";
     return o.str();
 }
 
@@ -388,28 +403,33 @@ std::string rel(const std::string &path, const std::string &dir) {
 
 bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const OutputOptions &o,
                    std::vector<std::string> &files, std::vector<std::string> &warnings, std::string &err) {
-    if (!img::make_dirs(o.dir, err)) return false;
+    std::error_code ec;
+    fs::create_directories(o.dir, ec);
+    if (ec) {
+        err = o.dir + ": " + ec.message();
+        return false;
+    }
     outf::Staged set;
     std::vector<std::string> lm_files, fog_files;
     for (size_t p = 0; p < res.pages.size(); p++) {
         std::string name = o.name + ".lm" + std::to_string(p) + ".png";
-        if (!img::stage_rgba8(set, img::join(o.dir, name), res.pages[p].w, res.pages[p].h,
-                              encode_lightmap(res.pages[p], o.overbright), err))
+        if (!stage_png(set, join(o.dir, name), res.pages[p].w, res.pages[p].h,
+                              encode_lightmap(res.pages[p], o.overbright, o.curve), err))
             return false;
-        files.push_back(img::join(o.dir, name));
+        files.push_back(join(o.dir, name));
         lm_files.push_back(name);
         if (scene.fog.enabled) {
             std::string fname = o.name + ".fog" + std::to_string(p) + ".png";
-            if (!img::stage_rgba8(set, img::join(o.dir, fname), res.pages[p].w, res.pages[p].h,
+            if (!stage_png(set, join(o.dir, fname), res.pages[p].w, res.pages[p].h,
                                   encode_fog(res.pages[p], scene.fog), err))
                 return false;
-            files.push_back(img::join(o.dir, fname));
+            files.push_back(join(o.dir, fname));
             fog_files.push_back(fname);
         }
     }
     std::string header = "# " + o.name + ".lm.obj: " + o.source + " with light-map UVs, by fixel-lightmap\n# " +
                          o.command_line + "\n";
-    std::string path = img::join(o.dir, o.name + ".lm.obj");
+    std::string path = join(o.dir, o.name + ".lm.obj");
     if (!write_text(set, path, obj_with_lightmap_uvs(m, res, lm_files, header), err)) return false;
     files.push_back(path);
 
@@ -447,12 +467,12 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
         for (size_t p = 0; p < lm_files.size(); p++)
             mtl << "newmtl lightmap" << p << "\nKa 1 1 1\nKd 1 1 1\nillum 0\nmap_Ka " << lm_files[p] << "\nmap_Kd "
                 << lm_files[p] << "\n\n";
-        std::string vp = img::join(o.dir, o.name + ".lmview.obj"), mp = img::join(o.dir, o.name + ".lmview.mtl");
+        std::string vp = join(o.dir, o.name + ".lmview.obj"), mp = join(o.dir, o.name + ".lmview.mtl");
         if (!write_text(set, vp, v.str(), err) || !write_text(set, mp, mtl.str(), err)) return false;
         files.push_back(vp);
         files.push_back(mp);
     }
-    path = img::join(o.dir, o.name + ".charts.json");
+    path = join(o.dir, o.name + ".charts.json");
     if (!write_text(set, path, charts_json(m, res, lm_files, fog_files, o.options), err)) return false;
     files.push_back(path);
 
@@ -463,7 +483,7 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
             t.name = "lm" + std::to_string(p);
             t.w = res.pages[p].w;
             t.h = res.pages[p].h;
-            t.rgba = encode_lightmap(res.pages[p], o.overbright);
+            t.rgba = encode_lightmap(res.pages[p], o.overbright, o.curve);
             t.file = lm_files[p];
             pages.push_back(t);
             if (scene.fog.enabled) {
@@ -482,7 +502,7 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
         for (const std::string &lib : m.mtllibs) {
             std::string e;
             fs::path lp = objdir / lib;
-            if (!read_mtl(lp.string(), mats, e)) warnings.push_back(e + " (its materials are white and untextured)");
+            read_mtl(lp.string(), mats, e);  // a library that cannot be read: read_materials warned
             mat_dir.resize(mats.size(), lp.parent_path());
         }
         for (size_t i = 0; i < mats.size(); i++) {
@@ -490,13 +510,12 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
             if (!mats[i].map_kd.empty()) {
                 fs::path tp = mat_dir[i] / mats[i].map_kd;
                 std::string e;
-                if (img::read_rgba8(tp.string(), t.w, t.h, t.rgba, e) && t.w >= 1 && t.h >= 1 && t.w <= 2048 &&
-                    t.h <= 2048) {
+                // fixel textures stop at 2048 (FX_MAX_SIZE)
+                if (read_png(tp.string(), 2048, t.w, t.h, t.rgba, e)) {
                     t.name = "mat" + std::to_string(i);
                     t.file = rel(tp.string(), o.dir);
                 } else {
-                    warnings.push_back((e.empty() ? tp.string() + ": larger than 2048" : e) + " (material " +
-                                       mats[i].name + " drawn untextured)");
+                    warnings.push_back(e + " (material " + mats[i].name + " drawn untextured)");
                 }
             } else if (o.checker) {
                 t.name = "mat" + std::to_string(i);
@@ -508,7 +527,7 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
             t.repeat = true;
             mat_tex.push_back(t);
         }
-        path = img::join(o.dir, o.name + ".pass");
+        path = join(o.dir, o.name + ".pass");
         if (!write_text(set, path, pass_file(m, res, scene, o, pages, fogs, mats, mat_tex, warnings), err))
             return false;
         files.push_back(path);

@@ -20,6 +20,7 @@ struct OutputOptions {
     std::string name;           // file prefix
     std::string source;         // the OBJ as given (for comments and MTL lookup)
     double overbright = 1;
+    ToneCurve curve;            // how the 8-bit pages encode irradiance
     bool write_pass = true;
     int pass_w = 160, pass_h = 120;
     Camera camera;
