@@ -137,10 +137,11 @@ clean:
 # find_package), the Cortex-M4 toolchain file on picolibc under qemu, meson (subproject,
 # install) and the Debian packages (native, and armhf cross-built), each through a consumer
 # built from scratch in $(OUT)/packaging; the CMake, meson and Debian objects must be the
-# Makefile's (tests/packaging/run.sh).  About 8 minutes on 2 loaded cores, 4 of them
+# Makefile's (tests/packaging/run.sh).  About 8 minutes on 2 loaded cores, 5 of them
 # dpkg-buildpackage building the tools.
 packaging-test: $(LIB) $(OUT)/embedded/m4f/libfixel.a
-	sh tests/packaging/run.sh $(OUT)/packaging $(LIB) $(OUT)/core $(OUT)/embedded/m4f/core "$(CORE_SRC)" "$(CORE_CFLAGS)"
+	sh tests/packaging/run.sh $(OUT)/packaging $(LIB) $(OUT)/core $(OUT)/embedded/m4f/core "$(CORE_SRC)" \
+	    "$(CORE_CFLAGS)" "$(EMB_PROFILE_size)"
 
 # Embedded cross builds, checks, qemu runs (docs/embedded.md).
 -include embedded/embedded.mk

@@ -16,9 +16,11 @@
 #                       cross-built against the package, run under qemu-arm
 # A failing step prints its name and log and exits non-zero.
 #
-#   run.sh WORK LIB CORE_OBJ_DIR M4F_OBJ_DIR "CORE_SRC" "CORE_CFLAGS"
+#   run.sh WORK LIB CORE_OBJ_DIR M4F_OBJ_DIR "CORE_SRC" "CORE_CFLAGS" "M4F_PROFILE"
+# M4F_PROFILE: the flags make embedded's size profile adds to the m4f core
+# (EMB_PROFILE_size), given to CMake as its options.
 set -eu
-work=$1 make_lib=$2 make_core=$3 m4f_core=$4 core_src=$5 core_cflags=$6
+work=$1 make_lib=$2 make_core=$3 m4f_core=$4 core_src=$5 core_cflags=$6 m4f_profile=$7
 src=$(pwd)
 here=$src/tests/packaging
 consumer=$here/consumer
@@ -121,8 +123,18 @@ done_step "the options of include/fixel.h are CMake's and meson's; OFF and 0 rea
 
 step cortex-m4
 b=$work/cortex-m4
+# the size profile's flags as the cache variables that give them
+profile_options=""
+for f in $m4f_profile; do
+    case $f in
+        -O*) profile_options="$profile_options -DFIXEL_OPTIMIZATION=$f" ;;
+        -DFX_CFG_FAST_SPANS=*) profile_options="$profile_options ${f}" ;;
+        -DFX_CFG_*=0) profile_options="$profile_options ${f%=0}=OFF" ;;
+        *) fail "make embedded's size profile has $f, which no CMake option gives" ;;
+    esac
+done
 run_log cmake -S "$consumer" -B "$b" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$src/cmake/arm-none-eabi.cmake" \
-    -DFIXEL_FROM=subdirectory -DFIXEL_SOURCE_DIR="$src" -DFIXEL_OPTIMIZATION=-Os -DFX_CFG_FAST_SPANS=1
+    -DFIXEL_FROM=subdirectory -DFIXEL_SOURCE_DIR="$src" $profile_options
 run_log cmake --build "$b" -j $jobs
 run_log $compare --objects "$b/fixel/CMakeFiles/fixel.dir/src" --object-suffix .c.obj --reference "$m4f_core"
 timeout $QEMU_TIMEOUT qemu-system-arm -M mps2-an386 -semihosting-config enable=on,target=native \
@@ -131,7 +143,7 @@ timeout $QEMU_TIMEOUT qemu-system-arm -M mps2-an386 -semihosting-config enable=o
 # semihosting writes the program's output where qemu writes its own messages
 grep '^consumer: ' "$b/qemu.txt" > "$b/run.txt" || true
 expect_line "the Cortex-M4 image" "$b/run.txt"
-done_step "picolibc image on mps2-an386: same line; objects equal make embedded's m4f core"
+done_step "picolibc image on mps2-an386: same line; objects equal make embedded's m4f core (${profile_options# })"
 
 # ---- meson ----
 step meson-subproject
