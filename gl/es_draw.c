@@ -223,6 +223,7 @@ static void set_pointer(fxgl_context *gl, fxgl_array *a, GLint size, GLenum type
         return;
     }
     a->pointer = ptr;
+    a->buffer = gl->array_buffer;
     a->size = (uint8_t)size;
     a->type = (uint16_t)type;
     a->stride = stride ? stride : size * type_bytes(type);
@@ -265,7 +266,7 @@ void glClientActiveTexture(GLenum texture)
  * normals, as GL converts them. */
 static fx_fixed fetch(const fxgl_array *a, uint32_t i, int k, int normalized)
 {
-    const uint8_t *p = (const uint8_t *)a->pointer + (size_t)i * (size_t)a->stride;
+    const uint8_t *p = a->base + (size_t)i * (size_t)a->stride;
     switch (a->type) {
     case GL_FIXED: { int32_t v; memcpy(&v, p + 4 * k, 4); return v; }
 #if FXGL_CFG_FLOAT
@@ -456,18 +457,35 @@ void fxgl_end(fxgl_context *gl)
     fx_normal(&gl->fx, gl->normal[0], gl->normal[1], gl->normal[2]);
 }
 
-/* An enabled array with a NULL pointer: refused rather than read (no buffer objects). */
-static int enabled_without_pointer(const fxgl_context *gl)
+/* Sets each enabled array's base for a draw reading elements 0..max_index: its pointer,
+ * or the offset into its buffer object, whose size every read must stay within.  0 when
+ * an enabled array has no memory or would read past its buffer (GL_INVALID_OPERATION:
+ * nothing is drawn). */
+static int resolve(fxgl_array *a, const fxgl_context *gl, uint32_t max_index)
 {
-    int u;
-    if ((gl->vertex_array.enabled && !gl->vertex_array.pointer) ||
-        (gl->color_array.enabled && !gl->color_array.pointer) ||
-        (gl->normal_array.enabled && !gl->normal_array.pointer))
+    const fxgl_buffer_object *b = fxgl_buffer(gl, a->buffer);
+    uint64_t offset, end;
+    if (!a->enabled)
         return 1;
+    if (!b) {
+        a->base = (const uint8_t *)a->pointer;
+        return a->base != NULL;
+    }
+    offset = (uint64_t)(uintptr_t)a->pointer;
+    end = offset + (uint64_t)max_index * (uint64_t)a->stride + (uint64_t)a->size * (uint64_t)type_bytes(a->type);
+    a->base = b->data ? (const uint8_t *)b->data + offset : NULL;
+    return b->data && end <= b->bytes;
+}
+
+static int resolve_arrays(fxgl_context *gl, uint32_t max_index)
+{
+    int u, ok = resolve(&gl->vertex_array, gl, max_index) && resolve(&gl->color_array, gl, max_index) &&
+                resolve(&gl->normal_array, gl, max_index);
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        if (gl->texcoord_array[u].enabled && !gl->texcoord_array[u].pointer)
-            return 1;
-    return 0;
+        ok = ok && resolve(&gl->texcoord_array[u], gl, max_index);
+    if (!ok)
+        fxgl_error(gl, GL_INVALID_OPERATION);
+    return ok;
 }
 
 static int draw_ok(fxgl_context *gl, GLenum mode, GLsizei count)
@@ -480,7 +498,7 @@ static int draw_ok(fxgl_context *gl, GLenum mode, GLsizei count)
         fxgl_error(gl, GL_INVALID_ENUM);
         return 0;
     }
-    if (gl->prim != FXGL_NO_PRIM || enabled_without_pointer(gl)) {
+    if (gl->prim != FXGL_NO_PRIM) {
         fxgl_error(gl, GL_INVALID_OPERATION);
         return 0;
     }
@@ -495,7 +513,8 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count)
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
-    if (!draw_ok(gl, mode, count))
+    if (!draw_ok(gl, mode, count) || count == 0 ||
+        !resolve_arrays(gl, (uint32_t)first + (uint32_t)count - 1u))
         return;
     fxgl_begin(gl, mode);
     for (i = 0; i < count; i++)
@@ -503,40 +522,66 @@ void glDrawArrays(GLenum mode, GLint first, GLsizei count)
     fxgl_end(gl);
 }
 
+static uint32_t index_at(GLenum type, const uint8_t *indices, GLsizei i)
+{
+    uint16_t v16;
+    uint32_t v32;
+    if (type == GL_UNSIGNED_BYTE)
+        return indices[i];
+    if (type == GL_UNSIGNED_SHORT) {
+        memcpy(&v16, indices + 2 * i, 2);
+        return v16;
+    }
+    memcpy(&v32, indices + 4 * i, 4);
+    return v32;
+}
+
 void glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
 {
     GLsizei i;
+    uint32_t max_index = 0, size;
+    const uint8_t *ix = (const uint8_t *)indices;
+    const fxgl_buffer_object *b;
     FXGL_CTX(gl);
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) {
         fxgl_error(gl, GL_INVALID_ENUM);
         return;
     }
-    if (!draw_ok(gl, mode, count) || !indices)
+    if (!draw_ok(gl, mode, count) || count == 0)
+        return;
+    size = type == GL_UNSIGNED_BYTE ? 1u : type == GL_UNSIGNED_SHORT ? 2u : 4u;
+    b = fxgl_buffer(gl, gl->element_buffer);
+    if (b) {    /* indices is an offset into the element buffer */
+        uint64_t offset = (uint64_t)(uintptr_t)indices;
+        if (!b->data || offset + (uint64_t)count * size > b->bytes) {
+            fxgl_error(gl, GL_INVALID_OPERATION);
+            return;
+        }
+        ix = (const uint8_t *)b->data + offset;
+    }
+    if (!ix) {
+        fxgl_error(gl, GL_INVALID_OPERATION);
+        return;
+    }
+    for (i = 0; i < count; i++) {
+        uint32_t v = index_at(type, ix, i);
+        max_index = v > max_index ? v : max_index;
+    }
+    if (!resolve_arrays(gl, max_index))
         return;
     fxgl_begin(gl, mode);
-    for (i = 0; i < count; i++) {
-        uint32_t index;
-        if (type == GL_UNSIGNED_BYTE) {
-            index = ((const uint8_t *)indices)[i];
-        } else if (type == GL_UNSIGNED_SHORT) {
-            uint16_t v;
-            memcpy(&v, (const uint8_t *)indices + 2 * i, 2);
-            index = v;
-        } else {
-            memcpy(&index, (const uint8_t *)indices + 4 * i, 4);
-        }
-        array_element(gl, index);
-    }
+    for (i = 0; i < count; i++)
+        array_element(gl, index_at(type, ix, i));
     fxgl_end(gl);
 }
 
 void glArrayElement(GLint i)
 {
     FXGL_CTX(gl);
-    if (enabled_without_pointer(gl)) {
-        fxgl_error(gl, GL_INVALID_OPERATION);
+    if (i < 0) {
+        fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
-    if (gl->vertex_array.enabled && i >= 0)
+    if (gl->vertex_array.enabled && resolve_arrays(gl, (uint32_t)i))
         array_element(gl, (uint32_t)i);
 }

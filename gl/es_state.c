@@ -840,6 +840,10 @@ static int get_value(fxgl_context *gl, GLenum pname, fxgl_value *out)
     case GL_CLIENT_ACTIVE_TEXTURE: put_int(out, (int32_t)(GL_TEXTURE0 + gl->client_texture)); return 1;
     case GL_TEXTURE_BINDING_2D:
         put_int(out, (int32_t)gl->textures[gl->bound[gl->active_texture]].name); return 1;
+    case GL_ARRAY_BUFFER_BINDING:
+        put_int(out, gl->array_buffer ? (int32_t)gl->buffers[gl->array_buffer - 1].name : 0); return 1;
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING:
+        put_int(out, gl->element_buffer ? (int32_t)gl->buffers[gl->element_buffer - 1].name : 0); return 1;
     case GL_UNPACK_ALIGNMENT: put_int(out, gl->unpack_alignment); return 1;
     case GL_PACK_ALIGNMENT: put_int(out, gl->pack_alignment); return 1;
     case GL_LIST_BASE: put_int(out, (int32_t)gl->list_base); return 1;

@@ -46,6 +46,9 @@ void *fxgl_pool_alloc(fxgl_context *gl, uint32_t bytes);
 /* Gives the block back when it is the top of the stack (otherwise it stays used). */
 void fxgl_pool_release(fxgl_context *gl, const void *block, uint32_t bytes);
 
+/* The buffer object of a slot + 1, NULL for 0 (es_buffer.c). */
+const fxgl_buffer_object *fxgl_buffer(const fxgl_context *gl, uint8_t slot);
+
 /* Primitive assembly (es_draw.c). */
 int fxgl_prim_supported(GLenum mode);
 void fxgl_begin(fxgl_context *gl, GLenum mode);

@@ -15,6 +15,7 @@
  *   FXGL_CFG_TEXTURES 1..     texture objects, the default texture included (default
  *                             64): 344 B each in the context; more are GL_OUT_OF_MEMORY
  *   FXGL_CFG_LISTS 1..        display lists (default 128): 12 B each
+ *   FXGL_CFG_BUFFERS 1..      buffer objects (default 16): 24 B each (64-bit hosts)
  *   FXGL_CFG_FLOAT 1|0        the GL_FLOAT and GL_DOUBLE array types in es_draw.c
  *                             (default 1; 0 for integer-only targets, where gl13.c is
  *                             left out and those types are GL_INVALID_ENUM)
@@ -41,6 +42,9 @@ extern "C" {
 #ifndef FXGL_CFG_LISTS
 #define FXGL_CFG_LISTS 128
 #endif
+#ifndef FXGL_CFG_BUFFERS
+#define FXGL_CFG_BUFFERS 16
+#endif
 
 /* One gathered vertex: what the core's arrays read (all S15.16). */
 typedef struct fxgl_vertex {
@@ -52,12 +56,23 @@ typedef struct fxgl_vertex {
 
 /* A client array as glVertexPointer and friends describe it. */
 typedef struct fxgl_array {
-    const void *pointer;
-    int32_t stride;             /* bytes between elements, as given (0: packed) */
+    const void *pointer;        /* or the offset into the buffer object */
+    const uint8_t *base;        /* where a draw reads element 0 (resolved per draw) */
+    int32_t stride;             /* bytes between elements (0 given: packed) */
     uint16_t type;              /* GL type enum */
     uint8_t size;
     uint8_t enabled;
+    uint8_t buffer;             /* slot + 1 of the GL_ARRAY_BUFFER bound at the call, 0 none */
 } fxgl_array;
+
+/* A buffer object (ES 1.1 / GL 1.5 VBOs): its bytes live in the pool. */
+typedef struct fxgl_buffer_object {
+    uint32_t name;
+    uint8_t used;
+    uint16_t usage;
+    void *data;
+    uint32_t bytes, capacity;
+} fxgl_buffer_object;
 
 /* A texture object: its levels live in the pool (GL copies texels at glTexImage2D). */
 typedef struct fxgl_texture_object {
@@ -115,6 +130,10 @@ typedef struct fxgl_context {
     /* current attributes and client arrays */
     fx_fixed color[4], normal[3], texcoord[FX_TEXTURE_UNITS][4];
     fxgl_array vertex_array, color_array, normal_array, texcoord_array[FX_TEXTURE_UNITS];
+    /* buffer objects: slot + 1 of the bound GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER */
+    uint8_t array_buffer, element_buffer;
+    uint32_t next_buffer_name;
+    fxgl_buffer_object buffers[FXGL_CFG_BUFFERS];
     /* primitive assembly: glBegin .. glEnd and the array draws */
     uint16_t prim;                      /* GL primitive mode, FXGL_NO_PRIM outside */
     uint16_t batch_count;

@@ -307,6 +307,66 @@ static void osmesa_formats(void)
     OSMesaDestroyContext(c);
 }
 
+/* The same mesh from client arrays and from buffer objects gives the same image; reads
+ * past a buffer's end are refused. */
+static void buffer_objects(void)
+{
+    static const GLfixed xyz[4 * 3] = { -60000, -60000, 0, 60000, -50000, 0, 50000, 60000, 0, -40000, 30000, 0 };
+    static const GLubyte rgba[4 * 4] = { 255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255 };
+    static const GLushort tri[6] = { 0, 1, 2, 0, 2, 3 };
+    GLuint b[2];
+    GLint v;
+    int k;
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 0, 0, 0, px2, GL_UNSIGNED_BYTE);
+    for (k = 0; k < 2; k++) {
+        OSMesaMakeCurrent(k ? c2 : c, k ? px2 : px, GL_UNSIGNED_BYTE, W, H);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        if (k) {
+            glGenBuffers(2, b);
+            glBindBuffer(GL_ARRAY_BUFFER, b[0]);
+            glBufferData(GL_ARRAY_BUFFER, sizeof xyz + sizeof rgba, NULL, GL_STATIC_DRAW);
+            glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof xyz, xyz);
+            glBufferSubData(GL_ARRAY_BUFFER, sizeof xyz, sizeof rgba, rgba);
+            glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &v);
+            CHECK(v == (GLint)(sizeof xyz + sizeof rgba));
+            glBufferSubData(GL_ARRAY_BUFFER, 4, sizeof xyz + sizeof rgba, xyz);
+            CHECK(glGetError() == GL_INVALID_VALUE);
+            glVertexPointer(3, GL_FIXED, 0, (const GLvoid *)0);
+            glColorPointer(4, GL_UNSIGNED_BYTE, 0, (const GLvoid *)sizeof xyz);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b[1]);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof tri, tri, GL_STATIC_DRAW);
+            glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &v);
+            CHECK(v == (GLint)b[0]);
+            glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, (const GLvoid *)0);
+            glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, (const GLvoid *)4);   /* past the end */
+            CHECK(glGetError() == GL_INVALID_OPERATION);
+            glDrawArrays(GL_TRIANGLE_FAN, 1, 4);                                    /* vertex 4: past */
+            CHECK(glGetError() == GL_INVALID_OPERATION);
+            glDeleteBuffers(2, b);
+            CHECK(glIsBuffer(b[0]) == GL_FALSE);
+            glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &v);
+            CHECK(v == 0);
+            glDrawArrays(GL_TRIANGLES, 0, 3);      /* its arrays point nowhere now */
+            CHECK(glGetError() == GL_INVALID_OPERATION);
+        } else {
+            glVertexPointer(3, GL_FIXED, 0, xyz);
+            glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba);
+            glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, tri);
+        }
+        glDisableClientState(GL_COLOR_ARRAY);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glFinish();
+    }
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK(memcmp(px, px2, sizeof px) == 0);
+    CHECK(px[4 * (W / 2 + W * H / 2) + 3] == 255);      /* and something was drawn */
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
 /* Every state call with an enum outside its set (and a few bad values) sets its error
  * and changes nothing glGet can see. */
 #define BAD 0x7777u
@@ -397,10 +457,11 @@ int main(void)
     lists();
     osmesa_formats();
     bad_input();
+    buffer_objects();
     if (failures) {
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input pass\n");
+    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input, buffer objects pass\n");
     return 0;
 }
