@@ -7,7 +7,7 @@
 # packaging-test (tests/packaging/run.sh) checks the objects are the same at
 # --buildtype=plain.  Position-independent code is off as in the Makefile (b_staticpic: a
 # parent project's value applies to a subproject).
-project('fixel', 'c', version: '0.1', license: 'none', meson_version: '>=0.60',
+project('fixel', 'c', version: '0.1', meson_version: '>=0.60',
         default_options: ['warning_level=0', 'werror=false', 'b_staticpic=false'])
 
 cc = meson.get_compiler('c')

@@ -182,7 +182,8 @@ step debian
 b=$work/debian
 mkdir -p "$b/fixel"
 # the tree as a clean clone has it: no .git, no build outputs
-tar --exclude=./.git --exclude="./$(basename "$(dirname "$work")")" --exclude=./build -cf - . | tar -xf - -C "$b/fixel"
+tar --exclude=./.git --exclude=./out --exclude="./$(basename "$(dirname "$work")")" --exclude=./build -cf - . \
+    | tar -xf - -C "$b/fixel"
 (cd "$b/fixel" && DEB_BUILD_OPTIONS="noddebs parallel=$jobs" dpkg-buildpackage -b -us -uc) >> "$log" 2>&1 \
     || fail "dpkg-buildpackage -b failed"
 arch=$(dpkg-architecture -qDEB_HOST_ARCH) multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
