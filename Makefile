@@ -27,6 +27,11 @@ HOST_CFLAGS   = -std=c99 -O2 -g -Wall -Wextra -Iinclude -Itools/harness
 HOST_CXXFLAGS = -std=c++17 -O2 -g -Wall -Wextra -Iinclude -Itools/harness
 OIIO_LIBS     = -lOpenImageIO -lOpenImageIO_Util
 SAN           = -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# Header dependencies: every compile of the core, the tools and the unit tests writes the
+# .d of its output (-MMD -MP), and make reads them (DEP_FILES below, TOOLS_DEP in
+# tools/tools.mk).  Each output also depends on its .d, whose rule is empty: an output
+# built before its .d existed is built again once, and never links against stale headers.
+DEPFLAGS      = -MMD -MP
 
 .PHONY: all lib packaging-test check check-corpus check-qemu check-core unit unit-san unit-msan unit-cfg tools conformance band-check span-check mipmap-test test demo bench deps clean
 
@@ -34,9 +39,9 @@ all: lib $(if $(CROSS_COMPILE),,tools)
 
 lib: $(LIB)
 
-$(OUT)/core/%.o: src/%.c $(wildcard src/*.h) $(wildcard include/*.h)
+$(OUT)/core/%.o: src/%.c $(OUT)/core/%.d
 	@mkdir -p $(dir $@)
-	$(CC) $(CORE_CFLAGS) -c $< -o $@
+	$(CC) $(CORE_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(LIB): $(CORE_OBJ)
 	@mkdir -p $(dir $@)
@@ -52,22 +57,20 @@ UNIT_SRC := $(wildcard tests/unit/*.c)
 UNIT_BIN := $(patsubst tests/unit/%.c,$(OUT)/unit/%,$(UNIT_SRC))
 UNIT_SAN := $(patsubst tests/unit/%.c,$(OUT)/unit-san/%,$(UNIT_SRC))
 
-$(OUT)/unit/%: tests/unit/%.c tests/unit/unit.h $(LIB)
+$(OUT)/unit/%: tests/unit/%.c $(OUT)/unit/%.d $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(HOST_CFLAGS) -Isrc $< $(LIB) -lm -o $@
+	$(CC) $(HOST_CFLAGS) $(DEPFLAGS) -Isrc $< $(LIB) -lm -o $@
 
-# The sanitized cores are built once and linked into every test; their objects depend on
-# every header (fixel_work.h sets the context's layout).
-CORE_HDR := $(wildcard src/*.h) $(wildcard include/*.h)
+# The sanitized cores are built once and linked into every test.
 SAN_OBJ  := $(patsubst src/%.c,$(OUT)/core-san/%.o,$(CORE_SRC))
 
-$(OUT)/core-san/%.o: src/%.c $(CORE_HDR)
+$(OUT)/core-san/%.o: src/%.c $(OUT)/core-san/%.d
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) -c $< -o $@
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) $(DEPFLAGS) -c $< -o $@
 
-$(OUT)/unit-san/%: tests/unit/%.c tests/unit/unit.h $(SAN_OBJ)
+$(OUT)/unit-san/%: tests/unit/%.c $(OUT)/unit-san/%.d $(SAN_OBJ)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) $< $(SAN_OBJ) -lm -o $@
+	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(SAN) $(DEPFLAGS) $< $(SAN_OBJ) -lm -o $@
 
 unit: $(UNIT_BIN)
 	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $$t; done
@@ -84,16 +87,21 @@ MSAN_OBJ := $(patsubst src/%.c,$(OUT)/core-msan/%.o,$(CORE_SRC))
 # kept between runs (pattern-rule prerequisites would be deleted as intermediate)
 .SECONDARY: $(SAN_OBJ) $(MSAN_OBJ)
 
-$(OUT)/core-msan/%.o: src/%.c $(CORE_HDR)
+$(OUT)/core-msan/%.o: src/%.c $(OUT)/core-msan/%.d
 	@mkdir -p $(dir $@)
-	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) -c $< -o $@
+	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) $(DEPFLAGS) -c $< -o $@
 
-$(OUT)/unit-msan/%: tests/unit/%.c tests/unit/unit.h $(MSAN_OBJ)
+$(OUT)/unit-msan/%: tests/unit/%.c $(OUT)/unit-msan/%.d $(MSAN_OBJ)
 	@mkdir -p $(dir $@)
-	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) $< $(MSAN_OBJ) -lm -o $@
+	clang -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc $(MSAN) $(DEPFLAGS) $< $(MSAN_OBJ) -lm -o $@
 
 unit-msan: $(UNIT_MSAN)
 	@set -e; for t in $(UNIT_MSAN); do echo "== $$t"; MSAN_OPTIONS=halt_on_error=1 $$t; done
+
+DEP_FILES := $(CORE_OBJ:.o=.d) $(SAN_OBJ:.o=.d) $(MSAN_OBJ:.o=.d) \
+             $(addsuffix .d,$(UNIT_BIN) $(UNIT_SAN) $(UNIT_MSAN))
+$(DEP_FILES):
+-include $(wildcard $(DEP_FILES))
 
 # The core with the optional features left out (FX_CFG_* = 0, include/fixel.h).
 CFG_OFF = -DFX_CFG_STENCIL=0 -DFX_CFG_FOG=0 -DFX_CFG_ACCUM=0 -DFX_CFG_BAND=0 \

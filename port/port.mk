@@ -103,10 +103,7 @@ $(PORT_OUT)/test_port-san: tests/port/test_port.c tests/port/port_test.h $(PORT_
 # C only, libgpiod and libc (its --png is port/png.c), so a board needs libgpiod-dev and a
 # compiler, nothing of the host tools (docs/port.md, "Packages").
 # --pass FILE renders pass files with the tools' renderer (C++, no OpenImageIO).
-PORT_PASS_OBJ := $(PORT_OUT)/panel_pass.o $(call tool_obj,render_fixel) $(TOOLS_COMMON)
-$(PORT_OUT)/panel_pass.o: tools/util/panel_pass.cpp $(TOOLS_HDR)
-	@mkdir -p $(dir $@)
-	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
+PORT_PASS_OBJ := $(call tool_obj,panel_pass render_fixel) $(TOOLS_COMMON)
 $(OUT)/fixel-panel: tools/util/fixel-panel.c $(PORT_OUT)/linux-sys.o $(PORT_LIB) $(LIB) $(PORT_HDR) $(PORT_PASS_OBJ)
 	$(CC) $(PORT_CFLAGS) -c tools/util/fixel-panel.c -o $(PORT_OUT)/fixel-panel.o
 	$(CXX) $(PORT_OUT)/fixel-panel.o $(PORT_OUT)/linux-sys.o $(PORT_PASS_OBJ) \

@@ -6,9 +6,12 @@ OSMESA_LIBS   := $(shell pkg-config --libs osmesa 2>/dev/null || echo -lOSMesa)
 PYTHON        ?= python3
 
 TOOLS_OBJ_DIR := $(OUT)/tools
-# include/*.h: fixel_work.h sets sizeof(fx_context), which every tool object embeds
-TOOLS_HDR     := $(wildcard tools/harness/*.h) $(wildcard include/*.h)
 tool_obj       = $(patsubst %,$(TOOLS_OBJ_DIR)/%.o,$(1))
+# Every tool object's header dependencies, from its compile (DEPFLAGS, Makefile):
+# fixel_work.h sets sizeof(fx_context), which every tool object embeds.
+TOOLS_DEP     := $(patsubst %.cpp,$(TOOLS_OBJ_DIR)/%.d,$(notdir $(wildcard tools/harness/*.cpp tools/util/*.cpp)))
+$(TOOLS_DEP):
+-include $(wildcard $(TOOLS_DEP))
 
 TOOLS_COMMON  := $(call tool_obj,passfile pixels)
 TOOLS_IMAGE   := $(call tool_obj,image_io output_file)
@@ -19,13 +22,13 @@ TOOLS_IMAGE   := $(call tool_obj,image_io output_file)
 TOOLS_CXXFLAGS = $(subst -Iinclude,-iquote include,$(HOST_CXXFLAGS))
 
 # tools/harness: the pass-file harness; tools/util: the utilities (docs/passes.md, "Tools").
-$(TOOLS_OBJ_DIR)/%.o: tools/harness/%.cpp $(TOOLS_HDR)
+$(TOOLS_OBJ_DIR)/%.o: tools/harness/%.cpp $(TOOLS_OBJ_DIR)/%.d
 	@mkdir -p $(dir $@)
-	$(CXX) $(TOOLS_CXXFLAGS) $(OSMESA_CFLAGS) -c $< -o $@
+	$(CXX) $(TOOLS_CXXFLAGS) $(OSMESA_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
-$(TOOLS_OBJ_DIR)/%.o: tools/util/%.cpp $(TOOLS_HDR)
+$(TOOLS_OBJ_DIR)/%.o: tools/util/%.cpp $(TOOLS_OBJ_DIR)/%.d
 	@mkdir -p $(dir $@)
-	$(CXX) $(TOOLS_CXXFLAGS) -c $< -o $@
+	$(CXX) $(TOOLS_CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(OUT)/fixel-sim: $(call tool_obj,fixel-sim render_fixel) $(TOOLS_COMMON) $(TOOLS_IMAGE) $(LIB)
 	$(CXX) $(HOST_CXXFLAGS) $^ $(OIIO_LIBS) -o $@

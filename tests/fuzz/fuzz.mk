@@ -44,13 +44,19 @@ DIFF_SEED      ?= 1
 
 # The core with coverage instrumentation and sanitizers (objects of their own).
 FUZZ_CORE_OBJ  := $(patsubst src/%.c,$(FUZZ_OUT)/core/%.o,$(CORE_SRC))
-$(FUZZ_OUT)/core/%.o: src/%.c $(wildcard src/*.h) include/fixel.h
-	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+# Header dependencies as for the core and the tools (DEPFLAGS, Makefile).
+FUZZ_TOOL_OBJ  := $(addprefix $(FUZZ_OUT)/tools/,passfile.o render_fixel.o pixels.o)
+FUZZ_DEP       := $(FUZZ_CORE_OBJ:.o=.d) $(FUZZ_TOOL_OBJ:.o=.d)
+$(FUZZ_DEP):
+-include $(wildcard $(FUZZ_DEP))
 
-$(FUZZ_OUT)/tools/%.o: tools/harness/%.cpp $(wildcard tools/harness/*.h) include/fixel.h
+$(FUZZ_OUT)/core/%.o: src/%.c $(FUZZ_OUT)/core/%.d
 	@mkdir -p $(dir $@)
-	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+	$(FUZZ_CC) $(FUZZ_CFLAGS) $(DEPFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FUZZ_OUT)/tools/%.o: tools/harness/%.cpp $(FUZZ_OUT)/tools/%.d
+	@mkdir -p $(dir $@)
+	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) $(DEPFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
 
 $(FUZZ_OUT)/fuzz_passfile: tests/fuzz/fuzz_passfile.cpp $(FUZZ_OUT)/tools/passfile.o
 	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) -fsanitize=fuzzer $^ -o $@
