@@ -75,7 +75,7 @@ $(PORT_OUT)/linux-v2.o: port/linux.c $(PORT_HDR) $(GPIOD_V2_PC)/libgpiod.pc
 	$(GPIOD_V2_ENV) $(CC) $(PORT_CFLAGS) $(gpiod_flags) -c $< -o $@
 	@nm $@ | grep -q gpiod_chip_request_lines || { echo "port: v2 build did not use the v2 API"; exit 1; }
 
-PORT_TEST_LINUX_DEPS := tests/port/test_linux.c tests/port/port_test.h $(PORT_LIB) $(LIB)
+PORT_TEST_LINUX_DEPS := tests/port/test_linux.c tests/check.h $(PORT_LIB) $(LIB)
 
 $(PORT_OUT)/test_linux-v1: $(PORT_OUT)/linux-v1.o $(PORT_TEST_LINUX_DEPS)
 	$(CC) $(PORT_CFLAGS) -Itests/port tests/port/test_linux.c $(PORT_OUT)/linux-v1.o $(PORT_LIB) $(LIB) \
@@ -86,14 +86,14 @@ $(PORT_OUT)/test_linux-v2: $(PORT_OUT)/linux-v2.o $(PORT_TEST_LINUX_DEPS)
 	  $$(pkg-config --libs libgpiod) -Wl,-rpath,$(abspath $(GPIOD_V2_ROOT))/usr/lib/$(PORT_MULTIARCH) -lpthread -o $@
 
 # ---- emulator tests ----------------------------------------------------------------------
-$(PORT_OUT)/test_port: tests/port/test_port.c tests/port/port_test.h $(PORT_LIB) $(LIB) \
+$(PORT_OUT)/test_port: tests/port/test_port.c tests/check.h $(PORT_LIB) $(LIB) \
                        $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o $(PORT_OUT)/output_file.o
 	$(CC) $(PORT_CFLAGS) -Itests/port -c tests/port/test_port.c -o $(PORT_OUT)/test_port.o
 	$(CXX) $(PORT_OUT)/test_port.o $(PORT_OUT)/png_read.o $(PORT_OUT)/image_io.o $(PORT_OUT)/output_file.o $(PORT_LIB) $(LIB) \
 	  $(OIIO_LIBS) -lpthread -o $@
 
 # The same tests with the port and the core under ASan + UBSan (no PNG read-back).
-$(PORT_OUT)/test_port-san: tests/port/test_port.c tests/port/port_test.h $(PORT_SRC) $(PORT_HDR) \
+$(PORT_OUT)/test_port-san: tests/port/test_port.c tests/check.h $(PORT_SRC) $(PORT_HDR) \
                            $(wildcard src/*.c src/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O1 -g -Wall -Wextra -Iinclude -Isrc -Itests/port $(SAN) -DTEST_NO_PNG_READ \

@@ -4,7 +4,7 @@
  * capabilities), change nothing, and the rest still draws. */
 #include <string.h>
 #include "fixel.h"
-#include "../unit/unit.h"
+#include "../check.h"
 
 static uint8_t color_mem[16 * 16 * 4];
 static uint8_t stencil_mem[2 * 16];
@@ -88,5 +88,5 @@ int main(void)
     fx_draw_window(&ctx, FX_TRIANGLES, v, 3);
     CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
     CHECK_EQ(color_mem[(15 * 16 + 1) * 4], 200);
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

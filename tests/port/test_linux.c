@@ -15,7 +15,7 @@
 #include <time.h>
 
 #include "fixel_port.h"
-#include "port_test.h"
+#include "../check.h"
 
 typedef struct fake {
     uint8_t mode;
@@ -565,5 +565,5 @@ int main(int argc, char **argv)
     test_pwm(tmp);
     test_background();
     test_gpio_errors();
-    return TEST_END(fxp_linux_gpiod_api());
+    return CHECK_END(fxp_linux_gpiod_api());
 }

@@ -11,7 +11,7 @@
 
 #include "fixel.h"
 #include "fixel_port.h"
-#include "port_test.h"
+#include "../check.h"
 
 static const char *png_dir;
 
@@ -1766,5 +1766,5 @@ int main(int argc, char **argv)
     test_png(tmp);
     test_bands();
     test_te();
-    return TEST_END("test_port");
+    return CHECK_END("test_port");
 }

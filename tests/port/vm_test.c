@@ -20,7 +20,7 @@
 
 #include "fixel.h"
 #include "fixel_port.h"
-#include "port_test.h"
+#include "../check.h"
 
 static const char *sim;
 
@@ -125,7 +125,7 @@ int main(int argc, char **argv)
     sim_pull(3, "pull-down");
     l = fxp_linux_open(&c, err, sizeof err);
     CHECK_MSG(l != NULL, "%s", err);
-    if (l == NULL) return TEST_END("vm-test");
+    if (l == NULL) return CHECK_END("vm-test");
     t = fxp_linux_transport(l);
     bufsiz = fxp_linux_bufsiz(l);
     printf("vm-test: spidev bufsiz %u\n", bufsiz);
@@ -290,5 +290,5 @@ int main(int argc, char **argv)
         CHECK_EQ(sim_value(0), 1);
     }
     fxp_linux_close(l);
-    return TEST_END("vm-test");
+    return CHECK_END("vm-test");
 }

@@ -2,7 +2,7 @@
  * RETURN under the colour mask and scissor, clears, and bad input. */
 #include <string.h>
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 8
 #define H 4
@@ -110,5 +110,5 @@ int main(void)
     test_mesa_wrap();
     test_average_and_mult();
     test_mask_scissor_clear();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 40
 #define H 48
@@ -268,5 +268,5 @@ int main(void)
     test_band_errors();
     test_band_dirty();
     test_memory_plan();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -6,7 +6,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 /* One pixel in the units of fx_vtx.x and .y. */
 #define PX (1 << FX_VTX_FRAC)
@@ -528,5 +528,5 @@ int main(void)
     test_mesh_watertight();
     test_guard_band_watertight();
     test_winding();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

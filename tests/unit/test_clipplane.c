@@ -2,7 +2,7 @@
  * array-count check covering texture coordinate arrays. */
 #include <string.h>
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 32
 #define H 32
@@ -96,5 +96,5 @@ int main(void)
     test_half_space();
     test_two_planes_strip();
     test_texcoord_count();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -18,7 +18,7 @@
 
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 16
 #define H 12
@@ -868,5 +868,5 @@ int main(void)
     test_geometry();
     test_extremes();
     check_rows_named();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

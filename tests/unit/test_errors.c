@@ -3,7 +3,7 @@
  * write outside the caller's buffers (guard bytes around every buffer stay intact). */
 #include <string.h>
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 32
 #define H 24
@@ -230,5 +230,5 @@ int main(void)
     test_clamps();
     test_clear_scissor_and_masks();
     test_draw_without_target();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

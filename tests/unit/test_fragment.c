@@ -5,7 +5,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 37   /* not a multiple of 8: rows end inside a byte */
 #define H 29
@@ -270,5 +270,5 @@ int main(void)
     test_blend();
     test_logic();
     test_bad_enums();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -12,7 +12,7 @@
 #include "fixel.h"
 #include "fx_internal.h"
 #include "fx_xform.h"
-#include "unit.h"
+#include "../check.h"
 
 /* Bounds of docs/lighting.md: lit colour channels within LIT_LSB_MAX of the model (in
  * 1/255 steps) for light and material colours up to 1, BRIGHT_LSB_MAX for the far lights
@@ -815,5 +815,5 @@ int main(void)
     test_sphere_map();
     test_state();
     test_draws();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

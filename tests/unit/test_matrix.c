@@ -6,7 +6,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define PI 3.14159265358979323846
 
@@ -487,5 +487,5 @@ int main(void)
     test_frustum_ortho_errors();
     test_stacks();
     test_invalid_arguments();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -7,7 +7,7 @@
 
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 16
 #define H 16
@@ -213,5 +213,5 @@ int main(void)
     test_depth_sort_keys();
     test_lod_weights();
     test_fog_apply_range();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 static const int panels[][2] = { { 320, 240 }, { 240, 240 }, { 135, 240 }, { 480, 320 },
                                  { 160, 128 }, { 800, 480 } };
@@ -109,5 +109,5 @@ int main(void)
     }
     CHECK_EQ(rects, 2400);
     CHECK_EQ(total_wrong, 0);
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -5,7 +5,7 @@
  * every value, which the textured spans' 565 copy (src/span_tex.c, fx_span_copy565)
  * relies on. */
 #include "fx_pixel.h"
-#include "unit.h"
+#include "../check.h"
 
 static uint32_t round_div(uint32_t n, uint32_t d)
 {
@@ -87,5 +87,5 @@ int main(void)
     test_pack_from_accumulators();
     test_expand_packs_back();
     test_load_store_565();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -15,7 +15,7 @@
 #include "fixel.h"
 #include "fx_internal.h"
 #include "fx_xform.h"
-#include "unit.h"
+#include "../check.h"
 
 #define PI 3.14159265358979323846
 #define LIMIT (1.0 / 4096)
@@ -392,5 +392,5 @@ int main(void)
     printf("worst window error %.3g px, limit 2^-12 = %.3g px\n", worst_all, LIMIT);
     CHECK(worst_all <= LIMIT);
     test_mesh_once();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -27,7 +27,7 @@
 #include <string.h>
 
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 #define MAXW 48
 #define MAXH 40
@@ -685,11 +685,11 @@ int main(void)
     uint64_t seed0 = env_seed ? strtoull(env_seed, NULL, 10) : 1u, k;
     int failed_cases = 0;
     for (k = 0; k < cases; k++) {
-        int before = unit_failed;
+        int before = check_failed;
         run_case(seed0 + k);
-        failed_cases += unit_failed != before;
+        failed_cases += check_failed != before;
     }
     printf("test_property: %llu cases from seed %llu, %d failed\n", (unsigned long long)cases,
            (unsigned long long)seed0, failed_cases);
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -5,7 +5,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 64
 #define H 48
@@ -327,5 +327,5 @@ int main(void)
     test_depth_invariance();
     test_fast_equals_general();
     test_depth16_units();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

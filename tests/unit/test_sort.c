@@ -1,7 +1,7 @@
 /* fx_depth_sort: back to front by eye depth under the modelview, stable, bad input. */
 #include <string.h>
 #include "fixel.h"
-#include "unit.h"
+#include "../check.h"
 
 /* four triangles at eye z -5, -2, -9, -2 (the two at -2 keep their order) */
 static const fx_fixed pos[] = {
@@ -40,5 +40,5 @@ int main(void)
     CHECK(memcmp(idx, before, sizeof idx) == 0);
     fx_depth_sort(&ctx, idx, 4, NULL);
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_VALUE);
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

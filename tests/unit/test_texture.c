@@ -4,7 +4,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 32
 #define H 32
@@ -335,5 +335,5 @@ int main(void)
     test_environments();
     test_fog_factors();
     test_texgen_and_bad_input();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -6,7 +6,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
-#include "unit.h"
+#include "../check.h"
 
 #define W 32
 #define H 24
@@ -369,5 +369,5 @@ int main(void)
     test_colors();
     test_window_and_viewport();
     test_mesh_covers();
-    return UNIT_END();
+    return CHECK_END(__FILE__);
 }

@@ -1,18 +1,20 @@
-/* A small harness for the port tests: CHECK counts and reports file:line, TEST_END prints
- * 'N passed, N failed' and gives main's exit status. */
-#ifndef PORT_TEST_H
-#define PORT_TEST_H
+/* The test harness of the unit tests (tests/unit, tests/cfg) and the port tests
+ * (tests/port): each CHECK counts a pass or reports file:line and the failed condition
+ * (CHECK_MSG adds a printf-style message, CHECK_EQ both values); CHECK_END(name) prints
+ * "name: N passed, N failed" and is main's exit status (1 when any check failed). */
+#ifndef FIXEL_TESTS_CHECK_H
+#define FIXEL_TESTS_CHECK_H
 
 #include <stdio.h>
 
-static int t_passed, t_failed;
+static int check_passed, check_failed;
 
 #define CHECK(cond)                                                                      \
     do {                                                                                 \
         if (cond) {                                                                      \
-            t_passed++;                                                                  \
+            check_passed++;                                                              \
         } else {                                                                         \
-            t_failed++;                                                                  \
+            check_failed++;                                                              \
             printf("%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);              \
         }                                                                                \
     } while (0)
@@ -20,9 +22,9 @@ static int t_passed, t_failed;
 #define CHECK_MSG(cond, ...)                                                             \
     do {                                                                                 \
         if (cond) {                                                                      \
-            t_passed++;                                                                  \
+            check_passed++;                                                              \
         } else {                                                                         \
-            t_failed++;                                                                  \
+            check_failed++;                                                              \
             printf("%s:%d: check failed: %s: ", __FILE__, __LINE__, #cond);              \
             printf(__VA_ARGS__);                                                         \
             printf("\n");                                                                \
@@ -31,17 +33,18 @@ static int t_passed, t_failed;
 
 #define CHECK_EQ(a, b)                                                                   \
     do {                                                                                 \
-        long long t_a = (long long)(a), t_b = (long long)(b);                            \
-        if (t_a == t_b) {                                                                \
-            t_passed++;                                                                  \
+        long long check_a = (long long)(a), check_b = (long long)(b);                    \
+        if (check_a == check_b) {                                                        \
+            check_passed++;                                                              \
         } else {                                                                         \
-            t_failed++;                                                                  \
+            check_failed++;                                                              \
             printf("%s:%d: %s == %lld, expected %s == %lld\n", __FILE__, __LINE__, #a,   \
-                   t_a, #b, t_b);                                                        \
+                   check_a, #b, check_b);                                                \
         }                                                                                \
     } while (0)
 
-#define TEST_END(name)                                                                   \
-    (printf("%s: %d passed, %d failed\n", name, t_passed, t_failed), t_failed != 0)
+#define CHECK_END(name)                                                                  \
+    (printf("%s: %d passed, %d failed\n", (name), check_passed, check_failed),           \
+     check_failed != 0)
 
 #endif
