@@ -191,7 +191,7 @@ define EMB_LINUX_TEMPLATE
 $(EMB)/$(1)/player-full: embedded/host_main.c $(EMB)/scenes_full.c $(EMB_PLAYER_DEP) $(EMB)/$(1)/libfixel.a
 	$$($(1)_PREFIX)gcc -std=c99 -O2 -Wall -Wextra $(EMB_PLAYER_INC) embedded/host_main.c $(EMB_PLAYER_SRC) \
 	    $(EMB)/scenes_full.c $(EMB)/$(1)/libfixel.a -o $$@
-$(EMB)/$(1)/unit/%: tests/unit/%.c tests/unit/unit.h $(EMB)/$(1)/libfixel.a
+$(EMB)/$(1)/unit/%: tests/unit/%.c tests/check.h $(EMB)/$(1)/libfixel.a
 	@mkdir -p $$(dir $$@)
 	$$($(1)_PREFIX)gcc -std=c99 -O2 -Wall -Wextra -Iinclude -Isrc $$< $(EMB)/$(1)/libfixel.a -lm -o $$@
 $(EMB)/$(1)/unit.txt: $(patsubst tests/unit/%.c,$(EMB)/$(1)/unit/%,$(EMB_UNIT_SRC))
