@@ -585,3 +585,17 @@ void glArrayElement(GLint i)
     if (gl->vertex_array.enabled && resolve_arrays(gl, (uint32_t)i))
         array_element(gl, (uint32_t)i);
 }
+
+void glGetPointerv(GLenum pname, GLvoid **params)
+{
+    const fxgl_array *a;
+    FXGL_CTX(gl);
+    switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: a = &gl->vertex_array; break;
+    case GL_NORMAL_ARRAY_POINTER: a = &gl->normal_array; break;
+    case GL_COLOR_ARRAY_POINTER: a = &gl->color_array; break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: a = &gl->texcoord_array[gl->client_texture]; break;
+    default: fxgl_error(gl, GL_INVALID_ENUM); return;
+    }
+    *params = (GLvoid *)(uintptr_t)a->pointer;
+}

@@ -699,6 +699,26 @@ void glPointSizex(GLfixed size)
     glLineWidthx(size);
 }
 
+/* No multisample buffer: the coverage value is accepted and has no effect (GL 1.3
+ * 4.1.3 applies it only with one). */
+void glSampleCoveragex(GLclampx value, GLboolean invert)
+{
+    (void)value; (void)invert;
+}
+
+/* Point parameters: fixel draws no points (docs/gl.md section 7). */
+void glPointParameterx(GLenum pname, GLfixed param)
+{
+    FXGL_CTX(gl);
+    (void)pname; (void)param;
+    fxgl_error(gl, GL_INVALID_OPERATION);
+}
+
+void glPointParameterxv(GLenum pname, const GLfixed *params)
+{
+    glPointParameterx(pname, params ? params[0] : 0);
+}
+
 void glHint(GLenum target, GLenum mode)
 {
     FXGL_CTX(gl);

@@ -180,6 +180,9 @@ static void rebuild(fxgl_texture_object *t)
     }
     fx_texture_filter(&t->tex, (fx_enum)t->min_filter, (fx_enum)t->mag_filter);
     fx_texture_wrap(&t->tex, (fx_enum)t->wrap_s, (fx_enum)t->wrap_t);
+    if ((t->format == FX_P4 || t->format == FX_P8) &&
+        fx_texture_palette(&t->tex, (fx_format)t->palette_format, t->palette_size, t->palette) != FX_NO_ERROR)
+        return;
     t->complete = 1;
 }
 
@@ -215,6 +218,8 @@ static void release_levels(fxgl_context *gl, fxgl_texture_object *t)
     for (l = FX_MAX_LEVELS - 1; l >= 0; l--)
         if (t->level[l])
             fxgl_pool_release(gl, t->level[l], t->level_bytes[l]);
+    if (t->palette)
+        fxgl_pool_release(gl, t->palette, (uint32_t)t->palette_size * 4u);
 }
 
 void glDeleteTextures(GLsizei n, const GLuint *textures)
@@ -354,6 +359,10 @@ void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei wid
     t->level_bytes[level] = bytes;
     t->width[level] = (uint16_t)width;
     t->height[level] = (uint16_t)height;
+    if (t->palette && level == 0) {
+        fxgl_pool_release(gl, t->palette, (uint32_t)t->palette_size * 4u);
+        t->palette = NULL;
+    }
     t->format = (uint8_t)fmt;
     t->opaque = (uint8_t)!keeps_alpha(internal_format);
     t->levels |= (uint16_t)(1u << level);
@@ -638,4 +647,159 @@ void fxgl_texgen_plane(fxgl_context *gl, GLenum coord, GLenum pname, const fx_fi
         return;
     }
     fx_texgen_plane(&gl->fx, c, pname == GL_OBJECT_PLANE ? FX_OBJECT_LINEAR : FX_EYE_LINEAR, plane);
+}
+
+/* ---- OES_compressed_paletted_texture: the palette then the indices --------------------- */
+typedef struct palette_kind {
+    uint16_t gl;
+    uint8_t index_bits, entry_bytes;
+    uint16_t entry_type;                /* how an entry reads: GL type of a GL_RGB(A) texel */
+    uint16_t entry_format;
+} palette_kind;
+
+static const palette_kind palette_kinds[] = {
+    { GL_PALETTE4_RGB8_OES, 4, 3, GL_UNSIGNED_BYTE, GL_RGB },
+    { GL_PALETTE4_RGBA8_OES, 4, 4, GL_UNSIGNED_BYTE, GL_RGBA },
+    { GL_PALETTE4_R5_G6_B5_OES, 4, 2, GL_UNSIGNED_SHORT_5_6_5, GL_RGB },
+    { GL_PALETTE4_RGBA4_OES, 4, 2, GL_UNSIGNED_SHORT_4_4_4_4, GL_RGBA },
+    { GL_PALETTE4_RGB5_A1_OES, 4, 2, GL_UNSIGNED_SHORT_5_5_5_1, GL_RGBA },
+    { GL_PALETTE8_RGB8_OES, 8, 3, GL_UNSIGNED_BYTE, GL_RGB },
+    { GL_PALETTE8_RGBA8_OES, 8, 4, GL_UNSIGNED_BYTE, GL_RGBA },
+    { GL_PALETTE8_R5_G6_B5_OES, 8, 2, GL_UNSIGNED_SHORT_5_6_5, GL_RGB },
+    { GL_PALETTE8_RGBA4_OES, 8, 2, GL_UNSIGNED_SHORT_4_4_4_4, GL_RGBA },
+    { GL_PALETTE8_RGB5_A1_OES, 8, 2, GL_UNSIGNED_SHORT_5_5_5_1, GL_RGBA },
+};
+
+/* Level 0 of a paletted texture (one level a call; the palette is the object's, so a
+ * later level must repeat it).  The palette becomes FX_RGB565 for R5_G6_B5 entries and
+ * FX_RGBA8888 otherwise; the indices are kept as given (FX_P4: first texel in the
+ * high nibble, rows of (w + 1) / 2 bytes, which needs w even or a single row). */
+void glCompressedTexImage2D(GLenum target, GLint level, GLenum internal_format, GLsizei width,
+                            GLsizei height, GLint border, GLsizei image_size, const GLvoid *data)
+{
+    const palette_kind *k = NULL;
+    fxgl_texture_object *t;
+    uint32_t entries, palette_bytes, index_bytes, i;
+    uint8_t *store, *pal;
+    fx_format fmt, pal_fmt;
+    size_t n;
+    FXGL_CTX(gl);
+    for (n = 0; n < sizeof palette_kinds / sizeof palette_kinds[0]; n++)
+        if (palette_kinds[n].gl == internal_format)
+            k = &palette_kinds[n];
+    if (target != GL_TEXTURE_2D || !k) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (level != 0) {
+        /* several levels in one image (a negative level) and per-level palettes */
+        fxgl_error(gl, level < 0 ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
+        return;
+    }
+    if (border != 0 || width < 1 || height < 1 || width > FX_MAX_SIZE || height > FX_MAX_SIZE ||
+        (k->index_bits == 4 && (width & 1) && height > 1) || !data) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    entries = 1u << k->index_bits;
+    palette_bytes = entries * k->entry_bytes;
+    fmt = k->index_bits == 4 ? FX_P4 : FX_P8;
+    index_bytes = fx_texture_bytes(fmt, (uint16_t)width, (uint16_t)height, 0);
+    if ((uint32_t)image_size != palette_bytes + index_bytes) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    pal_fmt = k->entry_type == GL_UNSIGNED_SHORT_5_6_5 ? FX_RGB565 : FX_RGBA8888;
+    t = bound_object(gl);
+    release_levels(gl, t);
+    reset_object(t, t->name);
+    pal = (uint8_t *)fxgl_pool_alloc(gl, entries * 4u);
+    store = pal ? (uint8_t *)fxgl_pool_alloc(gl, index_bytes) : NULL;
+    if (!store) {
+        fxgl_pool_release(gl, pal, entries * 4u);
+        rebuild(t);
+        fxgl_error(gl, GL_OUT_OF_MEMORY);
+        return;
+    }
+    for (i = 0; i < entries; i++) {
+        const uint8_t *entry = (const uint8_t *)data + i * k->entry_bytes;
+        uint8_t rgba[4];
+        fxgl_read_texel(k->entry_format, k->entry_type, entry, 0, rgba);
+        write_texel(pal_fmt, 1, pal, i, rgba, k->entry_type, entry);
+    }
+    memcpy(store, (const uint8_t *)data + palette_bytes, index_bytes);
+    t->palette = pal;
+    t->palette_size = (uint16_t)entries;
+    t->palette_format = (uint8_t)pal_fmt;
+    t->level[0] = store;
+    t->level_bytes[0] = index_bytes;
+    t->width[0] = (uint16_t)width;
+    t->height[0] = (uint16_t)height;
+    t->format = (uint8_t)fmt;
+    t->levels = 1u;
+    rebuild(t);
+}
+
+void glCompressedTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width,
+                               GLsizei height, GLenum format, GLsizei image_size, const GLvoid *data)
+{
+    FXGL_CTX(gl);
+    /* OES_compressed_paletted_texture forbids sub-images: GL_INVALID_OPERATION */
+    (void)target; (void)level; (void)x; (void)y; (void)width; (void)height; (void)format;
+    (void)image_size; (void)data;
+    fxgl_error(gl, GL_INVALID_OPERATION);
+}
+
+void glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
+{
+    FXGL_CTX(gl);
+    if (!params) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    glTexParameteri(target, pname, params[0]);
+}
+
+void glTexParameterxv(GLenum target, GLenum pname, const GLfixed *params)
+{
+    glTexParameteriv(target, pname, params);
+}
+
+void glGetTexParameterxv(GLenum target, GLenum pname, GLfixed *params)
+{
+    /* the parameters are enums: ES returns them as their integer values */
+    glGetTexParameteriv(target, pname, params);
+}
+
+void glTexEnviv(GLenum target, GLenum pname, const GLint *params)
+{
+    FXGL_CTX(gl);
+    if (!params) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    if (pname == GL_TEXTURE_ENV_COLOR) {
+        /* integer colours: [0, 2^31 - 1] is [0, 1] (GL 1.3 table 2.9) */
+        fx_fixed c[4];
+        int i;
+        for (i = 0; i < 4; i++)
+            c[i] = params[i] <= 0 ? 0 : (fx_fixed)(((int64_t)params[i] * FX_ONE + INT32_MAX / 2) / INT32_MAX);
+        glTexEnvxv(target, pname, c);
+        return;
+    }
+    fxgl_tex_env(gl, target, pname, params[0]);
+}
+
+/* GL_TEXTURE_ENV_MODE only: the combiner state is the core's (not kept for glGet). */
+void glGetTexEnviv(GLenum target, GLenum pname, GLint *params)
+{
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_ENV) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (pname == GL_TEXTURE_ENV_MODE)
+        params[0] = gl->env_mode[gl->active_texture];
+    else
+        fxgl_error(gl, GL_INVALID_OPERATION);
 }

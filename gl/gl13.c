@@ -319,6 +319,20 @@ void glTexParameterf(GLenum target, GLenum pname, GLfloat param)
     glTexParameteri(target, pname, (GLint)param);
 }
 
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params)
+{
+    if (!params) {
+        glTexParameteriv(target, pname, NULL);
+        return;
+    }
+    glTexParameteri(target, pname, (GLint)params[0]);
+}
+
+void glSampleCoverage(GLclampf value, GLboolean invert)
+{
+    glSampleCoveragex(X(value), invert);
+}
+
 void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params)
 {
     GLfixed v[4];

@@ -85,6 +85,9 @@ typedef struct fxgl_texture_object {
     void *level[FX_MAX_LEVELS];
     uint32_t level_bytes[FX_MAX_LEVELS];
     uint16_t min_filter, mag_filter, wrap_s, wrap_t;   /* fx_enum values */
+    const void *palette;                /* FX_P4 / FX_P8 levels: in the pool */
+    uint16_t palette_size;
+    uint8_t palette_format;             /* FX_RGB565 or FX_RGBA8888 */
     fx_texture tex;                     /* the core's description, rebuilt on change */
     uint8_t complete;                   /* level 0 present: tex is valid */
 } fxgl_texture_object;

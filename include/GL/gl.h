@@ -466,7 +466,24 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_BGR 0x80E0
 #define GL_BGRA 0x80E1
 
+/* compressed paletted textures (ES 1.1, OES_compressed_paletted_texture) */
+#define GL_PALETTE4_RGB8_OES 0x8B90
+#define GL_PALETTE4_RGBA8_OES 0x8B91
+#define GL_PALETTE4_R5_G6_B5_OES 0x8B92
+#define GL_PALETTE4_RGBA4_OES 0x8B93
+#define GL_PALETTE4_RGB5_A1_OES 0x8B94
+#define GL_PALETTE8_RGB8_OES 0x8B95
+#define GL_PALETTE8_RGBA8_OES 0x8B96
+#define GL_PALETTE8_R5_G6_B5_OES 0x8B97
+#define GL_PALETTE8_RGBA4_OES 0x8B98
+#define GL_PALETTE8_RGB5_A1_OES 0x8B99
+#define GL_SAMPLE_COVERAGE 0x80A0
+
 /* vertex arrays */
+#define GL_VERTEX_ARRAY_POINTER 0x808E
+#define GL_NORMAL_ARRAY_POINTER 0x808F
+#define GL_COLOR_ARRAY_POINTER 0x8090
+#define GL_TEXTURE_COORD_ARRAY_POINTER 0x8092
 #define GL_VERTEX_ARRAY 0x8074
 #define GL_NORMAL_ARRAY 0x8075
 #define GL_COLOR_ARRAY 0x8076
@@ -756,6 +773,25 @@ GLAPI void APIENTRY glRasterPos2f(GLfloat x, GLfloat y);
 GLAPI void APIENTRY glRasterPos2i(GLint x, GLint y);
 GLAPI void APIENTRY glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
 GLAPI void APIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+/* the rest of OpenGL ES 1.1 */
+GLAPI void APIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internal_format,
+                                           GLsizei width, GLsizei height, GLint border,
+                                           GLsizei image_size, const GLvoid *data);
+GLAPI void APIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint *params);
+GLAPI void APIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glTexParameterxv(GLenum target, GLenum pname, const GLfixed *params);
+GLAPI void APIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params);
+GLAPI void APIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetTexParameterxv(GLenum target, GLenum pname, GLfixed *params);
+GLAPI void APIENTRY glGetPointerv(GLenum pname, GLvoid **params);
+GLAPI void APIENTRY glSampleCoverage(GLclampf value, GLboolean invert);
+GLAPI void APIENTRY glSampleCoveragex(GLclampx value, GLboolean invert);
+GLAPI void APIENTRY glPointParameterx(GLenum pname, GLfixed param);
+GLAPI void APIENTRY glPointParameterxv(GLenum pname, const GLfixed *params);
+GLAPI void APIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint x, GLint y,
+                                              GLsizei width, GLsizei height, GLenum format,
+                                              GLsizei image_size, const GLvoid *data);
 
 /* queries of lights, materials and texture objects */
 GLAPI void APIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params);

@@ -367,6 +367,77 @@ static void buffer_objects(void)
     OSMesaDestroyContext(c2);
 }
 
+/* A paletted texture (OES_compressed_paletted_texture, 4- and 8-bit) draws as the same
+ * texture given as RGBA. */
+static void paletted(void)
+{
+    static unsigned char blob[16 * 3 + 8 * 8 / 2], blob8[256 * 2 + 8 * 8], rgba[8 * 8 * 4];
+    static const GLenum kinds[2] = { GL_PALETTE4_RGB8_OES, GL_PALETTE8_R5_G6_B5_OES };
+    int i, k, pass;
+    GLuint t;
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 0, 0, 0, px2, GL_UNSIGNED_BYTE);
+    for (i = 0; i < 16; i++) {
+        blob[3 * i] = (unsigned char)(i * 16); blob[3 * i + 1] = (unsigned char)(255 - i * 8); blob[3 * i + 2] = 77;
+    }
+    for (i = 0; i < 256; i++) {
+        unsigned short e = (unsigned short)((i & 31) << 11 | ((i * 3) & 63) << 5 | (31 - (i & 31)));
+        memcpy(blob8 + 2 * i, &e, 2);
+    }
+    for (i = 0; i < 64; i++) {
+        int idx4 = (i * 7) & 15, idx8 = (i * 37) & 255;
+        blob[48 + i / 2] |= (unsigned char)(i & 1 ? idx4 : idx4 << 4);   /* first texel high */
+        blob8[512 + i] = (unsigned char)idx8;
+    }
+    for (k = 0; k < 2; k++) {
+        for (i = 0; i < 64; i++) {     /* the expected RGBA texels */
+            unsigned char *p = rgba + 4 * i;
+            if (k == 0) {
+                int idx = (blob[48 + i / 2] >> (i & 1 ? 0 : 4)) & 15;
+                memcpy(p, blob + 3 * idx, 3);
+            } else {
+                unsigned short e;
+                memcpy(&e, blob8 + 2 * blob8[512 + i], 2);
+                p[0] = (unsigned char)((e >> 11) << 3 | (e >> 13));
+                p[1] = (unsigned char)(((e >> 5) & 63) << 2 | ((e >> 9) & 3));
+                p[2] = (unsigned char)((e & 31) << 3 | ((e >> 2) & 7));
+            }
+            p[3] = 255;
+        }
+        for (pass = 0; pass < 2; pass++) {
+            OSMesaMakeCurrent(pass ? c2 : c, pass ? px2 : px, GL_UNSIGNED_BYTE, W, H);
+            glGenTextures(1, &t);
+            glBindTexture(GL_TEXTURE_2D, t);
+            if (pass)
+                glCompressedTexImage2D(GL_TEXTURE_2D, 0, kinds[k], 8, 8, 0,
+                                       k ? (GLsizei)sizeof blob8 : (GLsizei)sizeof blob, k ? blob8 : blob);
+            else
+                glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glEnable(GL_TEXTURE_2D);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glBegin(GL_QUADS);
+            glTexCoord2f(0, 0); glVertex2f(-0.9f, -0.9f);
+            glTexCoord2f(1.5f, 0); glVertex2f(0.9f, -0.8f);
+            glTexCoord2f(1.5f, 1.5f); glVertex2f(0.8f, 0.9f);
+            glTexCoord2f(0, 1.5f); glVertex2f(-0.9f, 0.8f);
+            glEnd();
+            glFinish();
+            CHECK(glGetError() == GL_NO_ERROR);
+        }
+        if (memcmp(px, px2, sizeof px) != 0) {
+            printf("FAIL paletted: 0x%x differs from its RGBA texture\n", kinds[k]);
+            failures++;
+        }
+    }
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_PALETTE4_RGB8_OES, 8, 8, 0, 10, blob);
+    CHECK(glGetError() == GL_INVALID_VALUE);        /* the size does not match */
+    glCompressedTexImage2D(GL_TEXTURE_2D, -3, GL_PALETTE4_RGB8_OES, 8, 8, 0, (GLsizei)sizeof blob, blob);
+    CHECK(glGetError() == GL_INVALID_OPERATION);    /* several levels at once */
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
 /* Every state call with an enum outside its set (and a few bad values) sets its error
  * and changes nothing glGet can see. */
 #define BAD 0x7777u
@@ -458,10 +529,11 @@ int main(void)
     osmesa_formats();
     bad_input();
     buffer_objects();
+    paletted();
     if (failures) {
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input, buffer objects pass\n");
+    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
     return 0;
 }
