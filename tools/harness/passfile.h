@@ -119,7 +119,7 @@ struct Channel {
 std::vector<Channel> texel_channels(Sym format);
 // The next mipmap level of a w x h level of packed texels: a 2x2 box filter on each
 // channel, rounded half up (1x2 or 2x1 where a dimension is already 1).  The chain
-// builder of the `mipmaps` flag and of tools/fixel-mipmap.
+// builder of the `mipmaps` flag and of tools/util/fixel-mipmap.
 std::vector<uint32_t> next_mip_level(Sym format, const std::vector<uint32_t> &src, int w, int h);
 // A w x h level of packed texels as the bytes fixel samples (fixel.h, textures): rgba8888
 // bytes R G B A, 16-bit values little-endian, la88 bytes L A, p4 two indices a byte
