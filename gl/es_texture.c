@@ -760,15 +760,30 @@ void glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
     glTexParameteri(target, pname, params[0]);
 }
 
+/* Every texture parameter fixel has is an enum, passed and returned in the x forms as
+ * its integer value (GLfixed and GLint differ in type on some targets). */
 void glTexParameterxv(GLenum target, GLenum pname, const GLfixed *params)
 {
-    glTexParameteriv(target, pname, params);
+    GLint v;
+    FXGL_CTX(gl);
+    if (!params) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    v = (GLint)params[0];
+    glTexParameteriv(target, pname, &v);
 }
 
 void glGetTexParameterxv(GLenum target, GLenum pname, GLfixed *params)
 {
-    /* the parameters are enums: ES returns them as their integer values */
-    glGetTexParameteriv(target, pname, params);
+    GLint v = 0;
+    FXGL_CTX(gl);
+    if (!params) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    glGetTexParameteriv(target, pname, &v);
+    params[0] = (GLfixed)v;
 }
 
 void glTexEnviv(GLenum target, GLenum pname, const GLint *params)
