@@ -1,6 +1,6 @@
 /* An OpenGL ES 1.1 Common-Lite program (fixed-point entry points only) for
  * microcontrollers: a lit, textured, fogged torus mesh from GL_FIXED and GL_BYTE
- * (normals) arrays over a blended floor of GL_SHORT positions, rendered into a 160 x 120 RGB565 buffer with 16-bit
+ * (normals) arrays over a blended floor of GL_SHORT positions in a buffer object, rendered into a 160 x 120 RGB565 buffer with 16-bit
  * depth from static memory (no malloc: the GL context and its pool are static).
  * Prints "es color HASH read HASH" (FNV-1a of the colour buffer and of glReadPixels'
  * RGBA), which must be the same on the host and on Cortex-M4 under qemu (gl/gl.mk). */
@@ -24,7 +24,7 @@ static void out(const char *s) { sh_puts(s); }
 #define ONE 65536
 
 static fxgl_context gl;
-static uint64_t pool[2048];                 /* 16 KB: the texture */
+static uint64_t pool[2048];                 /* 16 KB: the texture and the floor's buffer */
 static uint16_t color[W * H], depth[W * H];
 static uint8_t readback[W * H * 4];
 static GLfixed positions[RINGS * SIDES * 3];
@@ -83,7 +83,7 @@ static void draw(void)
     static const GLshort floor_xyz[12] = { -3, -1, 2, 3, -1, 2, 3, -1, -8, -3, -1, -8 };
     static const GLubyte floor_rgba[16] = { 255, 128, 64, 160, 64, 255, 128, 160,
                                             128, 64, 255, 160, 255, 255, 255, 160 };
-    GLuint tex;
+    GLuint tex, floor_buffer;
     glClearColorx(ONE / 4, ONE / 4, ONE / 2, ONE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -100,14 +100,20 @@ static void draw(void)
     glFogx(GL_FOG_END, 12 * ONE);
     glFogxv(GL_FOG_COLOR, fog_color);
 
-    /* the floor: blended vertex colours */
+    /* the floor: blended vertex colours from a buffer object */
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glGenBuffers(1, &floor_buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, floor_buffer);
+    glBufferData(GL_ARRAY_BUFFER, sizeof floor_xyz + sizeof floor_rgba, NULL, GL_STATIC_DRAW);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof floor_xyz, floor_xyz);
+    glBufferSubData(GL_ARRAY_BUFFER, sizeof floor_xyz, sizeof floor_rgba, floor_rgba);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(3, GL_SHORT, 0, floor_xyz);
-    glColorPointer(4, GL_UNSIGNED_BYTE, 0, floor_rgba);
+    glVertexPointer(3, GL_SHORT, 0, (const GLvoid *)0);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, (const GLvoid *)sizeof floor_xyz);
     glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
     glDisableClientState(GL_COLOR_ARRAY);
     glDisable(GL_BLEND);
 
