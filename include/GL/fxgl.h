@@ -13,14 +13,14 @@
  *                             of 12 (default 96): 76 B each plus 6 B of indices in the
  *                             context.  Primitives of any length are drawn in pieces.
  *   FXGL_CFG_TEXTURES 1..     texture objects, the default texture included (default
- *                             64): 344 B each in the context; more are GL_OUT_OF_MEMORY
+ *                             64): 360 B each in the context; more are GL_OUT_OF_MEMORY
  *   FXGL_CFG_LISTS 1..        display lists (default 128): 12 B each
  *   FXGL_CFG_BUFFERS 1..      buffer objects (default 16): 24 B each (64-bit hosts)
  *   FXGL_CFG_FLOAT 1|0        the GL_FLOAT and GL_DOUBLE array types in es_draw.c
  *                             (default 1; 0 for integer-only targets, where gl13.c is
  *                             left out and those types are GL_INVALID_ENUM)
- * The defaults make a 38000 B context on x86-64; the Cortex-M4 program of gl-test
- * (8 textures, 4 lists, 48-vertex batches) has a 13312 B one.
+ * The defaults make a 39592 B context on x86-64; the Cortex-M4 program of gl-test
+ * (8 textures, 4 lists, 48-vertex batches) has a 12568 B one.
  */
 #ifndef FIXEL_GL_FXGL_H
 #define FIXEL_GL_FXGL_H
