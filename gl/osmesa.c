@@ -115,6 +115,24 @@ static const uint8_t *order_of(GLenum format)
     return format == OSMESA_BGRA || format == OSMESA_BGR ? bgra : format == OSMESA_ARGB ? argb : rgba;
 }
 
+/* A row of 565 pixels between the program's native 16-bit values and fixel's
+ * little-endian FX_RGB565 (to_native: fixel's to the program's). */
+static void copy_565(uint8_t *dst, const uint8_t *src, int32_t width, int to_native)
+{
+    int32_t x;
+    for (x = 0; x < width; x++) {
+        uint16_t v;
+        if (to_native) {
+            v = (uint16_t)(src[2 * x] | src[2 * x + 1] << 8);
+            memcpy(dst + 2 * x, &v, 2);
+        } else {
+            memcpy(&v, src + 2 * x, 2);
+            dst[2 * x] = (uint8_t)v;
+            dst[2 * x + 1] = (uint8_t)(v >> 8);
+        }
+    }
+}
+
 static void copy_out(void *user)
 {
     OSMesaContext c = (OSMesaContext)user;
@@ -127,7 +145,7 @@ static void copy_out(void *user)
         uint8_t *dst = user_row(c, y);
         const uint8_t *src = own_row(c, y);
         if (c->color_format == FX_RGB565) {
-            memcpy(dst, src, (size_t)c->width * 2u);   /* both the native 16-bit value on LE */
+            copy_565(dst, src, c->width, 1);
             continue;
         }
         for (x = 0; x < c->width; x++) {
@@ -159,7 +177,7 @@ static void copy_in(OSMesaContext c)
         const uint8_t *src = user_row(c, y);
         uint8_t *dst = own_row(c, y);
         if (c->color_format == FX_RGB565) {
-            memcpy(dst, src, (size_t)c->width * 2u);
+            copy_565(dst, src, c->width, 0);
             continue;
         }
         for (x = 0; x < c->width; x++) {
