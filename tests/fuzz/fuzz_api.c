@@ -140,6 +140,11 @@ static const fx_enum all_enums[] = {
     FX_COMBINE, FX_ADD_SIGNED, FX_INTERPOLATE, FX_SUBTRACT, FX_DOT3_RGB, FX_DOT3_RGBA,
     FX_TEXTURE0, FX_TEXTURE1, FX_CONSTANT, FX_PRIMARY_COLOR, FX_PREVIOUS, FX_OBJECT_LINEAR,
     FX_EYE_LINEAR, FX_SPHERE_MAP, FX_EXP, FX_EXP2, FX_ACCUM_OP, FX_LOAD, FX_MULT, FX_RETURN,
+    FX_BYTE, FX_LIGHTING, FX_COLOR_MATERIAL, FX_NORMALIZE, FX_RESCALE_NORMAL, FX_LIGHT0,
+    FX_LIGHT7, FX_AMBIENT, FX_DIFFUSE, FX_SPECULAR, FX_POSITION, FX_SPOT_DIRECTION,
+    FX_SPOT_EXPONENT, FX_SPOT_CUTOFF, FX_CONSTANT_ATTENUATION, FX_LINEAR_ATTENUATION,
+    FX_QUADRATIC_ATTENUATION, FX_EMISSION, FX_SHININESS, FX_AMBIENT_AND_DIFFUSE,
+    FX_LIGHT_MODEL_AMBIENT, FX_LIGHT_MODEL_TWO_SIDE, FX_LIGHT_MODEL_LOCAL_VIEWER,
     (fx_enum)0, (fx_enum)1, (fx_enum)0x2FF, (fx_enum)0x7FFFFFFF,
 };
 
@@ -147,6 +152,8 @@ static const fx_enum set_caps[] = {
     FX_DEPTH_TEST, FX_SCISSOR_TEST, FX_CULL_FACE, FX_POLYGON_OFFSET_FILL, FX_ALPHA_TEST,
     FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP, FX_TEXTURE_2D, FX_FOG, FX_TEXTURE_GEN_S,
     FX_TEXTURE_GEN_T, FX_TEXTURE_GEN_R, FX_TEXTURE_GEN_Q, FX_CLIP_PLANE0, FX_CLIP_PLANE1,
+    FX_LIGHTING, FX_LIGHT0, FX_LIGHT1, FX_LIGHT7, FX_COLOR_MATERIAL, FX_NORMALIZE,
+    FX_RESCALE_NORMAL,
 };
 static const fx_enum set_func[] = {FX_NEVER, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER,
                                    FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS};
@@ -200,6 +207,17 @@ static const fx_enum set_texgen_mode[] = {FX_OBJECT_LINEAR, FX_EYE_LINEAR, FX_SP
 static const fx_enum set_fog_mode[] = {FX_LINEAR, FX_EXP, FX_EXP2};
 static const fx_enum set_accum_op[] = {FX_ACCUM_OP, FX_LOAD, FX_ADD, FX_MULT, FX_RETURN};
 static const fx_enum set_clip_plane[] = {FX_CLIP_PLANE0, FX_CLIP_PLANE1};
+static const fx_enum set_light[] = {FX_LIGHT0, FX_LIGHT1, FX_LIGHT2, FX_LIGHT3, FX_LIGHT4,
+                                    FX_LIGHT5, FX_LIGHT6, FX_LIGHT7};
+static const fx_enum set_light_pname[] = {
+    FX_AMBIENT, FX_DIFFUSE, FX_SPECULAR, FX_POSITION, FX_SPOT_DIRECTION, FX_SPOT_EXPONENT,
+    FX_SPOT_CUTOFF, FX_CONSTANT_ATTENUATION, FX_LINEAR_ATTENUATION, FX_QUADRATIC_ATTENUATION};
+/* material parameters; the first five are COLOR_MATERIAL's modes */
+static const fx_enum set_material_pname[] = {FX_AMBIENT, FX_DIFFUSE, FX_SPECULAR, FX_EMISSION,
+                                             FX_AMBIENT_AND_DIFFUSE, FX_SHININESS};
+static const fx_enum set_light_model[] = {FX_LIGHT_MODEL_AMBIENT, FX_LIGHT_MODEL_TWO_SIDE,
+                                          FX_LIGHT_MODEL_LOCAL_VIEWER};
+static const fx_enum set_normal_type[] = {FX_FIXED_TYPE, FX_SHORT, FX_BYTE};
 
 static int member(fx_enum e, const fx_enum *set, size_t n)
 {
@@ -586,7 +604,7 @@ enum {
     OP_TRANSLATE, OP_SCALE, OP_ROTATE, OP_FRUSTUM, OP_ORTHO, OP_GET_MATRIX, OP_PIXEL_ORTHO,
     OP_CLIP_PLANE, OP_VERTEX_ARRAY, OP_COLOR_ARRAY, OP_COLOR, OP_DRAW_ARRAYS,
     OP_DRAW_ELEMENTS, OP_DRAW_WINDOW, OP_DRAW_WINDOW2, OP_NULL_CTX, OP_SIZE_HELPERS,
-    OP_DEPTH_SORT, OP_COUNT
+    OP_DEPTH_SORT, OP_LIGHTING, OP_COUNT
 };
 
 /* Ops a band-mode frame may hold (fuzz_equiv): no attachments, buffer swaps, frames,
@@ -622,6 +640,97 @@ static void expect(fx_error want, int was_clear, const char *what)
 }
 
 static uint8_t *band_arena;
+
+/* The range fx_light and fx_material accept for a one-value parameter (errors.md L2, L5). */
+static int light_value_ok(fx_enum pname, fx_fixed v)
+{
+    if (pname == FX_SPOT_EXPONENT || pname == FX_SHININESS) return v >= 0 && v <= FX_FIXED(128);
+    if (pname == FX_SPOT_CUTOFF) return (v >= 0 && v <= FX_FIXED(90)) || v == FX_FIXED(180);
+    if (pname >= FX_CONSTANT_ATTENUATION && pname <= FX_QUADRATIC_ATTENUATION) return v >= 0;
+    return 1;
+}
+
+/* One lighting call with random arguments against errors.md L1 .. L9 (values near the
+ * ranges' ends half the time, so spot, shininess and attenuation extremes get drawn). */
+static void do_lighting(rd *r, int clear)
+{
+    fx_context *ctx = W.ctx;
+    static const fx_fixed edges[] = {0, 1, FX_FIXED(90), FX_FIXED(128), FX_FIXED(180), -1,
+                                     FX_FIXED(129), FX_ONE / 2, FX_FIXED(1000)};
+    fx_fixed v[4];
+    const fx_fixed *p = v;
+    fx_enum e, e2;
+    fx_error want;
+    int k;
+    for (k = 0; k < 4; k++) v[k] = r8(r) < 128 ? edges[r8(r) % N(edges)] : rfix(r);
+    if (r8(r) < 12) p = NULL;
+    switch (r8(r) % 7) {
+    case 0:
+        e = renum(r, set_light);
+        e2 = renum(r, set_light_pname);
+        fx_light(ctx, e, e2, p);
+        want = !is_in(e, set_light) || !is_in(e2, set_light_pname) ? FX_INVALID_ENUM
+               : p == NULL || !light_value_ok(e2, v[0]) ? FX_INVALID_VALUE : FX_NO_ERROR;
+        expect(want, clear, "fx_light");
+        break;
+    case 1:
+        e = renum(r, set_face);
+        e2 = renum(r, set_material_pname);
+        fx_material(ctx, e, e2, p);
+        want = !is_in(e, set_face) || !is_in(e2, set_material_pname) ? FX_INVALID_ENUM
+               : p == NULL || !light_value_ok(e2, v[0]) ? FX_INVALID_VALUE : FX_NO_ERROR;
+        expect(want, clear, "fx_material");
+        break;
+    case 2:
+        e = renum(r, set_light_model);
+        fx_light_model(ctx, e, p);
+        want = !is_in(e, set_light_model) ? FX_INVALID_ENUM
+               : p == NULL ? FX_INVALID_VALUE : FX_NO_ERROR;
+        expect(want, clear, "fx_light_model");
+        break;
+    case 3:
+        e = renum(r, set_face);
+        e2 = renum(r, set_material_pname);
+        fx_color_material(ctx, e, e2);
+        want = is_in(e, set_face) && is_in(e2, set_material_pname) && e2 != FX_SHININESS
+                   ? FX_NO_ERROR : FX_INVALID_ENUM;
+        expect(want, clear, "fx_color_material");
+        break;
+    case 4:
+        fx_normal(ctx, v[0], v[1], v[2]);
+        expect(FX_NO_ERROR, clear, "fx_normal");
+        break;
+    case 5: {
+        /* gets write their out parameter only on success */
+        fx_fixed out[4];
+        e = renum(r, set_light);
+        e2 = renum(r, set_light_pname);
+        fx_get_light(ctx, e, e2, p == NULL ? NULL : out);
+        want = !is_in(e, set_light) || !is_in(e2, set_light_pname) ? FX_INVALID_ENUM
+               : p == NULL ? FX_INVALID_VALUE : FX_NO_ERROR;
+        expect(want, clear, "fx_get_light");
+        break;
+    }
+    default: {
+        fx_enum type = renum(r, set_normal_type);
+        uint32_t count = r8(r) % 48, esize = type == FX_FIXED_TYPE ? 4u : type == FX_SHORT ? 2u : 1u;
+        int32_t stride = r8(r) < 200 ? 0 : (int32_t)(r8(r) % 24) - 4;
+        uint32_t step = stride > 0 ? (uint32_t)stride : 3u * esize;
+        region *g = NULL;
+        if (p != NULL) {
+            g = new_region((size_t)count * step + 4u * esize, 0, -1, "normal array");
+            if (!g) break;
+            make_readonly(g);
+        }
+        fx_normal_array(ctx, type, stride, count, r8(r) < 200 ? FX_ONE / 64 : rfix(r),
+                        g ? g->data : NULL);
+        want = !is_in(type, set_normal_type) ? FX_INVALID_ENUM
+               : stride < 0 ? FX_INVALID_VALUE : FX_NO_ERROR;
+        expect(want, clear, "fx_normal_array");
+        break;
+    }
+    }
+}
 
 /* Executes one op; returns its code (for the oracles). */
 static int do_op(rd *r, int op)
@@ -1379,6 +1488,9 @@ static int do_op(rd *r, int op)
     }
     case OP_COLOR:
         fx_color(ctx, runit(r), runit(r), runit(r), runit(r));
+        break;
+    case OP_LIGHTING:
+        do_lighting(r, clear);
         break;
     case OP_DRAW_ARRAYS: {
         uint32_t first = r8(r) < 220 ? r8(r) % 16u : r32(r);

@@ -32,7 +32,9 @@ const Sym kSetCap[] = {Sym::DepthTest, Sym::ScissorTest, Sym::CullFace, Sym::Pol
                        Sym::AlphaTest, Sym::StencilTest, Sym::Blend, Sym::ColorLogicOp,
                        Sym::Texture2d, Sym::Fog, Sym::TextureGenS, Sym::TextureGenT,
                        Sym::TextureGenR, Sym::TextureGenQ, Sym::ClipPlane0, Sym::ClipPlane1,
-                       Sym::None};
+                       Sym::Lighting, Sym::Light0, Sym::Light1, Sym::Light2, Sym::Light3,
+                       Sym::Light4, Sym::Light5, Sym::Light6, Sym::Light7, Sym::ColorMaterial,
+                       Sym::Normalize, Sym::RescaleNormal, Sym::None};
 const Sym kSetFunc[] = {Sym::Never, Sym::Less, Sym::Equal, Sym::Lequal, Sym::Greater,
                         Sym::Notequal, Sym::Gequal, Sym::Always, Sym::None};
 const Sym kSetShade[] = {Sym::Flat, Sym::Smooth, Sym::None};
@@ -97,6 +99,15 @@ const Sym kSetTexgenPlane[] = {Sym::ObjectPlane, Sym::EyePlane, Sym::None};
 const Sym kSetFogMode[] = {Sym::Linear, Sym::Exp, Sym::Exp2, Sym::None};
 const Sym kSetAccumOp[] = {Sym::Accum, Sym::Load, Sym::Add, Sym::Mult, Sym::Return, Sym::None};
 const Sym kSetDrawBuffer[] = {Sym::Front, Sym::Back, Sym::None};
+// Lighting.  COLOR_MATERIAL's modes are the material parameters but shininess.
+const Sym kSetLightPname[] = {Sym::Ambient, Sym::Diffuse, Sym::Specular, Sym::Position,
+                              Sym::SpotDirection, Sym::SpotExponent, Sym::SpotCutoff,
+                              Sym::ConstantAttenuation, Sym::LinearAttenuation,
+                              Sym::QuadraticAttenuation, Sym::None};
+const Sym kSetMaterialPname[] = {Sym::Shininess, Sym::Ambient, Sym::Diffuse, Sym::Specular,
+                                 Sym::Emission, Sym::AmbientAndDiffuse, Sym::None};
+const Sym *const kSetColorMaterialMode = kSetMaterialPname + 1;
+const Sym kSetLightModelPname[] = {Sym::Ambient, Sym::TwoSide, Sym::LocalViewer, Sym::None};
 
 struct SetDef {
     const char *name;
@@ -116,7 +127,9 @@ const SetDef kSets[] = {
     {"operand_rgb", kSetOperandRgb}, {"operand_alpha", kSetOperandAlpha},
     {"texgen_coord", kSetTexgenCoord}, {"texgen_mode", kSetTexgenMode},
     {"texgen_plane", kSetTexgenPlane}, {"fog_mode", kSetFogMode}, {"accum_op", kSetAccumOp},
-    {"draw_buffer", kSetDrawBuffer},
+    {"draw_buffer", kSetDrawBuffer}, {"light_pname", kSetLightPname},
+    {"material_pname", kSetMaterialPname}, {"color_material_mode", kSetColorMaterialMode},
+    {"light_model_pname", kSetLightModelPname},
 };
 
 // ---- the command table -----------------------------------------------------------------
@@ -372,6 +385,8 @@ struct VertexIn {
     double tc[2][4] = {{0, 0, 0, 1}, {0, 0, 0, 1}};
     bool has_fog = false;
     double fog = 0;
+    bool has_normal = false;
+    double normal[3] = {0, 0, 1};
 };
 
 struct Block {
@@ -464,6 +479,7 @@ private:
     bool vertex(int ln, const std::vector<std::string> &tok);
     bool texture_line(int ln, Kind kind, const Parsed &p);
     bool tex_env_value(int ln, std::vector<Arg> &a);
+    bool lighting_values(int ln, Op op, const std::vector<Arg> &a);
     bool finish_level(int ln, Block &b);
     bool finish_texture(Block &b);
     int find_texture(const std::string &name) const {
@@ -620,10 +636,19 @@ bool Parser::vertex(int ln, const std::vector<std::string> &tok) {
             if (v.fog < 0) return fail(ln, "v: the fog coordinate must be >= 0");
             v.has_fog = true;
             k += 2;
+        } else if (tok[k] == "n") {
+            if (v.has_normal) return fail(ln, "v: n given twice");
+            for (int c = 0; c < 3; c++) {
+                if (k + 1 + static_cast<size_t>(c) >= tok.size() ||
+                    !parse_number(tok[k + 1 + static_cast<size_t>(c)], &v.normal[c]))
+                    return fail(ln, "v: n needs 3 numbers");
+            }
+            v.has_normal = true;
+            k += 4;
         } else {
             double dummy;
             if (parse_number(tok[k], &dummy)) return fail(ln, "v: more than 4 coordinates");
-            return fail(ln, "v: unknown vertex attribute '" + tok[k] + "' (known: rgba, tc, fog)");
+            return fail(ln, "v: unknown vertex attribute '" + tok[k] + "' (known: rgba, tc, fog, n)");
         }
     }
     if (b.verts.size() >= kMaxVertices)
@@ -642,6 +667,7 @@ bool Parser::finish_array(Block &b) {
     a.count = static_cast<uint32_t>(b.verts.size());
     a.has_color = b.verts[0].has_color;
     a.has_fog = b.verts[0].has_fog;
+    a.has_normal = b.verts[0].has_normal;
     for (int u = 0; u < 2; u++) a.has_tc[u] = b.verts[0].has_tc[u];
     int maxc = 0;
     for (const VertexIn &v : b.verts) {
@@ -653,10 +679,14 @@ bool Parser::finish_array(Block &b) {
                                     " or none has");
         if (v.has_fog != a.has_fog)
             return fail(ln, "either every vertex of a block has fog or none has");
+        if (v.has_normal != a.has_normal)
+            return fail(ln, "either every vertex of a block has n or none has");
         if (v.ncomp > maxc) maxc = v.ncomp;
     }
     if (a.has_fog && !a.window)
         return fail(ln, "fog coordinates are for window blocks (object vertices fog by |z_eye|)");
+    if (a.has_normal && a.window)
+        return fail(ln, "normals are for object blocks (window vertices are not lit)");
     a.size = maxc;
     if (a.is_short) {
         for (const VertexIn &v : b.verts) {
@@ -697,6 +727,14 @@ bool Parser::finish_array(Block &b) {
                     return fail(ln, "texture coordinate outside the S15.16 range");
                 a.gl_tc[u].push_back(v.tc[u][c]);
                 a.fx_tc[u].push_back(x);
+            }
+        }
+        if (a.has_normal) {
+            for (int c = 0; c < 3; c++) {
+                int32_t x;
+                if (!to_fixed(v.normal[c], &x)) return fail(ln, "normal outside the S15.16 range");
+                a.gl_normal.push_back(v.normal[c]);
+                a.fx_normal.push_back(x);
             }
         }
         if (a.has_fog) {
@@ -1070,6 +1108,9 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
         if ((c.spec->op == Op::FogParams || c.spec->op == Op::FogDensity) && p.a[0].f < 0)
             return fail(ln, "the fog density must be >= 0");
         if (c.spec->op == Op::TexEnv && !tex_env_value(ln, p.a)) return false;
+        if ((c.spec->op == Op::Light || c.spec->op == Op::Material ||
+             c.spec->op == Op::LightModel) && !lighting_values(ln, c.spec->op, p.a))
+            return false;
         Command cmd;
         cmd.op = c.spec->op;
         cmd.line = ln;
@@ -1110,6 +1151,33 @@ bool Parser::tex_env_value(int ln, std::vector<Arg> &a) {
     if (!lookup_sym(set, t, &a[1].e))
         return fail(ln, std::string("tex_env ") + sym_name(pn) + ": expected " + set_words(set) +
                             ", got '" + t + "'");
+    return true;
+}
+
+// light / material / light_model: as many values as the parameter has (GL 1.5 table 2.10),
+// in GL's ranges (fixel and GL would both refuse the others).
+bool Parser::lighting_values(int ln, Op op, const std::vector<Arg> &a) {
+    size_t first = op == Op::LightModel ? 1 : 2;
+    const char *word = op == Op::Light ? "light" : (op == Op::Material ? "material" : "light_model");
+    Sym pn = a[first - 1].e;
+    size_t want = 1;
+    if (op == Op::Light && a[0].i > 7) return fail(ln, "light: 0..7 (fixel has 8 lights)");
+    if (pn == Sym::Ambient || pn == Sym::Diffuse || pn == Sym::Specular || pn == Sym::Position ||
+        pn == Sym::Emission || pn == Sym::AmbientAndDiffuse)
+        want = 4;
+    else if (pn == Sym::SpotDirection)
+        want = 3;
+    if (a.size() - first != want)
+        return fail(ln, std::string(word) + " " + sym_name(pn) + " takes " + std::to_string(want) +
+                            (want == 1 ? " value" : " values"));
+    double v = a[first].f;
+    if ((pn == Sym::SpotExponent || pn == Sym::Shininess) && (v < 0 || v > 128))
+        return fail(ln, std::string(word) + " " + sym_name(pn) + " lies in [0, 128]");
+    if (pn == Sym::SpotCutoff && !((v >= 0 && v <= 90) || v == 180))
+        return fail(ln, "light spot_cutoff lies in [0, 90] or is 180");
+    if ((pn == Sym::ConstantAttenuation || pn == Sym::LinearAttenuation ||
+         pn == Sym::QuadraticAttenuation) && v < 0)
+        return fail(ln, std::string("light ") + sym_name(pn) + " must be >= 0");
     return true;
 }
 

@@ -91,6 +91,11 @@ struct Array {
     bool has_fog = false;
     std::vector<double> gl_fog;   // count
     std::vector<int32_t> fx_fog;  // count, S15.16
+    // normal (`n X Y Z`, object blocks only): every vertex or none; without, the current
+    // normal applies
+    bool has_normal = false;
+    std::vector<double> gl_normal;    // count * 3
+    std::vector<int32_t> fx_normal;   // count * 3, S15.16
 };
 
 // A texture block (`texture NAME FORMAT W H ...` ... `end`).  Texel values are the

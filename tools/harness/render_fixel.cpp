@@ -323,6 +323,8 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
         else
             fx_texcoord_array(ctx, u, 4, FX_FIXED_TYPE, 0, 0, FX_ONE, nullptr);
     }
+    fx_normal_array(ctx, FX_FIXED_TYPE, 0, a.has_normal ? a.count : 0, 0,
+                    a.has_normal ? a.fx_normal.data() : nullptr);
     if (!check(&c, "", err)) return false;
     if (max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN)
         return draw_parts(c, mode, nullptr, err);
@@ -581,4 +583,34 @@ bool FixelRenderer::op_Snapshot(const pf::Command &c, std::string &err) {
     px::to_rgba8(f_.color_format, static_cast<const uint8_t *>(back_.data), back_.width,
                  back_.height, back_.stride, rgba);
     return (*snap_)(f_.passes[static_cast<size_t>(c.pass)], rgba, err);
+}
+
+// ---- lighting: the values in S15.16 (the parser checked their count) -------------------
+namespace {
+
+void fixed_values(const pf::Command &c, size_t first, fx_fixed v[4]) {
+    for (size_t k = 0; k < 4; k++) v[k] = first + k < c.a.size() ? c.a[first + k].x : 0;
+}
+
+}  // namespace
+
+bool FixelRenderer::op_Light(const pf::Command &c, std::string &) {
+    fx_fixed v[4];
+    fixed_values(c, 2, v);
+    fx_light(ctx_.get(), static_cast<fx_enum>(FX_LIGHT0 + c.a[0].i), fx_of(c.a[1].e), v);
+    return true;
+}
+
+bool FixelRenderer::op_Material(const pf::Command &c, std::string &) {
+    fx_fixed v[4];
+    fixed_values(c, 2, v);
+    fx_material(ctx_.get(), fx_of(c.a[0].e), fx_of(c.a[1].e), v);
+    return true;
+}
+
+bool FixelRenderer::op_LightModel(const pf::Command &c, std::string &) {
+    fx_fixed v[4];
+    fixed_values(c, 1, v);
+    fx_light_model(ctx_.get(), c.a[0].e == pf::Sym::Ambient ? FX_LIGHT_MODEL_AMBIENT : fx_of(c.a[0].e), v);
+    return true;
 }

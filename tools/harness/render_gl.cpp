@@ -194,8 +194,8 @@ void GLRenderer::finish() { glFinish(); }
 void GLRenderer::draw(const pf::Command &c) {
     const pf::Array &a = f_.arrays[static_cast<size_t>(c.array)];
     GLbitfield saved = 0;
-    // fixel's current colour and texture coordinates are not changed by arrays
-    if (a.has_color || a.has_tc[0] || a.has_tc[1]) saved |= GL_CURRENT_BIT;
+    // fixel's current colour, texture coordinates and normal are not changed by arrays
+    if (a.has_color || a.has_tc[0] || a.has_tc[1] || a.has_normal) saved |= GL_CURRENT_BIT;
     if (a.window) saved |= GL_VIEWPORT_BIT | GL_TRANSFORM_BIT | GL_ENABLE_BIT | GL_FOG_BIT;
     if (saved) glPushAttrib(saved);
     GLdouble texmat[2][16];
@@ -259,6 +259,10 @@ void GLRenderer::draw_vertices(const pf::Command &c) {
                 glMultiTexCoord4d(static_cast<GLenum>(GL_TEXTURE0 + u), t[0], t[1], t[2], t[3]);
             }
         if (a.window) glFogCoordd(a.has_fog ? a.gl_fog[i] : 0.0);
+        if (a.has_normal) {
+            const double *n = &a.gl_normal[static_cast<size_t>(i) * 3];
+            glNormal3d(n[0], n[1], n[2]);
+        }
         if (a.has_color) {
             const double *k = &a.gl_rgba[o];
             if (a.color_ub)
@@ -594,4 +598,35 @@ bool GLRenderer::op_DrawElements(const pf::Command &c, std::string &) {
 
 bool GLRenderer::op_Snapshot(const pf::Command &c, std::string &err) {
     return !snap_ || snapshot(c, *snap_, err);
+}
+
+// ---- lighting: glLightfv / glMaterialfv / glLightModelfv with the values as written -----
+namespace {
+
+void float_values(const pf::Command &c, size_t first, GLfloat v[4]) {
+    for (size_t k = 0; k < 4; k++)
+        v[k] = first + k < c.a.size() ? static_cast<GLfloat>(c.a[first + k].f) : 0.0f;
+}
+
+}  // namespace
+
+bool GLRenderer::op_Light(const pf::Command &c, std::string &) {
+    GLfloat v[4];
+    float_values(c, 2, v);
+    glLightfv(static_cast<GLenum>(GL_LIGHT0 + c.a[0].i), gl_of(c.a[1].e), v);
+    return true;
+}
+
+bool GLRenderer::op_Material(const pf::Command &c, std::string &) {
+    GLfloat v[4];
+    float_values(c, 2, v);
+    glMaterialfv(gl_of(c.a[0].e), gl_of(c.a[1].e), v);
+    return true;
+}
+
+bool GLRenderer::op_LightModel(const pf::Command &c, std::string &) {
+    GLfloat v[4];
+    float_values(c, 1, v);
+    glLightModelfv(c.a[0].e == pf::Sym::Ambient ? GL_LIGHT_MODEL_AMBIENT : gl_of(c.a[0].e), v);
+    return true;
 }
