@@ -965,7 +965,7 @@ const GLubyte *glGetString(GLenum name)
                                 "GL_EXT_blend_minmax GL_EXT_blend_subtract "
                                 "GL_EXT_stencil_wrap GL_EXT_rescale_normal "
                                 "GL_OES_fixed_point GL_OES_compressed_paletted_texture "
-                                "GL_ARB_vertex_buffer_object GL_SGIS_texture_edge_clamp";
+                                "GL_SGIS_texture_edge_clamp";
     default:
         if (gl)
             fxgl_error(gl, GL_INVALID_ENUM);
