@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -841,6 +842,237 @@ void test_cli() {
     // A chart larger than the page is scaled down, with a warning.
     rc = run(g_tool + " " + g_data + "/plane_split.obj -o " + dir + " -t 100 --atlas 64 --no-pass", out);
     CHECK(rc == 0 && out.find("does not fit a 64x64 page") != std::string::npos, "big chart: %s", out.c_str());
+
+    // Issue 19.  A directory as the mesh or the lights file says so.
+    rc = run(g_tool + " " + g_data + " -q", out);
+    CHECK(rc == 1 && out.find(g_data + ": is a directory") != std::string::npos, "directory mesh: %d %s", rc,
+          out.c_str());
+    rc = run(g_tool + " " + g_data + "/cube.obj -l " + g_data + " -o " + dir + " -q", out);
+    CHECK(rc == 1 && out.find("is a directory, not a lights file") != std::string::npos, "directory lights: %s",
+          out.c_str());
+    // Every run ends with the atlas summary.
+    rc = run(g_tool + " " + g_data + "/room.obj -l " + g_data + "/room.lights -o " + dir + " --no-pass", out);
+    CHECK(rc == 0 && out.find("atlas: 15 charts") != std::string::npos && out.find("utilisation ") != std::string::npos,
+          "summary: %s", out.c_str());
+    // The new options' bad values are usage errors.
+    for (const char *bad : {"--chart-angle 46", "--bounces 17", "--bounce-samples 0", "--gamma 0", "--gamma rgb",
+                            "--weld -1"}) {
+        rc = run(g_tool + " " + g_data + "/cube.obj " + bad, out);
+        CHECK(rc == 2, "%s: exit %d", bad, rc);
+    }
+    // NAME.lm.obj loads in assimp (Debian's assimp-utils): the light-map UVs ride in
+    // comments, which it skips (the bare `fl` lines were read as faces: "OBJ: Invalid
+    // face index").
+    rc = run("assimp info " + dir + "/room.lm.obj", out);
+    CHECK(rc == 0 && out.find("Faces:              36") != std::string::npos, "assimp info room.lm.obj: %d %s", rc,
+          out.c_str());
+    rc = run("assimp export " + dir + "/room.lm.obj " + dir + "/room.assimp.obj", out);
+    CHECK(rc == 0, "assimp export room.lm.obj: %d %s", rc, out.c_str());
+    // Start-up: the builder links no OpenImageIO (its 260 libraries cost every run about
+    // 0.6 s and 130 MB before main); the figure is printed, not asserted.
+    rc = run("ldd " + g_tool, out);
+    CHECK(rc == 0 && out.find("libOpenImageIO") == std::string::npos && out.find("libpng") != std::string::npos,
+          "fixel-lightmap links: %s", out.c_str());
+    Clock::time_point t0 = Clock::now();
+    rc = run(g_tool + " --help", out);
+    std::printf("  cli: --help in %.3f s\n", since(t0));
+    CHECK(rc == 0 && out.find("--bounces N") != std::string::npos, "--help: %s", out.c_str());
+}
+
+// ---- spot lights, emissive faces, bounces, tone curves, smoothing groups (issue 19) ----
+
+// Every floor texel whose centre is on the 8 x 8 floor of floor_scene: fn(world point,
+// irradiance).
+void each_floor_texel(const Mesh &m, const Result &r, const std::function<void(Vec3, Vec3)> &fn) {
+    const Chart &c = r.charts[size_t(r.face_chart[0])];
+    const Page &pg = r.pages[size_t(c.page)];
+    for (int y = c.y; y < c.y + placed_h(c); y++)
+        for (int x = c.x; x < c.x + placed_w(c); x++) {
+            size_t i = size_t(y) * size_t(pg.w) + size_t(x);
+            Vec3 p = texel_world(c, x + 0.5, y + 0.5, m);
+            if (pg.state[i] != 1 || std::fabs(p.x) > 4 || std::fabs(p.z) > 4) continue;
+            fn(p, Vec3{pg.texel[i * 4], pg.texel[i * 4 + 1], pg.texel[i * 4 + 2]});
+        }
+}
+
+void test_spot() {
+    // GL's spot over the floor: I cos(theta) cos(angle)^e inside the 30-degree cone, 0 outside.
+    Mesh m = parse(floor_scene(4, false, 0, 0));
+    Scene sc;
+    std::string err;
+    CHECK(parse_lights("spot.lights", "spot 0.5 2 0.25 0.2 -1 0.1 cutoff=30 exponent=3 intensity=2\n", sc, err), "%s",
+          err.c_str());
+    CHECK(sc.lights.size() == 1 && sc.lights[0].kind == Light::Spot && sc.lights[0].cutoff == 30 &&
+              sc.lights[0].exponent == 3,
+          "spot parsed");
+    Options o = small_options();
+    o.chart.texels_per_unit = 4;
+    Result r;
+    if (!layout_ok(m, o, r) || !bake(m, sc, o, r, err)) return;
+    const Light &L = sc.lights[0];
+    double max_rel = 0;
+    size_t inside = 0, outside = 0, wrong = 0;
+    each_floor_texel(m, r, [&](Vec3 p, Vec3 e) {
+        Vec3 lv = L.position - p;
+        double d = length(lv), c = -dot(lv * (1 / d), L.direction);
+        double angle = std::acos(std::min(1.0, c)) * 180 / 3.14159265358979;
+        if (std::fabs(angle - 30) < 0.01) return;  // on the cone's edge: either
+        if (angle > 30) {
+            outside++;
+            if (e.x != 0) wrong++;
+            return;
+        }
+        inside++;
+        double want = L.intensity * (lv.y / d) * std::pow(c, L.exponent);
+        max_rel = std::max(max_rel, std::fabs(e.x - want) / want);
+    });
+    std::printf("  spot: %zu texels in the cone (relative error %.2g), %zu outside (%zu lit)\n", inside, max_rel,
+                outside, wrong);
+    CHECK(inside > 50 && outside > 500 && wrong == 0 && max_rel < 1e-5, "spot: %zu in, %zu out, %zu wrong, %g", inside,
+          outside, wrong, max_rel);
+}
+
+void test_emissive() {
+    // A 0.2 x 0.2 emissive square 2 above the floor, facing down: E = L A cos cos / r^2
+    // for a source this small (within (0.1 / 2)^2 of the exact integral), with L = Ke x
+    // intensity / pi; its own texels hold Ke x intensity.
+    std::string text = floor_scene(4, false, 0, 0) +
+                       "v -0.1 2 -0.1\nv -0.1 2 0.1\nv 0.1 2 0.1\nv 0.1 2 -0.1\ng lamp\nusemtl lamp\nf 5 8 7 6\n";
+    Mesh m = parse(text);
+    Scene sc;
+    std::string err;
+    CHECK(parse_lights("e.lights", "emissive intensity=3 samples=64\n", sc, err), "%s", err.c_str());
+    std::vector<Material> mats(1);
+    mats[0].name = "lamp";
+    mats[0].ke = Vec3{1, 0.5, 0.25};
+    Options o = small_options();
+    o.chart.texels_per_unit = 4;
+    Result r;
+    if (!layout_ok(m, o, r) || !bake(m, sc, o, r, err, &mats)) return;
+    CHECK(r.stats.emissive_faces == 1, "emissive faces %llu", (unsigned long long)r.stats.emissive_faces);
+    double max_rel = 0;
+    size_t n = 0;
+    const double A = 0.04, Lr = 3 * 1 / 3.14159265358979;
+    each_floor_texel(m, r, [&](Vec3 p, Vec3 e) {
+        Vec3 to = Vec3{0, 2, 0} - p;
+        double d = length(to), c = to.y / d;
+        if (d > 3) return;  // far texels: the relative error of the small-source formula
+        double want = Lr * A * c * c / (d * d);
+        max_rel = std::max(max_rel, std::fabs(e.x - want) / want);
+        CHECK(std::fabs(e.y / e.x - 0.5) < 1e-5, "emission colour %g", e.y / e.x);
+        n++;
+    });
+    std::printf("  emissive: %zu floor texels against L A cos^2 / r^2: relative error %.2g\n", n, max_rel);
+    CHECK(n > 100 && max_rel < 0.01, "emissive square: %zu texels, relative error %g", n, max_rel);
+    // The lamp's own texels: its emission (it receives nothing: the floor is black).
+    const Chart &lc = r.charts[size_t(r.face_chart[1])];
+    const Page &lp = r.pages[size_t(lc.page)];
+    size_t i = size_t(lc.y + 1) * size_t(lp.w) + size_t(lc.x + 1);
+    CHECK(std::fabs(lp.texel[i * 4] - 3) < 1e-6 && std::fabs(lp.texel[i * 4 + 2] - 0.75) < 1e-6, "lamp texel %g %g",
+          lp.texel[i * 4], lp.texel[i * 4 + 2]);
+}
+
+// A closed box of albedo rho, faces inward, lit by an ambient term a alone: every gather
+// ray meets a wall holding what the previous bounce left, so bounce k adds rho^k a exactly.
+void test_bounce() {
+    const double a = 0.2, rho = 0.5;
+    std::string box = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nusemtl grey\n"
+                      "f 1 2 3 4\nf 5 8 7 6\nf 1 5 6 2\nf 4 3 7 8\nf 1 4 8 5\nf 2 6 7 3\n";
+    Mesh m = parse(box);
+    Scene sc;
+    std::string err;
+    CHECK(parse_lights("b.lights", "ambient 0.2 0.2 0.2\n", sc, err), "%s", err.c_str());
+    std::vector<Material> mats(1);
+    mats[0].name = "grey";
+    mats[0].kd = Vec3{rho, rho, rho};
+    for (int bounces : {0, 1, 2}) {
+        Options o = small_options();
+        o.chart.texels_per_unit = 8;
+        o.bake.bounces = bounces;
+        o.bake.bounce_samples = 16;
+        Result r;
+        if (!layout_ok(m, o, r) || !bake(m, sc, o, r, err, &mats)) return;
+        double want = a * (bounces == 0 ? 1 : bounces == 1 ? 1 + rho : 1 + rho + rho * rho), worst = 0;
+        size_t n = 0;
+        for (const Page &pg : r.pages)
+            for (size_t i = 0; i < pg.state.size(); i++)
+                if (pg.state[i] == 1) worst = std::max(worst, std::fabs(pg.texel[i * 4] - want)), n++;
+        std::printf("  bounce: %d bounce%s in a closed box: %zu texels at %.6g, largest error %.2g\n", bounces,
+                    bounces == 1 ? "" : "s", n, want, worst);
+        CHECK(n > 0 && worst < 1e-4, "%d bounces: error %g", bounces, worst);
+    }
+    // The Cornell box: the ceiling faces away from the light and is black without
+    // bounces; with one, the walls' colours bleed onto the white floor beside them (the
+    // light the bounce adds there is red by the red wall, green by the green one).
+    Mesh cb = load("cornell.obj");
+    std::vector<Material> cm;
+    std::vector<std::string> warnings;
+    read_materials(cb, cm, warnings);
+    CHECK(warnings.empty() && cm.size() == 4, "cornell.mtl: %zu materials", cm.size());
+    CHECK(read_lights(g_data + "/cornell.lights", sc, err), "%s", err.c_str());
+    Options o = small_options();
+    o.chart.texels_per_unit = 0.05;
+    o.bake.bounce_samples = 32;
+    o.bake.samples = 8;
+    Result direct, bounced;
+    if (!layout_ok(cb, o, direct) || !bake(cb, sc, o, direct, err, &cm)) return;
+    o.bake.bounces = 1;
+    if (!layout_ok(cb, o, bounced) || !bake(cb, sc, o, bounced, err, &cm)) return;
+    auto at = [&](const Result &r, uint32_t face, Vec3 p) {
+        int page, x, y;
+        texel_of(cb, r, face, p, page, x, y);
+        const Page &pg = r.pages[size_t(page)];
+        const float *t = &pg.texel[(size_t(y) * size_t(pg.w) + size_t(x)) * 4];
+        return Vec3{t[0], t[1], t[2]};
+    };
+    // faces: 0 floor, 2 ceiling, 4 right (green, x = 0), 5 left (red, x = 556)
+    Vec3 ceiling0 = at(direct, 2, {278, 548.8, 100}), ceiling1 = at(bounced, 2, {278, 548.8, 100});
+    Vec3 red_side{520, 0, 100}, green_side{30, 0, 450};
+    Vec3 by_red = at(bounced, 0, red_side) - at(direct, 0, red_side);
+    Vec3 by_green = at(bounced, 0, green_side) - at(direct, 0, green_side);
+    std::printf("  bounce: Cornell box ceiling %.3f without bounces, %.3f with one; bounced light on the floor "
+                "by the red wall r/g %.2f, by the green wall g/r %.2f\n",
+                ceiling0.x, ceiling1.x, by_red.x / by_red.y, by_green.y / by_green.x);
+    CHECK(ceiling0.x == 0 && ceiling1.x > 0.02, "ceiling %g -> %g", ceiling0.x, ceiling1.x);
+    CHECK(by_red.x > 1.2 * by_red.y && by_green.y > 1.2 * by_green.x, "colour bleeding: %g %g / %g %g", by_red.x,
+          by_red.y, by_green.y, by_green.x);
+}
+
+void test_tone() {
+    Page p;
+    p.w = 3;
+    p.h = 1;
+    p.texel = {0.5f, 0.5f, 0.5f, 0, 0.001f, 0.001f, 0.001f, 0, 2, 2, 2, 0};
+    ToneCurve srgb, g22;
+    srgb.srgb = true;
+    g22.gamma = 2.2;
+    std::vector<uint8_t> lin = encode_lightmap(p, 1), s = encode_lightmap(p, 1, srgb), g = encode_lightmap(p, 1, g22);
+    // 0.5: linear 128, sRGB 1.055 0.5^(1/2.4) - 0.055 = 0.7354 -> 188, 0.5^(1/2.2) = 0.7297 -> 186;
+    // 0.001 on the sRGB curve's linear toe: 12.92 x 0.001 -> 3; 2 clamps to 255
+    CHECK(lin[0] == 128 && s[0] == 188 && g[0] == 186, "0.5: %d %d %d", lin[0], s[0], g[0]);
+    CHECK(s[4] == 3 && lin[4] == 0 && s[8] == 255 && g[8] == 255, "toe %d, clamp %d %d", s[4], s[8], g[8]);
+    std::vector<uint8_t> over = encode_lightmap(p, 2, srgb);
+    CHECK(over[8] == 255 && over[0] == s[4 * 0] - (s[0] - over[0]) && over[0] < s[0], "overbright then curve");
+}
+
+void test_smoothing() {
+    // Two quads folded by 90 degrees along x = 1: in smoothing group 1 the corners on the
+    // fold share the mean normal (45 degrees); with s off they have none (flat).
+    std::string fold = "v 0 0 0\nv 1 0 0\nv 1 0 -1\nv 0 0 -1\nv 1 -1 0\nv 1 -1 -1\n";
+    for (bool smooth : {true, false}) {
+        Mesh m = parse(fold + (smooth ? "s 1\n" : "s off\n") + "f 1 2 3 4\nf 2 5 6 3\n");
+        Result r;
+        if (!layout_ok(m, small_options(), r)) return;
+        Vec3 on_fold = r.geo.corner_normal[1], off_fold = r.geo.corner_normal[0];
+        if (smooth) {
+            CHECK(std::fabs(on_fold.x - std::sqrt(0.5)) < 1e-12 && std::fabs(on_fold.y - std::sqrt(0.5)) < 1e-12 &&
+                      std::fabs(off_fold.y - 1) < 1e-12,
+                  "smoothing group normals (%g %g %g), (%g %g %g)", on_fold.x, on_fold.y, on_fold.z, off_fold.x,
+                  off_fold.y, off_fold.z);
+        } else {
+            CHECK(length(on_fold) == 0 && length(off_fold) == 0, "s off: no corner normals");
+        }
+    }
 }
 
 // ---- curved meshes (issue 19) ----------------------------------------------------------
@@ -1057,6 +1289,32 @@ void test_timing() {
                 (unsigned long long)r.stats.sampled, (unsigned long long)r.stats.rays, r.stats.seconds_layout,
                 r.stats.seconds_bvh, r.stats.seconds_bake, double(r.stats.rays) / r.stats.seconds_bake / 1e6, total,
                 std::thread::hardware_concurrency());
+
+    // The 16k-quad statue (tests/lightmap/meshes.h) in its room with one bounce, curved
+    // charts, 8 texels a unit: issue 19 asks for under 10 s on 2 cores.
+    Mesh st = parse(meshes::statue());
+    parse_lights("statue.lights",
+                 "ambient 0.05 0.05 0.05\npoint 3 6.5 2 intensity=30 attenuation=1,0,1 radius=0.2 samples=4\n"
+                 "directional -0.3 -1 -0.2 intensity=0.4\n",
+                 sc, err);
+    Options so;
+    so.chart.texels_per_unit = 8;
+    so.chart.chart_angle_deg = 45;
+    so.pack.page_w = so.pack.page_h = 1024;
+    so.pack.padding = 1;
+    so.bake.bounces = 1;
+    Result sr;
+    t0 = Clock::now();
+    std::clock_t cpu0 = std::clock();  // all threads: what an unshared machine would take
+    if (!layout_ok(st, so, sr) || !bake(st, sc, so, sr, err)) return;
+    total = since(t0);
+    double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    check_one_chart_per_face(st, sr, "statue");
+    std::printf("  timing: statue %zu faces -> %zu charts, %llu texels, %llu rays, one bounce: layout %.2f s, "
+                "bake %.2f s, total %.2f s (%.2f s of CPU), %u threads\n",
+                st.faces.size(), sr.charts.size(), (unsigned long long)sr.stats.texels,
+                (unsigned long long)sr.stats.rays, sr.stats.seconds_layout, sr.stats.seconds_bake, total, cpu,
+                std::thread::hardware_concurrency());
 }
 
 // ---- fuzzing ---------------------------------------------------------------------------
@@ -1142,6 +1400,10 @@ void test_fuzz(int iterations) {
         o.pack.rotate = rnd(2) == 0;
         o.pack.max_pages = 16;
         o.bake.threads = 1;
+        // curved charts and a bounce on a share of them (issue 19's paths)
+        o.chart.chart_angle_deg = rnd(3) == 0 ? 30 : 0;
+        o.bake.bounces = rnd(4) == 0 ? 1 : 0;
+        o.bake.bounce_samples = 4;
         Result r;
         if (!layout(m, o, r, err)) continue;
         Scene sc;
@@ -1202,16 +1464,16 @@ int main(int argc, char **argv) {
         {"grouping", test_grouping}, {"packer", test_packer},   {"layout", test_layout_geometry},
         {"lambert", test_lambert},   {"shadow", test_shadow},   {"bake", test_bake_properties},
         {"obj", test_obj},           {"lights", test_lights},   {"cli", test_cli},
-        {"curved", test_curved},
+        {"spot", test_spot},         {"emissive", test_emissive}, {"bounce", test_bounce},
+        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved},
         {"timing", test_timing},     {"fuzz", [&] { test_fuzz(fuzz); }},
     };
     if (fuzz > 0 && only.empty()) only = "fuzz";  // the sanitizer run: fuzz plus the quick tests
     for (const T &t : tests) {
-        if (!only.empty() && only != t.name && !(only == "fuzz" && (std::strcmp(t.name, "grouping") == 0 ||
-                                                                     std::strcmp(t.name, "obj") == 0 ||
-                                                                     std::strcmp(t.name, "lambert") == 0 ||
-                                                                     std::strcmp(t.name, "shadow") == 0)))
-            continue;
+        // the sanitizer run: the fuzz and the quick tests
+        static const std::set<std::string> kQuick = {"grouping", "obj",    "lambert", "shadow",   "spot",
+                                                     "emissive", "bounce", "tone",    "smoothing"};
+        if (!only.empty() && only != t.name && !(only == "fuzz" && kQuick.count(t.name))) continue;
         Clock::time_point t0 = Clock::now();
         int before = g_failures;
         t.fn();

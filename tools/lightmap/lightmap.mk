@@ -3,8 +3,9 @@
 #
 #   make out/fixel-lightmap   the tool
 #   make lightmap-test        its tests (unit tests, a sanitizer fuzz run, the command line)
-#   make lightmap-demo        bakes tests/lightmap/room.obj into out/lightmap/room/room.pass
-#   make lightmap-e2e         that pass file through fixel-sim and fixel-ref, compared
+#   make lightmap-demo        bakes tests/lightmap/room.obj into out/lightmap/room/room.pass and
+#                             the Cornell box (two bounces) into out/lightmap/cornell/cornell.pass
+#   make lightmap-e2e         those pass files through fixel-sim and fixel-ref, compared
 
 LM_DIR      := tools/lightmap
 LM_OUT      := $(OUT)/lightmap
@@ -64,9 +65,21 @@ $(LM_ROOM): $(OUT)/fixel-lightmap tests/lightmap/room.obj tests/lightmap/room.mt
 	$(OUT)/fixel-lightmap tests/lightmap/room.obj -l tests/lightmap/room.lights -o $(LM_OUT)/room \
 	    -t 8 --atlas 256 --overbright 2 --checker
 
-lightmap-demo: $(LM_ROOM)
+# The Cornell box (tests/lightmap/cornell.obj, written from its published measurements)
+# lit by its emissive ceiling light with two bounces of interreflection, seen from the
+# published camera: the red and green walls bleed onto the white ones.  About 5 s on 2
+# cores.
+LM_CORNELL := $(LM_OUT)/cornell/cornell.pass
+$(LM_CORNELL): $(OUT)/fixel-lightmap tests/lightmap/cornell.obj tests/lightmap/cornell.mtl tests/lightmap/cornell.lights
+	$(OUT)/fixel-lightmap tests/lightmap/cornell.obj -l tests/lightmap/cornell.lights -o $(LM_OUT)/cornell \
+	    -t 0.15 --atlas 256 --overbright 2 --bounces 2 --camera 278,273,-800,278,273,0,39.3 --pass-size 160x160
 
-# End to end: the baked room drawn by fixel with both texture units and by OSMesa
-# (softpipe, llvmpipe), compared under the pass file's tolerance.
-lightmap-e2e: $(LM_ROOM) $(TOOLS_BIN)
-	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(LM_OUT)/conformance $(LM_ROOM)
+lightmap-demo: $(LM_ROOM) $(LM_CORNELL)
+
+# The gallery (make demo, tools/tools.mk) shows both baked scenes, fixel beside OSMesa.
+DEMO_PASSES += $(LM_CORNELL)
+
+# End to end: the baked room and Cornell box drawn by fixel with both texture units and
+# by OSMesa (softpipe, llvmpipe), compared under the pass files' tolerance.
+lightmap-e2e: $(LM_ROOM) $(LM_CORNELL) $(TOOLS_BIN)
+	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(LM_OUT)/conformance $(LM_ROOM) $(LM_CORNELL)

@@ -269,9 +269,14 @@ int main(int argc, char **argv) {
         }
     }
     std::vector<std::string> warnings = mesh.warnings;
-    if (lights_path.empty()) warnings.push_back("no lights file (-l): the light maps are black");
-    else if (scene.lights.empty() && scene.ambient.x == 0 && scene.ambient.y == 0 && scene.ambient.z == 0)
-        warnings.push_back(lights_path + ": no lights and no ambient: the light maps are black");
+    std::vector<lm::Material> materials;
+    lm::read_materials(mesh, materials, warnings);
+    bool emissive = false;
+    for (const lm::Material &mt : materials) emissive = emissive || mt.ke.x > 0 || mt.ke.y > 0 || mt.ke.z > 0;
+    if (lights_path.empty() && !emissive) warnings.push_back("no lights file (-l): the light maps are black");
+    else if (!lights_path.empty() && !emissive && scene.lights.empty() && scene.ambient.x == 0 &&
+             scene.ambient.y == 0 && scene.ambient.z == 0)
+        warnings.push_back(lights_path + ": no lights, no ambient and no emissive material: the light maps are black");
     if (mesh.ignored_statements)
         warnings.push_back(mesh_path + ": " + std::to_string(mesh.ignored_statements) +
                            " statement(s) ignored (lines, points, curves or unknown keywords)");
@@ -284,8 +289,6 @@ int main(int argc, char **argv) {
         for (size_t i = 0; i < warnings.size() && i < kShow; i++) std::fprintf(stderr, "warning: %s\n", warnings[i].c_str());
         if (warnings.size() > kShow) std::fprintf(stderr, "warning: ... and %zu more\n", warnings.size() - kShow);
     };
-    std::vector<lm::Material> materials;
-    lm::read_materials(mesh, materials, warnings);
     lm::Result res;
     if (!lm::layout(mesh, opt, res, err)) {
         warnings.insert(warnings.end(), res.warnings.begin(), res.warnings.end());
