@@ -1169,13 +1169,11 @@ size_t chart_overlaps(const Mesh &m, const Result &r) {
     return bad;
 }
 
-const char *kTeapotLights = "ambient 0.1 0.1 0.1\ndirectional -0.4 -1 -0.6 intensity=0.8\n";
-
 void test_curved() {
     Mesh m = parse(meshes::teapot());
     Scene sc;
     std::string err;
-    CHECK(parse_lights("teapot.lights", kTeapotLights, sc, err), "%s", err.c_str());
+    CHECK(read_lights(g_data + "/teapot.lights", sc, err), "%s", err.c_str());
     // Welding is not the coplanarity distance (the issue: at 0.02 most faces went).
     for (double d : {0.005, 0.02}) {
         Options o = small_options();

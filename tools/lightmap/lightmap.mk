@@ -3,8 +3,9 @@
 #
 #   make out/fixel-lightmap   the tool
 #   make lightmap-test        its tests (unit tests, a sanitizer fuzz run, the command line)
-#   make lightmap-demo        bakes tests/lightmap/room.obj into out/lightmap/room/room.pass and
+#   make lightmap-demo        bakes tests/lightmap/room.obj into out/lightmap/room/room.pass,
 #                             the Cornell box (two bounces) into out/lightmap/cornell/cornell.pass
+#                             and the generated teapot into out/lightmap/teapot/teapot.pass
 #   make lightmap-e2e         those pass files through fixel-sim and fixel-ref, compared
 
 LM_DIR      := tools/lightmap
@@ -74,12 +75,24 @@ $(LM_CORNELL): $(OUT)/fixel-lightmap tests/lightmap/cornell.obj tests/lightmap/c
 	$(OUT)/fixel-lightmap tests/lightmap/cornell.obj -l tests/lightmap/cornell.lights -o $(LM_OUT)/cornell \
 	    -t 0.15 --atlas 256 --overbright 2 --bounces 2 --camera 278,273,-800,278,273,0,39.3 --pass-size 160x160
 
-lightmap-demo: $(LM_ROOM) $(LM_CORNELL)
+# The generated teapot (tests/lightmap/meshes.h, written by lightmap-test --write-meshes)
+# with curved charts: 61 charts where the seed's sets make 3,498, no facet seams.
+LM_TEAPOT_OBJ := $(LM_OUT)/meshes/teapot.obj
+$(LM_TEAPOT_OBJ): $(LM_OUT)/lightmap-test
+	$(LM_OUT)/lightmap-test --write-meshes $(LM_OUT)/meshes
+LM_TEAPOT := $(LM_OUT)/teapot/teapot.pass
+$(LM_TEAPOT): $(OUT)/fixel-lightmap $(LM_TEAPOT_OBJ) tests/lightmap/teapot.lights
+	$(OUT)/fixel-lightmap $(LM_TEAPOT_OBJ) -l tests/lightmap/teapot.lights -o $(LM_OUT)/teapot -t 16 --atlas 512 \
+	    -p 1 --chart-angle 45 --overbright 2 --camera 5,4,6,0,1.4,0,40
 
-# The gallery (make demo, tools/tools.mk) shows both baked scenes, fixel beside OSMesa.
-DEMO_PASSES += $(LM_CORNELL)
+lightmap-demo: $(LM_ROOM) $(LM_CORNELL) $(LM_TEAPOT)
 
-# End to end: the baked room and Cornell box drawn by fixel with both texture units and
-# by OSMesa (softpipe, llvmpipe), compared under the pass files' tolerance.
-lightmap-e2e: $(LM_ROOM) $(LM_CORNELL) $(TOOLS_BIN)
-	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(LM_OUT)/conformance $(LM_ROOM) $(LM_CORNELL)
+# The gallery (make demo, tools/tools.mk) shows the baked scenes, fixel beside OSMesa.
+DEMO_PASSES += $(LM_CORNELL) $(LM_TEAPOT)
+
+# End to end: the baked room, Cornell box and teapot drawn by fixel with both texture
+# units and by OSMesa (softpipe, llvmpipe), compared under the pass files' tolerance
+# (about 30 s on 2 cores once the tools are built).
+lightmap-e2e: $(LM_ROOM) $(LM_CORNELL) $(LM_TEAPOT) $(TOOLS_BIN)
+	$(PYTHON) tools/harness/run-conformance --bin $(OUT) --out $(LM_OUT)/conformance $(LM_ROOM) $(LM_CORNELL) \
+	    $(LM_TEAPOT)
