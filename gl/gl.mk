@@ -109,7 +109,12 @@ $(GL_OUT)/es-host/es: tests/gl/es_m4.c $(GL_ES_SRC) $(GL_HDR) $(LIB)
 $(GL_OUT)/es-host/run.txt: $(GL_OUT)/es-host/es
 	$< > $@
 
+# The integer part references nothing beyond the core, memset/memcpy and the 64-bit
+# division helpers: no float or double helper (__aeabi_f*, __aeabi_d*, conversions).
 gl-es-m4: $(GL_OUT)/es-host/run.txt $(GL_OUT)/es-m4/run.txt
+	@extra=$$($(m4f_PREFIX)nm -u $(GL_M4_OBJ) | awk 'NF == 2 {print $$2}' | sort -u | \
+	    grep -v -E '^(fx_|fxgl_|gl[A-Z]|memset$$|memcpy$$|__aeabi_u?ldivmod$$)'); \
+	if [ -n "$$extra" ]; then echo "gl-es-m4: libfixel-gl's integer part needs: $$extra"; exit 1; fi
 	@if [ "$$(grep '^es ' $(GL_OUT)/es-m4/run.txt)" = "$$(grep '^es ' $(GL_OUT)/es-host/run.txt)" ]; \
 	then echo "gl-es-m4: the ES 1.1 program on Cortex-M4 gives the host's bytes: $$(cat $(GL_OUT)/es-host/run.txt)"; \
 	else echo "gl-es-m4: Cortex-M4 DIFFERS from the host"; cat $(GL_OUT)/es-m4/run.txt $(GL_OUT)/es-host/run.txt; exit 1; fi
