@@ -29,12 +29,11 @@
  * S15.16's 2^-16).  Light times material colours are held to +-1024 and lighting
  * factors (attenuation times spot times n.L or the specular power) to 128 (INT32_MAX
  * with FX_LV_FRAC bits), so a term stays below 2^61 before its shift and the sum of all
- * of them in int64; either bound is only met where the colour saturates
- * (docs/lighting.md). */
+ * of them in int64 (docs/lighting.md: where either bound can show). */
 #define PRODUCT_FRAC 20
 #define PRODUCT_MAX ((int64_t)1024 << PRODUCT_FRAC)
 /* An attenuation denominator at or above 2^40 (S15.16: 2^56) gives att 0: the light's
- * contribution is below 2^-30 of its colour. */
+ * contribution would be below 2^-40 of its colour. */
 #define DENOM_MAX ((uint64_t)1 << 56)
 
 /* ---- fixed-point helpers ------------------------------------------------------------ */
