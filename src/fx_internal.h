@@ -369,15 +369,17 @@ void fx_clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3], const
 void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex tri[3]);
 
 /* Perspective divided per pixel: a run's colours and texel coordinates a come as
- * a q >> FX_PERSP_SHIFT with q = w_min / w in (2^24, 2^30] (0.30, w ratios up to 64), so
- * a = (a q >> FX_PERSP_SHIFT) * r >> FX_PERSP_SHIFT with r = 2^56 / q < 2^32 (relative
+ * a q >> FX_PERSP_SHIFT with q = w_min / w in (2^25, 2^30] (0.30, w ratios below 32;
+ * the spans hold q to FX_PERSP_Q_MIN, which only centres off the triangle reach), so
+ * a = (a q >> FX_PERSP_SHIFT) * r >> FX_PERSP_SHIFT with r = 2^56 / q < 2^31 (relative
  * error below 2^-24, r >= 2^25 being an integer: 1/4096 texel at 8192 texels; |a| <
- * 2^29 keeps the product in int64).  tests/unit/test_raster.c measures r over q. */
+ * 2^29 keeps the product in int64, and r in int32 makes it one signed multiply).
+ * tests/unit/test_raster.c measures r over q. */
 #define FX_PERSP_SHIFT 28
-#define FX_PERSP_Q_MIN ((uint32_t)1 << 24)
+#define FX_PERSP_Q_MIN ((uint32_t)1 << 25)
 
 /* The number of significant bits of v. */
-static inline unsigned fx_bits32(uint32_t v)
+static FX_ALWAYS_INLINE unsigned fx_bits32(uint32_t v)
 {
 #if defined(__GNUC__)
     /* unsigned long: at least 32 bits where int is 16 (avr) */
@@ -391,6 +393,15 @@ static inline unsigned fx_bits32(uint32_t v)
     return n;
 #endif
 }
+
+/* GCC 12 proves some int32 factors >= 0 and then multiplies signed by unsigned (UMULL
+ * and MLA: three instructions on ARMv7-M where SMULL is one); an empty asm hides the
+ * range from it, the value unchanged. */
+#if defined(__GNUC__) && defined(__arm__)
+#define FX_HIDE_RANGE(v) __asm__("" : "+r"(v))
+#else
+#define FX_HIDE_RANGE(v) ((void)0)
+#endif
 
 /* r = 2^56 / q for q in [2^24, 2^31), held below 2^32, without a 64-bit division: q
  * normalised to qn in [2^31, 2^32), an estimate y0 of 2^63 / qn by one 32-bit division
@@ -406,13 +417,20 @@ static FX_ALWAYS_INLINE uint32_t fx_persp_recip(uint32_t q)
     uint32_t y0 = (0xFFFFFFFFu / (qn >> 16)) << 15;       /* in (2^31, 2^32) */
     uint32_t hi = (uint32_t)(((uint64_t)qn * y0) >> 32);
     int32_t d = (int32_t)(0x80000000u - hi);
-    uint32_t y1 = y0 + (uint32_t)(int32_t)fx_shr64((int64_t)(int32_t)(y0 >> 1) * d, 30);
+    int32_t yh = (int32_t)(y0 >> 1);
+    uint32_t y1;
+    FX_HIDE_RANGE(yh);
+    y1 = y0 + (uint32_t)(int32_t)fx_shr64((int64_t)yh * d, 30);
     return sh <= 7u ? y1 >> (7u - sh) : 0xFFFFFFFFu;   /* q >= 2^24: sh <= 7 */
 }
 
+/* r from fx_persp_recip of a q >= FX_PERSP_Q_MIN: below 2^31 (the shift of at least one
+ * bit back from y1 < 2^32). */
 static FX_ALWAYS_INLINE int32_t fx_persp_value(int32_t aq, uint32_t r)
 {
-    return (int32_t)fx_shr64((int64_t)aq * r, FX_PERSP_SHIFT);
+    int32_t rs = (int32_t)r;
+    FX_HIDE_RANGE(rs);
+    return (int32_t)fx_shr64((int64_t)aq * rs, FX_PERSP_SHIFT);
 }
 
 #endif

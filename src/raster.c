@@ -138,7 +138,7 @@ static int fx_tri_nonlinear(const fx_tri *t)
 
 
 /* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^57, r < 2^32). */
-static int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
+static FX_ALWAYS_INLINE int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
 {
     uint64_t m = n < 0 ? (uint64_t)-n : (uint64_t)n, q;
     uint64_t hi = (m >> 32) * r, lo = (m & 0xFFFFFFFFu) * r;   /* m r = hi 2^32 + lo */
@@ -250,27 +250,28 @@ static void fx_edges_start(fx_tri *t, int32_t x, int32_t y)
  * the left walk's whole step: a move of q or q + 1 pixels adds inc, or inc and gx. */
 static void fx_edges_up(fx_tri *t, int32_t x, int32_t q)
 {
-    uint32_t m, k;
+    uint32_t m;
     int32_t dx = x - t->ex;
+    fx_plane *p;
     t->ex = x;
     if (q != t->edge_q) {
         t->edge_q = q;
-        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
             if (m & 1u)
-                t->plane[k].inc = t->plane[k].gy + t->plane[k].gx * (int64_t)q;
+                p->inc = p->gy + p->gx * (int64_t)q;
     }
     if (dx == q) {
-        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
             if (m & 1u)
-                t->plane[k].edge += t->plane[k].inc;
+                p->edge += p->inc;
     } else if (dx == q + 1) {
-        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
             if (m & 1u)
-                t->plane[k].edge += t->plane[k].inc + t->plane[k].gx;
+                p->edge += p->inc + p->gx;
     } else {   /* the left walk was set up anew (the middle vertex's row) */
-        for (k = 0, m = t->planes; m != 0; k++, m >>= 1)
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
             if (m & 1u)
-                t->plane[k].edge += t->plane[k].gy + t->plane[k].gx * (int64_t)dx;
+                p->edge += p->gy + p->gx * (int64_t)dx;
     }
 }
 
@@ -307,7 +308,7 @@ static int fx_persp_applies(const fx_tri *t)
     if (t->affine || r->fog || r->tex_lod || (r->texturing & ~t->q_one) != 0)
         return 0;
     for (k = 0; k < 3; k++)
-        if ((uint32_t)t->q[k] <= 2u * FX_PERSP_Q_MIN)
+        if ((uint32_t)t->q[k] <= FX_PERSP_Q_MIN)
             return 0;
     return 1;
 }
@@ -882,12 +883,20 @@ static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     fx_span_run(r, run);
 }
 
+/* How a triangle's rows are emitted, fixed per triangle so fx_scan_rows is expanded
+ * once for each with its tests folded: a fill, a linear triangle without texturing (its
+ * depth and colour planes only), or any. */
+#define FX_ROWS_FILL 0u
+#define FX_ROWS_PLAIN 1u
+#define FX_ROWS_ANY 2u
+
 /* Hands the span [x0, x1) of window row y to the span function. */
-static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t x0, int32_t x1)
+static FX_ALWAYS_INLINE void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y,
+                                          int32_t x0, int32_t x1, uint32_t mode)
 {
     fx_frag_run *run = &r->work->run;
     int32_t z0 = 0, dz = 0;
-    if (r->span_kind == FX_SPAN_FILL) {
+    if (mode == FX_ROWS_FILL) {
         fx_pixel_fill_bytes(r->color_format, r->color + (uint32_t)(r->height - 1 - y) * r->color_stride,
                             x0, x1 - x0, t->fill);
         return;
@@ -901,19 +910,26 @@ static void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y, int32_t
     run->z = z0;
     run->dz = dz;
     run->persp = 0;
-    if (t->persp)
+    if (mode == FX_ROWS_PLAIN) {
+        run->x = x0;
+        run->n = x1 - x0;
+        fx_span_colours(r, t, run, x0, x1 - x0, 0, FX_C_MAX);
+        fx_span_run(r, run);
+    } else if (t->persp) {
         fx_emit_persp(r, t, run, x0, x1);
-    else if (t->nonlinear)
+    } else if (t->nonlinear) {
         fx_emit_knots(r, t, run, x0, x1, z0, dz);
-    else
+    } else {
         fx_emit_linear(r, t, run, x0, x1);
+    }
 }
 
 /* Rows [row0, row1) between the walks: each row's span, then both walks one row on; at
  * row rowm the short walk becomes the upper short edge's (set up from (xm, ym) to (xh,
  * yh)), unless that edge is horizontal (no rows above: GL's top edge rule). */
-static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
-                    int32_t row1)
+static FX_ALWAYS_INLINE void fx_scan_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw,
+                                          int32_t row0, int32_t rowm, int32_t row1,
+                                          uint32_t mode)
 {
     const int32_t *upper = t->upper;
     int32_t y;
@@ -924,7 +940,7 @@ static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0
                 return;
             fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
         }
-        if (t->planes != 0) {   /* none for a fill */
+        if (mode != FX_ROWS_FILL && t->planes != 0) {
             if (y == row0)
                 fx_edges_start(t, t->left.value, y);
             else
@@ -933,10 +949,21 @@ static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0
         x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
         x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
         if (x0 < x1)
-            fx_emit_span(r, t, y, x0, x1);
+            fx_emit_span(r, t, y, x0, x1, mode);
         fx_walk_step(&t->left);
         fx_walk_step(&t->right);
     }
+}
+
+static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
+                    int32_t row1)
+{
+    if (r->span_kind == FX_SPAN_FILL)
+        fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_FILL);
+    else if (!t->persp && !t->nonlinear && !r->texturing)
+        fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_PLAIN);
+    else
+        fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_ANY);
 }
 
 static int32_t fx_min3(int32_t a, int32_t b, int32_t c)

@@ -187,7 +187,7 @@ static uint32_t source_element(const vertex_source *src, uint32_t i)
 
 /* Window vertex to rasterizer vertex: x, y as given (S15.16 is FX_VTX_FRAC), z scaled
  * to the depth units, rounded (validated: |x|, |y| <= 2^29, z in [0, FX_ONE]). */
-static void window_to_vtx(const fx_window_vertex *v, fx_vtx *out)
+static void window_to_vtx(const fx_window_vertex *v, int textured, fx_vtx *out)
 {
     uint8_t k;
     out->x = v->x;
@@ -195,7 +195,8 @@ static void window_to_vtx(const fx_window_vertex *v, fx_vtx *out)
     out->z = (int32_t)(((int64_t)v->z * FX_Z_MAX + FX_ONE / 2) >> 16);
     out->w = v->w;
     for (k = 0; k < 4; k++) out->rgba[k] = (int32_t)v->rgba[k] << FX_C_FRAC;
-    memcpy(out->tex, v->tex, sizeof out->tex);
+    if (textured)   /* the rasterizer reads coordinates only of units that sample */
+        memcpy(out->tex, v->tex, sizeof out->tex);
     out->fog = v->fog;
 }
 
@@ -205,9 +206,10 @@ static void draw_window_triangle(const vertex_source *src, uint32_t i0, uint32_t
                                  uint32_t i2)
 {
     fx_vtx *v = src->raster->work->clip_scratch.window;
-    window_to_vtx(&src->window[i0], &v[0]);
-    window_to_vtx(&src->window[i1], &v[1]);
-    window_to_vtx(&src->window[i2], &v[2]);
+    int textured = src->raster->texturing != 0;
+    window_to_vtx(&src->window[i0], textured, &v[0]);
+    window_to_vtx(&src->window[i1], textured, &v[1]);
+    window_to_vtx(&src->window[i2], textured, &v[2]);
     fx_raster_triangle(src->raster, &v[0], &v[1], &v[2]);
 }
 
