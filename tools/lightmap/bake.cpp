@@ -181,8 +181,7 @@ Shader::Shader(const Scene &scene, const Bvh &bvh, double bias, double scene_siz
 // Irradiance from the emissive triangles: E = integral of L cos(theta) cos(theta') / r^2
 // over their area, estimated with N points chosen by area x brightness (a triangle by a
 // stratified number, the point in it by the R2 sequence), each with its shadow ray.
-Vec3 Shader::from_emitters(Vec3 p, Vec3 o, Vec3 n, Vec3 ng, uint64_t seed, uint64_t &rays) const {
-    (void)p;
+Vec3 Shader::from_emitters(Vec3 o, Vec3 n, Vec3 ng, uint64_t seed, uint64_t &rays) const {
     const int ns = samples_override_ > 0 ? samples_override_ : scene_.emissive_samples;
     const double shift = hash_unit(seed ^ 0xE3E3E3E3ull);
     DiscSampler pts(hash64(seed ^ 0x5EEDull));
@@ -282,7 +281,7 @@ Vec3 Shader::irradiance(Vec3 p, Vec3 n, Vec3 ng, uint64_t seed, uint64_t &rays) 
             e = e + L.color * (L.intensity * ndl * double(vis) / ns);
         }
     }
-    if (!emitters_.empty()) e = e + from_emitters(p, o, n, ng, seed, rays);
+    if (!emitters_.empty()) e = e + from_emitters(o, n, ng, seed, rays);
     return e;
 }
 

@@ -131,7 +131,7 @@ public:
     Vec3 irradiance(Vec3 p, Vec3 n, Vec3 ng, uint64_t seed, uint64_t &rays) const;
 
 private:
-    Vec3 from_emitters(Vec3 p, Vec3 o, Vec3 n, Vec3 ng, uint64_t seed, uint64_t &rays) const;
+    Vec3 from_emitters(Vec3 o, Vec3 n, Vec3 ng, uint64_t seed, uint64_t &rays) const;
     const Scene &scene_;
     const Bvh &bvh_;
     double bias_, far_;
