@@ -884,11 +884,11 @@ static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
 }
 
 /* How a triangle's rows are emitted, fixed per triangle so fx_scan_rows is expanded
- * once for each with its tests folded: a fill, a linear triangle without texturing (its
- * depth and colour planes only), or any. */
+ * once for each with its tests folded: a fill (no planes, one fill per row), or any.
+ * (A third mode for linear untextured triangles gained nothing measurable on Cortex-M4
+ * for its flash.) */
 #define FX_ROWS_FILL 0u
-#define FX_ROWS_PLAIN 1u
-#define FX_ROWS_ANY 2u
+#define FX_ROWS_ANY 1u
 
 /* Hands the span [x0, x1) of window row y to the span function. */
 static FX_ALWAYS_INLINE void fx_emit_span(const fx_raster *r, const fx_tri *t, int32_t y,
@@ -910,12 +910,7 @@ static FX_ALWAYS_INLINE void fx_emit_span(const fx_raster *r, const fx_tri *t, i
     run->z = z0;
     run->dz = dz;
     run->persp = 0;
-    if (mode == FX_ROWS_PLAIN) {
-        run->x = x0;
-        run->n = x1 - x0;
-        fx_span_colours(r, t, run, x0, x1 - x0, 0, FX_C_MAX);
-        fx_span_run(r, run);
-    } else if (t->persp) {
+    if (t->persp) {
         fx_emit_persp(r, t, run, x0, x1);
     } else if (t->nonlinear) {
         fx_emit_knots(r, t, run, x0, x1, z0, dz);
@@ -960,8 +955,6 @@ static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0
 {
     if (r->span_kind == FX_SPAN_FILL)
         fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_FILL);
-    else if (!t->persp && !t->nonlinear && !r->texturing)
-        fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_PLAIN);
     else
         fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_ANY);
 }
