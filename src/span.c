@@ -116,8 +116,9 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
         rgba[k] = (uint8_t)((in.previous[k] + 128u) >> 8);
 }
 
-/* Handles every state. */
-static void fx_span_general(const fx_raster *r, const fx_frag_run *run)
+/* Handles every state.  Out of line: fx_span, through which the specialised spans are
+ * reached, keeps a small frame. */
+static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *run)
 {
     uint32_t row = (uint32_t)(r->height - 1 - run->y);
     /* z and texel coordinates step in unsigned arithmetic: the step after the last
@@ -220,14 +221,19 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
     uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
     /* locals: the stores below could alias the run as far as the compiler knows */
     uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
-    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, k, fog = run->fog;
+    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, fog = run->fog;
     uint8_t depth_func = func == FX_CMP_RUNTIME ? r->depth_func : (uint8_t)func;
     uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
     uint8_t rgba[4];
-    for (k = 0; k < 4; k++) {
-        c[k] = run->c[k];
-        dc[k] = run->dc[k];
-    }
+    /* written out: as a loop GCC copies them through the stack */
+    c[0] = run->c[0];
+    c[1] = run->c[1];
+    c[2] = run->c[2];
+    c[3] = run->c[3];
+    dc[0] = run->dc[0];
+    dc[1] = run->dc[1];
+    dc[2] = run->dc[2];
+    dc[3] = run->dc[3];
     for (; x < end; x++) {
         int live = 1;
         if (extras) {
