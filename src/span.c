@@ -321,7 +321,7 @@ static FX_ALWAYS_INLINE void fx_span_fast_extras(const fx_raster *r, const fx_fr
     case name: fx_span_fast(r, run, FX_SPAN_FORMAT, d, b, s, e); break;
 #endif
 #define FX_FAST_FORMAT_FUNCTION(function) \
-    static void function(const fx_raster *r, const fx_frag_run *run) \
+    static FX_NOINLINE void function(const fx_raster *r, const fx_frag_run *run) \
     { \
         switch (r->fast_case) { \
         FX_FAST_CASES(FX_FAST_INSTANCE) \
