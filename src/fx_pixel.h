@@ -15,8 +15,14 @@ static inline uint8_t fx_from5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2
 static inline uint8_t fx_from6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
 
 /* fx_to5 and fx_to6 of every byte (pixel.c; test_pixel.c checks every entry): one load
- * where the arithmetic takes four instructions. */
-extern const uint8_t fx_to5_table[256], fx_to6_table[256];
+ * where the arithmetic takes four instructions.  Hidden: position-independent builds
+ * (armhf, aarch64 Linux) reach them PC-relative, not through a global offset table. */
+#if defined(__GNUC__) && !defined(_WIN32)
+#define FX_HIDDEN __attribute__((__visibility__("hidden")))
+#else
+#define FX_HIDDEN
+#endif
+extern FX_HIDDEN const uint8_t fx_to5_table[256], fx_to6_table[256];
 
 static FX_ALWAYS_INLINE uint32_t fx_pack565(const uint8_t rgba[4])
 {

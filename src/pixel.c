@@ -13,8 +13,8 @@
     FX_BYTES16(F, 112u), FX_BYTES16(F, 128u), FX_BYTES16(F, 144u), FX_BYTES16(F, 160u), \
     FX_BYTES16(F, 176u), FX_BYTES16(F, 192u), FX_BYTES16(F, 208u), FX_BYTES16(F, 224u), \
     FX_BYTES16(F, 240u)
-const uint8_t fx_to5_table[256] = { FX_BYTES256(FX_TO5) };
-const uint8_t fx_to6_table[256] = { FX_BYTES256(FX_TO6) };
+FX_HIDDEN const uint8_t fx_to5_table[256] = { FX_BYTES256(FX_TO5) };
+FX_HIDDEN const uint8_t fx_to6_table[256] = { FX_BYTES256(FX_TO6) };
 
 /* Words stored over the caller's pixel arrays: GCC and Clang are told they may alias
  * them. */
