@@ -144,10 +144,14 @@ $(EMB)/sizes.md: $(foreach t,$(EMB_CORE_TARGETS),$(EMB)/$(t)/libfixel.a) \
 # ---- scene tables: pass files recorded on the host --------------------------------------
 # Every pass file of the corpus plus the small MCU scenes of embedded/passes/.  The
 # player's dispatch and the recorder's wrappers are generated from fixel.h.
-EMB_PASSES      := $(wildcard tests/passes/*.pass) $(wildcard embedded/passes/*.pass)
+# The lighting corpus (tests/passes/light_*.pass) is left out: the firmware images run
+# the size profile's core, which has no lighting (FX_CFG_LIGHTING 0); lit scenes run on
+# Cortex-M4 through the GL ES program (gl-es-m4, the speed profile's core).
+EMB_LIT_PASSES  := $(wildcard tests/passes/light_*.pass)
+EMB_PASSES      := $(filter-out $(EMB_LIT_PASSES),$(wildcard tests/passes/*.pass)) $(wildcard embedded/passes/*.pass)
 # The micro:bit set: its own small scenes first, then what else fits its RAM and flash.
-EMB_SMALL_PASSES := $(wildcard embedded/passes/*.pass) $(wildcard tests/passes/*.pass)
-EMB_SMALL_RAM   ?= 8192
+EMB_SMALL_PASSES := $(wildcard embedded/passes/*.pass) $(filter-out $(EMB_LIT_PASSES),$(wildcard tests/passes/*.pass))
+EMB_SMALL_RAM   ?= 7680
 EMB_SMALL_FLASH ?= 131072
 EMB_GEN_FILES   := $(EMB_GEN)/fxp_api.h $(EMB_GEN)/fxp_dispatch.inc $(EMB_GEN)/fxrec_wrap.cpp $(EMB_GEN)/wrap.flags
 

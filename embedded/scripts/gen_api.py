@@ -29,6 +29,12 @@ Parameter kinds (how a value travels in the 32-bit word stream):
            count                         bytes (palettes)
   structs  const T *, T a struct, with   blob index; count structs, emitted field by field
            a count param                 (fx_window_vertex)
+  params   const fx_fixed *params        4 words: the lighting calls' values (fx_light,
+           (fx_light, fx_material,       fx_material, fx_light_model read 1 to 4 of them
+           fx_light_model)               by pname; every recorded caller, render_fixel.cpp,
+                                         passes 4)
+  normals  const void *, with type,      blob index; count normals of 3 components of
+           stride, count (fx_normal_array) `type` (as array with size 3)
 Functions with an output pointer (fx_get_matrix) and functions on neither a context nor
 an object (fx_buffer_bytes, fx_buffer_init) are not recorded.  A recorded function that
 returns a value has the value recorded and checked by the player.  A parameter no rule
@@ -135,9 +141,13 @@ def classify(funcs, structs):
                 p["obj"] = bt
             elif bt == "fx_buffer" and const and f["name"] == "fx_attach":
                 p["kind"] = "target"
+            elif bt == "fx_fixed" and const and p["name"] == "params":
+                p["kind"], p["n"] = "fixarr", 4
             elif bt == "void" and const:
                 if {"size", "type", "stride", "count"} <= names:
                     p["kind"] = "array"
+                elif f["name"] == "fx_normal_array":
+                    p["kind"] = "normals"
                 elif {"type", "count"} <= names:
                     p["kind"] = "indices"
                 elif "bytes" in names:
@@ -258,6 +268,8 @@ def gen(header, outdir):
                     c.append("    call.target(%s);" % n)
                 elif kind == "array":
                     c.append("    call.array(%s, (uint32_t)size, (uint32_t)type, (int32_t)stride, (uint32_t)count);" % n)
+                elif kind == "normals":
+                    c.append("    call.array(%s, 3u, (uint32_t)type, (int32_t)stride, (uint32_t)count);" % n)
                 elif kind == "indices":
                     c.append("    call.indices(%s, (uint32_t)type, (uint32_t)count);" % n)
                 elif kind == "bytes":

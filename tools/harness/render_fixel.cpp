@@ -116,6 +116,7 @@ bool FixelRenderer::check(const pf::Command *c, const char *what, std::string &e
 
 bool FixelRenderer::setup(std::string &err) {
     ctx_.reset(new fx_context);
+    normal_array_ = false;
     fx_context *ctx = ctx_.get();
     fx_init(ctx);
     int w = f_.width, h = f_.height;
@@ -323,8 +324,10 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
         else
             fx_texcoord_array(ctx, u, 4, FX_FIXED_TYPE, 0, 0, FX_ONE, nullptr);
     }
-    fx_normal_array(ctx, FX_FIXED_TYPE, 0, a.has_normal ? a.count : 0, 0,
-                    a.has_normal ? a.fx_normal.data() : nullptr);
+    if (a.has_normal || normal_array_)
+        fx_normal_array(ctx, FX_FIXED_TYPE, 0, a.has_normal ? a.count : 0, 0,
+                        a.has_normal ? a.fx_normal.data() : nullptr);
+    normal_array_ = a.has_normal;
     if (!check(&c, "", err)) return false;
     if (max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN)
         return draw_parts(c, mode, nullptr, err);

@@ -78,6 +78,10 @@ private:
     fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};
     // Band mode: band buffers (the attached ones), the arena, the next band expected.
     bool force_general_ = false;
+    // A normal array is set: draws without normals then clear it.  Files that never
+    // give normals never call fx_normal_array, so their recordings replay on cores
+    // built without lighting (FX_CFG_LIGHTING 0 refuses the call).
+    bool normal_array_ = false;
     double max_seconds_ = 0;
     std::chrono::steady_clock::time_point start_;
     std::set<std::tuple<int, int, int>> spans_;
