@@ -38,7 +38,7 @@ static void test_mesa_wrap(void)
     fx_accum(&ctx, FX_ADD, FX_ONE / 2);          /* 29490 + 16383.5 wraps */
     CHECK_EQ(accum_mem[0], (int16_t)(29490 + 16383 - 65536));
     fx_accum(&ctx, FX_RETURN, FX_ONE);
-    CHECK_EQ(color_mem[0], 0);                  /* REFERENCE.md: R = 0 */
+    CHECK_EQ(color_mem[0], 0);                  /* OSMesa returns R = 0 here too (measured) */
     /* the saturating option instead */
     fx_accum_saturate(&ctx, 1);
     fill(&ctx, FX_ONE, FX_ONE, FX_ONE, FX_ONE);

@@ -119,7 +119,7 @@ def write(outdir, fmt, depth):
                 L += ["", "pass tex_%s_%s" % (tex[1:], filt),
                       "note A %s texture, %s, MODULATE with smooth colour, REPEAT: a fast textured"
                       % ("RGBA8888" if tex == "t8888" else "RGB565", filt.upper()),
-                      "note span (bilinear: +-1 LSB on llvmpipe, REFERENCE.md)."]
+                      "note span (bilinear: +-1 LSB on llvmpipe, measured)."]
                 L += tolerance(fmt, "texture")
                 L += background() + ["shade_model smooth", "bind_texture %s" % tex,
                                      "texture_filter %s %s %s" % (tex, filt, filt),

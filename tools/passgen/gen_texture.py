@@ -240,7 +240,7 @@ TOL_565_EXPANSION = ["Tolerance 1 LSB: 5- and 6-bit texel channels.  softpipe co
                      "(r << 3 | r >> 2): 4 of 32 5-bit and 10 of 64 6-bit values come out 1 LSB",
                      "apart (floor: the same pixels)."]
 TOL_BILINEAR = ["Tolerance 1 LSB: bilinear filtering; llvmpipe uses 8-bit weights and is 1",
-                "LSB off the exact value on a share of the pixels (REFERENCE.md), softpipe is",
+                "LSB off the exact value on a share of the pixels (measured), softpipe is",
                 "exact in float, fixel uses 12-bit weights (floor: 1 LSB)."]
 TOL_INTERP = ["Tolerance 1 LSB: interpolated colours and texture arithmetic round",
               "differently in the drivers (floor: 1 LSB)."]
