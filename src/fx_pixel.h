@@ -7,9 +7,12 @@
 #include "fx_internal.h"
 
 /* round(v * 31 / 255) and round(v * 63 / 255) for v in 0..255, without a division
- * (checked for every v by tests/unit/test_pixel.c). */
-static FX_ALWAYS_INLINE uint32_t fx_to5(uint32_t v) { return (v * 249u + 1014u) >> 11; }
-static FX_ALWAYS_INLINE uint32_t fx_to6(uint32_t v) { return (v * 253u + 505u) >> 10; }
+ * (checked for every v by tests/unit/test_pixel.c); as macros too, for the tables'
+ * initialisers (pixel.c). */
+#define FX_TO5(v) (((v) * 249u + 1014u) >> 11)
+#define FX_TO6(v) (((v) * 253u + 505u) >> 10)
+static FX_ALWAYS_INLINE uint32_t fx_to5(uint32_t v) { return FX_TO5(v); }
+static FX_ALWAYS_INLINE uint32_t fx_to6(uint32_t v) { return FX_TO6(v); }
 /* Back to 8 bits by bit replication, as GL expands a 565 buffer on read. */
 static inline uint8_t fx_from5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
 static inline uint8_t fx_from6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }

@@ -3,8 +3,6 @@
 #include "fx_pixel.h"
 
 /* The tables' entries, written out by the preprocessor from fx_to5 / fx_to6's formulas. */
-#define FX_TO5(v) (uint8_t)(((v) * 249u + 1014u) >> 11)
-#define FX_TO6(v) (uint8_t)(((v) * 253u + 505u) >> 10)
 #define FX_BYTES16(F, b) F(b), F(b + 1u), F(b + 2u), F(b + 3u), F(b + 4u), F(b + 5u), \
     F(b + 6u), F(b + 7u), F(b + 8u), F(b + 9u), F(b + 10u), F(b + 11u), F(b + 12u), \
     F(b + 13u), F(b + 14u), F(b + 15u)
