@@ -212,6 +212,8 @@ typedef struct fx_tri {
     uint8_t persp;     /* perspective divided per pixel (fx_persp_planes) */
     uint8_t nonlinear; /* some value needs the chord test (fx_tri_nonlinear) */
     uint8_t back;      /* faces backwards after the front-face winding */
+    uint8_t colours;   /* colour planes the spans read (0, 3 or 4); the rest are constant */
+    uint8_t in_range;  /* every span's colours and depth proven in range (fx_tri_in_range) */
     int32_t q[3];      /* w_min / w_k, 0.30 */
 } fx_tri;
 

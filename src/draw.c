@@ -52,6 +52,12 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
     r->span_kind = FX_SPAN_GENERAL;
     if (force_general)
         return;
+    if (!(key & FX_KEY_ALPHA) && r->color_mask == 0) {
+        /* nothing reaches the colour buffer: whatever the colour state and format (the
+         * size builds' one format function takes the others, writing no colour) */
+        fx_choose(r, FX_SPAN_FAST, fx_fast_case(depth_bits, FX_BLEND_NO_COLOR, stencil, 0));
+        return;
+    }
 #if FX_FAST_TEXTURED
     /* textured: unit 0 alone with no other fragment operation but the depth test */
     if ((key & (FX_FAST_MASK | FX_KEY_STENCIL | FX_KEY_BLEND)) ==
@@ -191,6 +197,12 @@ static void fx_raster_state(fx_raster *r, const fx_state *s)
     /* fog changes colour only; without these, alpha is computed for nothing */
     r->alpha_used = (uint8_t)(r->color_format == FX_RGBA8888 || r->alpha_test || r->blend ||
                               r->logic_op || r->texturing);
+    if (r->color_mask == 0 && !r->alpha_test) {
+        /* nothing of the colour reaches the buffer: the draw is its stencil and depth
+         * tests, with no colour planes, texel coordinates or knots to set up */
+        r->smooth = r->texturing = r->tex_lod = r->fog = 0;
+        r->blend = r->logic_op = r->alpha_used = 0;
+    }
 }
 
 int fx_raster_begin(fx_context *ctx, fx_raster *r, int with_viewport)

@@ -60,9 +60,11 @@ static FX_ALWAYS_INLINE uint32_t fx_bytes_per_pixel(fx_format f)
 #ifdef FX_NATIVE_565
 typedef uint16_t fx_half __attribute__((__may_alias__));
 
+/* The swap as GCC's builtin: one REV16 on ARMv6-M and later, where the shifts and masks
+ * written out cost three instructions. */
 static FX_ALWAYS_INLINE uint32_t fx_native565(fx_format f, uint32_t v)
 {
-    return f == FX_NATIVE_565 ? v : ((v >> 8) | (v << 8)) & 0xFFFFu;
+    return f == FX_NATIVE_565 ? v : __builtin_bswap16((uint16_t)v);
 }
 #endif
 

@@ -31,11 +31,14 @@
 #define FX_KEY_BLEND_SHIFT 17        /* 2 bits: blend class, FX_BLEND_* below */
 
 /* Blend classes: no blending, and the two blend states with specialised spans:
- * SRC_ALPHA / ONE_MINUS_SRC_ALPHA and ONE / ONE, both with ADD on colour and alpha. */
+ * SRC_ALPHA / ONE_MINUS_SRC_ALPHA and ONE / ONE, both with ADD on colour and alpha.  In
+ * the case lists only: FX_BLEND_NO_COLOR, nothing reaches the colour buffer (colour mask
+ * 0 and no alpha test), so the span does the stencil and depth tests alone. */
 #define FX_BLEND_NONE 0u
 #define FX_BLEND_OTHER 0u            /* in the key: blending on, no specialised span */
 #define FX_BLEND_ALPHA 1u
 #define FX_BLEND_ADDITIVE 2u
+#define FX_BLEND_NO_COLOR 3u
 
 /* Span kinds (fx_raster.span_kind) */
 #define FX_SPAN_GENERAL 0
@@ -53,7 +56,8 @@
  * X(case name, depth bits, blend class, stencil test, extras).  depth bits 0: no depth
  * test; extras: the alpha test or fog on, with depth, stencil and blend read at run time
  * (one instance per format).  The size builds (FX_CFG_FAST_SPANS 1) keep the 2D and
- * 16-bit depth cases without additive blending. */
+ * 16-bit depth cases without additive blending, and the stencil-only pass with D16
+ * (shadow volumes, mirror masks). */
 #if FX_CFG_FAST_SPANS == 1
 #define FX_FAST_PLAIN_CASES(X) \
     X(FX_FAST_OPAQUE, 0, FX_BLEND_NONE, 0, 0) \
@@ -70,14 +74,21 @@
     X(FX_FAST_D16_ADD, 16, FX_BLEND_ADDITIVE, 0, 0) \
     X(FX_FAST_D24, 24, FX_BLEND_NONE, 0, 0) \
     X(FX_FAST_D24_BLEND, 24, FX_BLEND_ALPHA, 0, 0) \
-    X(FX_FAST_D24_ADD, 24, FX_BLEND_ADDITIVE, 0, 0)
+    X(FX_FAST_D24_ADD, 24, FX_BLEND_ADDITIVE, 0, 0) \
+    X(FX_FAST_D16_NO_COLOR, 16, FX_BLEND_NO_COLOR, 0, 0) \
+    X(FX_FAST_D24_NO_COLOR, 24, FX_BLEND_NO_COLOR, 0, 0)
 #endif
 #if FX_CFG_STENCIL && FX_CFG_FAST_SPANS == 1
-#define FX_FAST_STENCIL_CASES(X) X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0)
+#define FX_FAST_STENCIL_CASES(X) \
+    X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0) \
+    X(FX_FAST_D16_STENCIL_ONLY, 16, FX_BLEND_NO_COLOR, 1, 0)
 #elif FX_CFG_STENCIL
 #define FX_FAST_STENCIL_CASES(X) \
     X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0) \
-    X(FX_FAST_D24_STENCIL, 24, FX_BLEND_NONE, 1, 0)
+    X(FX_FAST_D24_STENCIL, 24, FX_BLEND_NONE, 1, 0) \
+    X(FX_FAST_STENCIL_ONLY, 0, FX_BLEND_NO_COLOR, 1, 0) \
+    X(FX_FAST_D16_STENCIL_ONLY, 16, FX_BLEND_NO_COLOR, 1, 0) \
+    X(FX_FAST_D24_STENCIL_ONLY, 24, FX_BLEND_NO_COLOR, 1, 0)
 #else
 #define FX_FAST_STENCIL_CASES(X)
 #endif

@@ -108,11 +108,15 @@ static int64_t fx_offset_z(int32_t z, int64_t off)
 /* Some value is not linear in window space: perspective, fog in any mode (EXP and EXP2
  * are curves; LINEAR bends where the coordinate crosses start or end, the clamp to
  * [0, 1], or 0, the magnitude, and a span stepped linearly would cut across the bend:
- * finding D16), or a projective texture coordinate (q differs between the vertices). */
+ * finding D16), or a projective texture coordinate (q differs between the vertices).
+ * Depth is linear in window space, so a flat untextured triangle is linear under any
+ * perspective. */
 static int fx_tri_nonlinear(const fx_tri *t)
 {
     const fx_raster *r = t->r;
     uint32_t u;
+    if (!r->smooth && !r->texturing && !r->fog)
+        return 0;
     if (!t->affine || r->fog)
         return 1;
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
@@ -135,6 +139,7 @@ static int fx_tri_nonlinear(const fx_tri *t)
 #define FX_GRAD_MAX ((int64_t)1 << 46)
 #define FX_DELTA_BITS 23
 #define FX_VTX_ONE ((int32_t)1 << FX_VTX_FRAC)   /* a pixel in window coordinates */
+#define FX_SUBPIXEL_ONE ((int32_t)1 << FX_SUBPIXEL_BITS)   /* a pixel on the coverage grid */
 
 
 /* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^57, r < 2^32). */
@@ -344,7 +349,7 @@ static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
     }
     if (t->persp)
         fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
-    for (c = 0; c < (r->alpha_used ? 4u : 3u) && r->smooth; c++) {
+    for (c = 0; c < t->colours; c++) {
         for (k = 0; k < 3; k++)
             a[k] = t->rgba[k][c];
         fx_plane_of(t, g, FX_PL_C + c, a);
@@ -403,6 +408,7 @@ static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_
             rgba[k] = (uint8_t)((uint32_t)(t->rgba[0][k] + 0x8000) >> 16);
         fx_pixel_store_masked(r->color_format, t->fill, 0, rgba, 0xF);
     }
+    t->colours = (uint8_t)(r->smooth ? (r->alpha_used ? 4u : 3u) : 0u);
     t->nonlinear = (uint8_t)fx_tri_nonlinear(t);
     t->persp = (uint8_t)(t->nonlinear && fx_persp_applies(t));
     if (!t->nonlinear || t->persp) {
@@ -819,24 +825,18 @@ static FX_ALWAYS_INLINE void fx_span_colour(const fx_tri *t, fx_frag_run *run, u
     }
 }
 
-/* The span's colours: the planes' (smooth; alpha only where something reads it) or the
- * provoking vertex's. */
-static FX_ALWAYS_INLINE void fx_span_colours(const fx_raster *r, const fx_tri *t,
-                                             fx_frag_run *run, int32_t x0, int32_t n,
-                                             int32_t lo, int32_t hi)
+/* The span's colours from the planes (smooth; alpha only where something reads it);
+ * fx_run_start gave the others. */
+static FX_ALWAYS_INLINE void fx_span_colours(const fx_tri *t, fx_frag_run *run, int32_t x0,
+                                             int32_t n, int32_t lo, int32_t hi)
 {
     uint32_t i;
-    for (i = 0; i < 4; i++) {
-        if (r->smooth && (i < 3 || r->alpha_used)) {
-            fx_span_colour(t, run, i, x0, n, lo, hi);
-        } else {
-            run->c[i] = t->rgba[0][i];
-            run->dc[i] = 0;
-        }
-    }
+    for (i = 0; i < t->colours; i++)
+        fx_span_colour(t, run, i, x0, n, lo, hi);
 }
 
-/* A linear span: one run straight from the planes. */
+/* A linear span: one run straight from the planes, with no range check where
+ * fx_tri_in_range proved every span in range. */
 static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run, int32_t x0,
                            int32_t x1)
 {
@@ -844,7 +844,14 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
     int32_t n = x1 - x0;
     run->x = x0;
     run->n = n;
-    fx_span_colours(r, t, run, x0, n, 0, FX_C_MAX);
+    if (t->in_range) {
+        for (i = 0; i < t->colours; i++) {
+            run->c[i] = (int32_t)fx_plane_at(t, FX_PL_C + i, x0);
+            run->dc[i] = t->plane[FX_PL_C + i].step;
+        }
+    } else {
+        fx_span_colours(t, run, x0, n, 0, FX_C_MAX);
+    }
     for (i = 0; i < FX_TEXTURE_UNITS && r->texturing; i++) {
         const fx_texture *tex = &r->st->unit[i].tex;
         if (!(r->texturing & (1u << i)))
@@ -857,7 +864,10 @@ static void fx_emit_linear(const fx_raster *r, const fx_tri *t, fx_frag_run *run
         run->lod[i] = t->lod[i];
         run->dlod[i] = 0;
     }
-    fx_span_run(r, run);
+    if (t->in_range)
+        fx_span(r, run);
+    else
+        fx_span_run(r, run);
 }
 
 /* A span of a triangle divided per pixel: one run of the planes' values times q. */
@@ -867,10 +877,9 @@ static void fx_emit_persp(const fx_raster *r, const fx_tri *t, fx_frag_run *run,
     uint32_t i;
     run->x = x0;
     run->n = x1 - x0;
-    run->persp = 1;
     run->q = (uint32_t)fx_plane_at(t, FX_PL_Q, x0);
     run->dq = (uint32_t)t->plane[FX_PL_Q].step;
-    fx_span_colours(r, t, run, x0, x1 - x0, -((int32_t)1 << 30), (int32_t)1 << 30);
+    fx_span_colours(t, run, x0, x1 - x0, -((int32_t)1 << 30), (int32_t)1 << 30);
     for (i = 0; i < FX_TEXTURE_UNITS; i++) {
         if (!(r->texturing & (1u << i)))
             continue;
@@ -902,14 +911,12 @@ static FX_ALWAYS_INLINE void fx_emit_span(const fx_raster *r, const fx_tri *t, i
         return;
     }
     run->y = y;
-    run->back = t->back;
     if (t->planes & (1u << FX_PL_Z)) {
         z0 = (int32_t)fx_plane_at(t, FX_PL_Z, x0);
         dz = t->plane[FX_PL_Z].step;
     }
     run->z = z0;
     run->dz = dz;
-    run->persp = 0;
     if (t->persp) {
         fx_emit_persp(r, t, run, x0, x1);
     } else if (t->nonlinear) {
@@ -1007,6 +1014,84 @@ static void fx_dirty_triangle(const fx_raster *r, const int32_t X[3], int32_t ro
         fx_dirty_add(r->dirty, x0, r->height - row1, x1, r->height - row0);
 }
 
+/* What a triangle's runs share: the facing, the division per pixel, and the colours no
+ * plane gives (flat, or alpha where nothing reads it). */
+static void fx_run_start(fx_frag_run *run, const fx_tri *t)
+{
+    uint32_t i;
+    run->back = t->back;
+    run->persp = t->persp;
+    for (i = t->colours; i < 4; i++) {
+        run->c[i] = t->rgba[0][i];
+        run->dc[i] = 0;
+    }
+}
+
+/* Whether plane k stays within [lo, hi] on every span, stepped as the spans step it.
+ * Its values over the snapped triangle (which holds every covered centre) lie between
+ * its values at the snapped vertices, dx, dy (1/256 pixel) from the reference pixel's
+ * centre; a span's start is one of them rounded, and its stepped end is within n / 2
+ * units of its exact value (each step rounded by at most 1/2), n at most the
+ * triangle's width plus 2 pixels: margin covers that and the gradients' bits below the
+ * 2^8 kept (|dx| + |dy| of the plane's units).  32-bit products: not proven for
+ * gradients of 2^38 or more. */
+static int fx_plane_within(const fx_tri *t, uint32_t k, const int32_t dx[3], const int32_t dy[3],
+                           int64_t margin, int32_t lo, int32_t hi)
+{
+    const fx_plane *p = &t->plane[k];
+    const int64_t lim = (int64_t)1 << 38;
+    int64_t v, vmin, vmax;
+    int32_t gx, gy;
+    uint32_t i;
+    if (p->gx >= lim || p->gx <= -lim || p->gy >= lim || p->gy <= -lim)
+        return 0;
+    gx = (int32_t)fx_shr64(p->gx, FX_SUBPIXEL_BITS);   /* floor: gx - 2^8 gx' in [0, 2^8) */
+    gy = (int32_t)fx_shr64(p->gy, FX_SUBPIXEL_BITS);
+    FX_HIDE_RANGE(gx);   /* else GCC keeps them in 64 bits and multiplies 64 by 64 */
+    FX_HIDE_RANGE(gy);
+    vmin = vmax = (int64_t)gx * dx[0] + (int64_t)gy * dy[0];
+    for (i = 1; i < 3; i++) {
+        v = (int64_t)gx * dx[i] + (int64_t)gy * dy[i];
+        if (v < vmin) vmin = v;
+        if (v > vmax) vmax = v;
+    }
+    return p->base + vmin - margin >= (int64_t)lo << FX_PLANE_FRAC &&
+           p->base + vmax + margin <= (int64_t)hi << FX_PLANE_FRAC;
+}
+
+/* A linear triangle (snapped vertices X, Y) whose colour planes stay in [0, 1] and
+ * depth plane in the buffer's range on every span (fx_plane_within): its spans skip
+ * fx_span_colour's and fx_span_run's checks, which would find nothing.  Triangles of
+ * 2^11 pixels or more across are not proven (|dx| < 2^20: products below 2^58). */
+static int fx_tri_in_range(const fx_raster *r, const fx_tri *t, const int32_t X[3],
+                           const int32_t Y[3])
+{
+    const int32_t wide = (int32_t)1 << (11 + FX_SUBPIXEL_BITS);
+    int32_t w = fx_max3(X[0], X[1], X[2]) - fx_min3(X[0], X[1], X[2]);
+    int32_t h = fx_max3(Y[0], Y[1], Y[2]) - fx_min3(Y[0], Y[1], Y[2]);
+    int32_t dx[3], dy[3];
+    int64_t margin;
+    uint32_t i;
+    if (t->nonlinear || w >= wide || h >= wide)
+        return 0;
+    for (i = 0; i < 3; i++) {
+        dx[i] = X[i] - FX_SUBPIXEL_ONE / 2 - FX_SUBPIXEL_ONE * t->ri;
+        dy[i] = Y[i] - FX_SUBPIXEL_ONE / 2 - FX_SUBPIXEL_ONE * t->rj;
+    }
+    /* n / 2 units for n = width + 2 pixels, and |dx| + |dy| <= w + h + 2 * 2^8 (vertex 0
+     * lies within half a pixel of the reference centre) */
+    margin = ((int64_t)((w >> FX_SUBPIXEL_BITS) + 2) << (FX_PLANE_FRAC - 1)) + w + h +
+             2 * FX_SUBPIXEL_ONE;
+    if ((t->planes & (1u << FX_PL_Z)) &&
+        !fx_plane_within(t, FX_PL_Z, dx, dy, margin, 0,
+                         (int32_t)((((uint32_t)1 << r->depth_bits) - 1u) << FX_Z_FRAC)))
+        return 0;
+    for (i = 0; i < t->colours; i++)
+        if (!fx_plane_within(t, FX_PL_C + i, dx, dy, margin, 0, FX_C_MAX))
+            return 0;
+    return 1;
+}
+
 /* The two halves of a counter-clockwise triangle with snapped vertices X, Y, rows
  * [row0, row1): below the middle vertex the long edge and the lower short one bound the
  * spans, above it the long edge and the upper one.  A horizontal short edge leaves its
@@ -1095,5 +1180,9 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
     t->r = r;
     fx_tri_setup(t, v, X, Y, r->offset ? fx_offset(r, v, X, Y, area2) : 0,
                  r->smooth ? NULL : v2);
+    if (r->span_kind != FX_SPAN_FILL) {
+        t->in_range = (uint8_t)fx_tri_in_range(r, t, X, Y);
+        fx_run_start(&r->work->run, t);
+    }
     fx_scan_halves(r, t, X, Y, row0, row1);
 }

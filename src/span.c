@@ -177,7 +177,9 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
  * away every test on them.  Its contract: the key has no logic op or texturing, the
  * colour mask is full; the alpha test and fog only with extras = 1, as run-time
  * branches; depth_bits (0: no depth test, 16 or 24), blend (FX_BLEND_*, not OTHER) and
- * stencil (1: the stencil test is on) are the draw's.  The depth function and depth
+ * stencil (1: the stencil test is on) are the draw's.  blend FX_BLEND_NO_COLOR instead:
+ * the colour mask is 0 and the alpha test off, any other colour state (nothing of the
+ * colour is computed or written, so any colour format).  The depth function and depth
  * writes are run-time values, read into locals once per run. */
 
 #define FX_FAST_FOG (FX_FAST_EXTRAS && FX_CFG_FOG)
@@ -250,7 +252,9 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
             live = stencil ? fx_stencil_depth(r, row, x, z, drow, depth_bits, run->back)
                            : (depth_bits == 0 ||
                               fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write));
-        if (live && !extras && !blend && fx_bytes_per_pixel(f) == 2u) {
+        if (blend == FX_BLEND_NO_COLOR) {
+            /* stencil and depth only */
+        } else if (live && !extras && !blend && fx_bytes_per_pixel(f) == 2u) {
             fx_store565(f, crow + 2 * x, fx_pack565_c(c));
         } else if (live) {
             if (!extras)

@@ -131,11 +131,12 @@ bool check_file(const std::string &path, const std::vector<int> &heights) {
 }
 
 // The specialised spans of a FX_CFG_FAST_SPANS 2 build, as the span table in
-// src/fx_span.h lists them: the fill (kind 1); per colour format the 12 cases of
+// src/fx_span.h lists them: the fill (kind 1); per colour format the 17 cases of
 // FX_FAST_CASES (kind 2) and the 4 of FX_TEXTURED_CASES (kind 3).  (kind, case,
-// format), format -1: any.
+// format), format -1: any.  A chosen span outside this list fails the check (the
+// table grew: this list must follow it).
+const int fast_cases = 17, textured_cases = 4;
 std::vector<std::tuple<int, int, int>> specialised_spans() {
-    const int fast_cases = 12, textured_cases = 4;
     std::vector<std::tuple<int, int, int>> all = {std::make_tuple(1, 0, -1)};
     const int formats[4] = {FX_RGB565, FX_RGB565_BE, FX_RGBA8888, FX_XRGB8888};
     for (int f : formats) {
@@ -219,6 +220,13 @@ int main(int argc, char **argv) {
         // every specialised span must have been chosen by some file
         int missing = 0;
         std::vector<std::tuple<int, int, int>> all = specialised_spans();
+        for (const auto &t : g_used)
+            if ((std::get<0>(t) == 2 && std::get<1>(t) >= fast_cases) ||
+                (std::get<0>(t) == 3 && std::get<1>(t) >= textured_cases)) {
+                std::printf("error: span kind %d case %d is not in this tool's list of the span "
+                            "table (specialised_spans)\n", std::get<0>(t), std::get<1>(t));
+                missing++;
+            }
         for (const auto &t : all)
             if (!g_used.count(t)) {
                 std::printf("error: no file selects span kind %d case %d format %d\n",

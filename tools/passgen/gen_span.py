@@ -6,8 +6,10 @@ requires each to be selected) compares it byte for byte with the general span.
 
 Per colour format (rgb565 rgb565be rgba8888 xrgb8888) and depth buffer (none, 16, 24
 bits): smooth opaque, SRC_ALPHA blending and additive blending (the depth test on when
-there is a depth buffer), stencil with depth (depth files), and in the files without
-depth the textured spans: RGBA8888 and RGB565 textures, NEAREST and LINEAR, MODULATE.
+there is a depth buffer), stencil with depth, a depth pre-pass with the colour mask off
+(depth files), a stencil-only pass with the colour mask off (every file), and in the
+files without depth the textured spans: RGBA8888 and RGB565 textures, NEAREST and
+LINEAR, MODULATE.
 Run from the project root:  tools/passgen/gen_span.py [--out tests/passes]
 """
 import argparse
@@ -113,7 +115,35 @@ def write(outdir, fmt, depth):
         L += ["stencil_func equal 1 1", "stencil_op keep keep keep"]
         L += [l.replace("v 1.0625 1.125", "v 5.0625 1.125") for l in tri_pair(0.125, 0.875, 1)]
         L += ["disable stencil_test", "disable depth_test"]
-    else:
+        L += ["", "pass depth_prepass",
+              "note A depth pre-pass: the colour mask off with depth LESS (the fast span that",
+              "note writes depth alone), then the colour on with depth EQUAL over the same",
+              "note triangles and a pair behind them (smooth colour to 1 LSB)."]
+        L += tolerance(fmt, "opaque")
+        L += background() + ["shade_model smooth", "enable depth_test", "depth_func less",
+                             "color_mask 0 0 0 0"]
+        L += tri_pair(0.25, 0.5, 1)
+        L += ["color_mask 1 1 1 1", "depth_func equal"]
+        L += tri_pair(0.25, 0.5, 1)
+        L += [l.replace("v 1.0625 1.125", "v 5.0625 1.125") for l in tri_pair(0.375, 0.75, 1)]
+        L += ["depth_func less", "disable depth_test"]
+    L += ["", "pass stencil_only",
+          "note The colour mask off with stencil ALWAYS and REPLACE%s (the fast span that"
+          % (" on depth pass, depth LESS" if depth else ""),
+          "note tests and writes stencil%s alone), then the colour on where the stencil is 1"
+          % (" and depth" if depth else ""),
+          "note (smooth colour to 1 LSB)."]
+    L += tolerance(fmt, "stencil")
+    L += background() + ["shade_model smooth"] + (["enable depth_test", "depth_func less"] if depth else [])
+    L += ["enable stencil_test", "stencil_func always 1 1", "stencil_op keep keep replace",
+          "color_mask 0 0 0 0"]
+    L += tri_pair(0.25, 0.5, 1)
+    L += ["color_mask 1 1 1 1", "stencil_func equal 1 1", "stencil_op keep keep keep"]
+    if depth:
+        L += ["depth_func always"]
+    L += [l.replace("v 1.0625 1.125", "v 5.0625 1.125") for l in tri_pair(0.125, 0.875, 1)]
+    L += ["disable stencil_test", "disable depth_test"]
+    if not depth:
         for tex in ("t8888", "t565"):
             for filt in ("nearest", "linear"):
                 L += ["", "pass tex_%s_%s" % (tex[1:], filt),
