@@ -70,7 +70,8 @@ typedef struct fx_stencil_draw {
 /* What one draw call needs from the context, prepared once per draw (fx_raster_begin). */
 typedef struct fx_raster {
     uint8_t span_kind;          /* FX_SPAN_* */
-    uint8_t fast_case;          /* FX_SPAN_FAST: depth class * 3 + blend class */
+    uint8_t fast_case;          /* FX_SPAN_FAST: the case of the span table */
+    uint8_t fast_persp;         /* FX_SPAN_FAST: the case divides per pixel too */
     uint32_t key;               /* FX_KEY_* bits of the state */
     uint8_t *color;             /* first byte of memory row 0 */
     uint8_t *depth;

@@ -83,8 +83,10 @@ static void fx_pick_span(fx_raster *r, uint32_t key, int force_general)
         r->span_kind = FX_SPAN_FILL;
         return;
     }
-    if (fx_fast_format(key & FX_KEY_FORMAT_MASK))
+    if (fx_fast_format(key & FX_KEY_FORMAT_MASK)) {
         fx_choose(r, FX_SPAN_FAST, fx_fast_case(depth_bits, blend, stencil, 0));
+        r->fast_persp = (uint8_t)FX_FAST_PERSP(depth_bits, blend, 0u);
+    }
 }
 
 static uint32_t fx_blend_class(const fx_state *s)

@@ -99,6 +99,11 @@
 #endif
 #define FX_FAST_CASES(X) FX_FAST_PLAIN_CASES(X) FX_FAST_STENCIL_CASES(X) FX_FAST_EXTRA_CASES(X)
 
+/* The fast cases that also take runs divided per pixel (smooth colour under
+ * perspective, fx_frag_run.persp): with depth, opaque, no extras; in their run-time
+ * depth function instance only, so the others' loops carry no q. */
+#define FX_FAST_PERSP(d, b, e) ((d) != 0 && (b) == FX_BLEND_NONE && !(e))
+
 #define FX_CASE_NAME(name, d, b, s, e) name,
 enum fx_fast_case { FX_FAST_CASES(FX_CASE_NAME) FX_FAST_CASE_COUNT };
 

@@ -116,6 +116,17 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
         rgba[k] = (uint8_t)((in.previous[k] + 128u) >> 8);
 }
 
+/* The reciprocal of a pixel's q (fx_frag_run.persp), and the colours times q divided by
+ * it into pc, held to [0, 1] (centres off the exact triangle), or copied (flat): one copy
+ * for the general span and the fast spans that divide. */
+static uint32_t fx_persp_colours(const int32_t c[4], uint32_t q, int smooth, int32_t pc[4])
+{
+    uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q), k;
+    for (k = 0; k < 4; k++)
+        pc[k] = smooth ? fx_clamp32(fx_persp_value(c[k], rq), 0, FX_C_MAX) : c[k];
+    return rq;
+}
+
 /* Handles every state.  Out of line: fx_span, through which the specialised spans are
  * reached, keeps a small frame. */
 static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *run)
@@ -137,11 +148,9 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
     for (i = 0; i < run->n; i++) {
         if (run->persp) {
             /* the values of this pixel: the stepped ones over q */
-            uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
             int32_t pc[4];
             uint32_t pu[FX_TEXTURE_UNITS], pv[FX_TEXTURE_UNITS];
-            for (k = 0; k < 4; k++)   /* held to [0, 1]: centres off the exact triangle */
-                pc[k] = r->smooth ? fx_clamp32(fx_persp_value(c[k], rq), 0, FX_C_MAX) : c[k];
+            uint32_t rq = fx_persp_colours(c, q, r->smooth, pc);
             for (k = 0; k < FX_TEXTURE_UNITS; k++) {
                 pu[k] = (uint32_t)fx_persp_value((int32_t)u[k], rq);
                 pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
@@ -212,11 +221,12 @@ static FX_ALWAYS_INLINE uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32
 
 #if FX_CFG_FAST_SPANS >= 1
 /* func: a depth function as a constant (FX_CMP_*, with write the depth write mask), or
- * FX_CMP_RUNTIME to read both from the raster once per run. */
+ * FX_CMP_RUNTIME to read both from the raster once per run.  persp_ok: the run may be
+ * divided per pixel (FX_FAST_PERSP), its colours then as fx_span_general divides them. */
 static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag_run *run,
                                                fx_format f, uint32_t depth_bits, uint32_t blend,
                                                uint32_t stencil, uint32_t extras, uint32_t func,
-                                               uint32_t write)
+                                               uint32_t write, uint32_t persp_ok)
 {
     uint32_t row = (uint32_t)(r->height - 1 - run->y);
     uint8_t *crow = r->color + row * r->color_stride;
@@ -226,6 +236,7 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
     int32_t c[4], dc[4], x = run->x, end = run->x + run->n, fog = run->fog;
     uint8_t depth_func = func == FX_CMP_RUNTIME ? r->depth_func : (uint8_t)func;
     uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
+    uint32_t persp = persp_ok ? run->persp : 0u, q = run->q, dq = run->dq;
     uint8_t rgba[4];
     /* written out: as a loop GCC copies them through the stack */
     c[0] = run->c[0];
@@ -238,6 +249,12 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
     dc[3] = run->dc[3];
     for (; x < end; x++) {
         int live = 1;
+        const int32_t *col = c;
+        int32_t pc[4];
+        if (persp) {
+            (void)fx_persp_colours(c, q, 1, pc);
+            col = pc;
+        }
         if (extras) {
             /* the colour first: the alpha test rejects before depth and stencil */
 #if FX_FAST_FOG
@@ -255,10 +272,10 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
         if (blend == FX_BLEND_NO_COLOR) {
             /* stencil and depth only */
         } else if (live && !extras && !blend && fx_bytes_per_pixel(f) == 2u) {
-            fx_store565(f, crow + 2 * x, fx_pack565_c(c));
+            fx_store565(f, crow + 2 * x, fx_pack565_c(col));
         } else if (live) {
             if (!extras)
-                fx_rgba8_of(c, rgba);
+                fx_rgba8_of(col, rgba);
             if (blend) {
                 uint8_t dst[4];
                 fx_pixel_load(f, crow, x, dst);
@@ -270,32 +287,45 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
             fx_pixel_store(f, crow, x, rgba);
         }
         z += dz;
-        c[0] += dc[0];
-        c[1] += dc[1];
-        c[2] += dc[2];
-        c[3] += dc[3];
+        q += dq;
+        if (persp_ok) {
+            /* modulo 2^32, as fx_span_general: colours times q reach 2^30 */
+            c[0] = (int32_t)((uint32_t)c[0] + (uint32_t)dc[0]);
+            c[1] = (int32_t)((uint32_t)c[1] + (uint32_t)dc[1]);
+            c[2] = (int32_t)((uint32_t)c[2] + (uint32_t)dc[2]);
+            c[3] = (int32_t)((uint32_t)c[3] + (uint32_t)dc[3]);
+        } else {
+            /* colours in [0, 1] and one step past them: signed, so GCC folds the
+             * packing's rounding into the accumulators */
+            c[0] += dc[0];
+            c[1] += dc[1];
+            c[2] += dc[2];
+            c[3] += dc[3];
+        }
         if (extras)
             fog += run->dfog;
     }
 }
 
 /* The template's instances: the plain depth cases also get the two usual depth tests,
- * LESS and LEQUAL with writes, with the comparison folded into the loop. */
+ * LESS and LEQUAL with writes, with the comparison folded into the loop, for runs not
+ * divided per pixel. */
 static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run *run, fx_format f,
                                           uint32_t depth_bits, uint32_t blend, uint32_t stencil,
                                           uint32_t extras)
 {
-    if (depth_bits != 0 && !stencil && !extras && r->depth_write) {
+    if (depth_bits != 0 && !stencil && !extras && r->depth_write && !run->persp) {
         if (r->depth_func == FX_CMP_LESS) {
-            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1);
+            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1, 0);
             return;
         }
         if (r->depth_func == FX_CMP_LEQUAL) {
-            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LEQUAL, 1);
+            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LEQUAL, 1, 0);
             return;
         }
     }
-    fx_span_fast_loop(r, run, f, depth_bits, blend, stencil, extras, FX_CMP_RUNTIME, 0);
+    fx_span_fast_loop(r, run, f, depth_bits, blend, stencil, extras, FX_CMP_RUNTIME, 0,
+                      FX_FAST_PERSP(depth_bits, blend, extras));
 }
 
 #if FX_FAST_EXTRAS
@@ -352,8 +382,10 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
 void fx_span(const fx_raster *r, const fx_frag_run *run)
 {
     uint8_t kind = r->span_kind;   /* fills never get here: raster.c writes them whole */
-    /* divided per pixel: the textured spans of flat triangles, else the general span */
-    if (run->persp && (kind != FX_SPAN_TEXTURED || r->smooth))
+    /* divided per pixel: the textured spans of flat triangles, the fast cases that take
+     * it (FX_FAST_PERSP), else the general span */
+    if (run->persp && !(kind == FX_SPAN_TEXTURED && !r->smooth) &&
+        !(kind == FX_SPAN_FAST && r->fast_persp))
         kind = FX_SPAN_GENERAL;
     switch (kind) {
 #if FX_CFG_FAST_SPANS >= 1
