@@ -319,24 +319,28 @@ static int fx_persp_applies(const fx_tri *t)
 }
 
 /* Plane k through the vertex values a, times q_k >> FX_PERSP_SHIFT under perspective. */
-static FX_ALWAYS_INLINE void fx_plane_of(fx_tri *t, const fx_plane_geom *g, uint32_t k, const int64_t a[3])
+static void fx_plane_of(fx_tri *t, const fx_plane_geom *g, uint32_t k, const int64_t a[3])
 {
     int64_t b[3];
     uint32_t i;
+    if (!t->persp) {
+        fx_plane_init(t, g, k, a[0], a[1], a[2]);
+        return;
+    }
     for (i = 0; i < 3; i++)
-        b[i] = t->persp ? fx_shr64(a[i] * t->q[i], FX_PERSP_SHIFT) : a[i];
+        b[i] = fx_shr64(a[i] * t->q[i], FX_PERSP_SHIFT);
     fx_plane_init(t, g, k, b[0], b[1], b[2]);
 }
 
-/* The colour (smooth), texel coordinate and, under perspective, q planes; 0 with none
- * set where texel coordinates exceed what planes hold (differences of 2^31, or 2^13
- * texels under perspective: FX_PERSP_SHIFT), which the knots take in 64 bits. */
-static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
+/* The texel coordinates of the sampling units' vertices (t->texel); 0 where they exceed
+ * what planes hold (differences of 2^31, or 2^13 texels under perspective:
+ * FX_PERSP_SHIFT), which the knots take in 64 bits. */
+static int fx_vertex_texels(fx_tri *t)
 {
     const fx_raster *r = t->r;
-    int64_t (*val)[3] = t->texel, a[3];
+    int64_t (*val)[3] = t->texel;
     const int64_t lim = (int64_t)1 << (t->persp ? 29 : 45), dlim = (int64_t)1 << 31;
-    uint32_t u, k, c;
+    uint32_t u, k;
     for (u = 0; u < 2 * FX_TEXTURE_UNITS; u++) {
         const fx_texture *tex = &r->st->unit[u / 2].tex;
         if (!(r->texturing & (1u << (u / 2))))
@@ -347,16 +351,33 @@ static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
                 return 0;
         }
     }
+    return 1;
+}
+
+/* The colour (smooth), texel coordinate and, under perspective, q planes; 0 with none
+ * set where texel coordinates exceed what planes hold (fx_vertex_texels). */
+static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
+{
+    const fx_raster *r = t->r;
+    int64_t a[3];
+    uint32_t u, c;
+    if (r->texturing && !fx_vertex_texels(t))
+        return 0;
     if (t->persp)
         fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
     for (c = 0; c < t->colours; c++) {
-        for (k = 0; k < 3; k++)
-            a[k] = t->rgba[k][c];
+        if (!t->persp) {   /* the common case without the copies */
+            fx_plane_init(t, g, FX_PL_C + c, t->rgba[0][c], t->rgba[1][c], t->rgba[2][c]);
+            continue;
+        }
+        a[0] = t->rgba[0][c];
+        a[1] = t->rgba[1][c];
+        a[2] = t->rgba[2][c];
         fx_plane_of(t, g, FX_PL_C + c, a);
     }
-    for (u = 0; u < 2 * FX_TEXTURE_UNITS; u++)
+    for (u = 0; u < 2 * FX_TEXTURE_UNITS && r->texturing; u++)
         if (r->texturing & (1u << (u / 2)))
-            fx_plane_of(t, g, FX_PL_U + u, val[u]);
+            fx_plane_of(t, g, FX_PL_U + u, t->texel[u]);
     return 1;
 }
 
@@ -399,7 +420,8 @@ static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_
     if (r->depth_test) {
         int64_t z[3];
         for (k = 0; k < 3; k++)
-            z[k] = fx_depth_units(r->depth_bits, (int32_t)fx_offset_z(v[k]->z, zoff));
+            z[k] = fx_depth_units(r->depth_bits,
+                                  zoff != 0 ? (int32_t)fx_offset_z(v[k]->z, zoff) : v[k]->z);
         fx_plane_init(t, g, FX_PL_Z, z[0], z[1], z[2]);
     }
     if (r->span_kind == FX_SPAN_FILL) {   /* a constant colour: no plane is needed */
