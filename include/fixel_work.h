@@ -178,10 +178,10 @@ typedef struct fx_plane {
     int32_t step;
 } fx_plane;
 
-/* The geometry a triangle's planes share: vertices 1 and 2 minus vertex 0 (below 2^23
- * after normalisation), the area's reciprocal mantissa and the shift that turns a
- * numerator times it into a gradient per pixel with FX_PLANE_FRAC bits, and the
- * reference pixel's centre minus vertex 0. */
+/* The geometry a triangle's planes share: vertices 1 and 2 minus vertex 0 (normalised
+ * below 2^23, or whole for the knots' weight planes), the area's reciprocal mantissa
+ * and the shift that turns a numerator times it into a gradient per pixel with
+ * FX_PLANE_FRAC bits, and the reference pixel's centre minus vertex 0. */
 typedef struct fx_plane_geom {
     int32_t dx1, dy1, dx2, dy2;
     uint32_t recip;               /* floor((2^63 - 1) / (area >> e)), area >> e in [2^31, 2^32) */

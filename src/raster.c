@@ -133,11 +133,15 @@ static int fx_tri_nonlinear(const fx_tri *t)
 /* Gradients are held to 2^46 (2^30 units per pixel): only slivers thinner than 2^-14
  * pixel reach it, and their values stay in int64 however far the row reaches. */
 #define FX_GRAD_MAX ((int64_t)1 << 46)
+/* Position deltas are normalised below 2^23 for the value planes (attribute differences
+ * below 2^32 times them stay below 2^56) and kept whole for the knots' weight planes
+ * (below 2^31 in the guard band; a weight plane's numerator is 2^30 times one delta). */
 #define FX_DELTA_BITS 23
+#define FX_WEIGHT_DELTA_BITS 31
 #define FX_VTX_ONE ((int32_t)1 << FX_VTX_FRAC)   /* a pixel in window coordinates */
 
 
-/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^57, r < 2^32). */
+/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^62, r < 2^32). */
 static FX_ALWAYS_INLINE int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
 {
     uint64_t m = n < 0 ? (uint64_t)-n : (uint64_t)n, q;
@@ -161,9 +165,11 @@ static int64_t fx_abs64(int64_t v)
 }
 
 /* The plane geometry of a counter-clockwise triangle from positions px, py (FX_VTX_FRAC
- * bits, within the guard band: differences below 2^31); 0 when its area there is not
- * positive (the snapped triangle's is). */
-static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[3])
+ * bits, within the guard band: differences below 2^31), the deltas shifted below
+ * 2^bits_max (at most 31: the area's products stay below 2^62); 0 when its area there
+ * is not positive (the snapped triangle's is). */
+static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[3],
+                        int32_t bits_max)
 {
     int32_t d[4], s, e, k, bits;
     uint32_t m = 0;
@@ -176,7 +182,7 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
     for (k = 0; k < 4; k++)
         m |= d[k] < 0 ? (uint32_t)-d[k] : (uint32_t)d[k];
     bits = fx_bit_length64((int64_t)m);
-    s = bits > FX_DELTA_BITS ? bits - FX_DELTA_BITS : 0;
+    s = bits > bits_max ? bits - bits_max : 0;
     g->dx1 = fx_shr32(d[0], (unsigned)s);
     g->dy1 = fx_shr32(d[1], (unsigned)s);
     g->dx2 = fx_shr32(d[2], (unsigned)s);
@@ -373,12 +379,12 @@ static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_
         py[k] = v[k]->y;
         if (v[k]->w < wmin) wmin = v[k]->w;
     }
-    if (!fx_geom_init(g, px, py)) {
+    if (!fx_geom_init(g, px, py, FX_DELTA_BITS)) {
         for (k = 0; k < 3; k++) {
             px[k] = X[k] * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
             py[k] = Y[k] * (1 << (FX_VTX_FRAC - FX_SUBPIXEL_BITS));
         }
-        (void)fx_geom_init(g, px, py);   /* the snapped area is positive */
+        (void)fx_geom_init(g, px, py, FX_DELTA_BITS);   /* the snapped area is positive */
     }
     t->ri = fx_shr32(px[0], FX_VTX_FRAC);
     t->rj = g->rj;
@@ -414,6 +420,13 @@ static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_
         t->persp = 0;
         t->nonlinear = 1;
     }
+    /* The knots' weights from the whole deltas: 23 bits of a triangle 10000 pixels wide
+     * place its vertices to 1/256 pixel, and just below a far edge, where the perspective
+     * weights change fastest, that moved texel coordinates by half a texel
+     * (test_grazing_texcoords in tests/unit/test_raster.c).  A sliver whose area the whole
+     * deltas take away keeps the geometry it had. */
+    if (!fx_geom_init(g, px, py, FX_WEIGHT_DELTA_BITS))
+        (void)fx_geom_init(g, px, py, FX_DELTA_BITS);
     fx_plane_init(t, g, FX_PL_L1, 0, (int64_t)1 << 30, 0);
     fx_plane_init(t, g, FX_PL_L2, 0, 0, (int64_t)1 << 30);
 }
@@ -434,15 +447,21 @@ static int64_t fx_weight_clamp(int64_t w)
     return w > lim ? lim : (w < -lim ? -lim : w);
 }
 
-/* b / sum as 0.30 through r = 2^60 / sum, clamped.  |b| < 2^32 (l < 2^31, q <= 2^30);
- * b * r overflows only where |b| >= 2 sum, and there the quotient is beyond 2^31 - 12,
- * so the clamp's value is known without it.  Out of line: one copy for both weights. */
+/* Knot values are rounded to nearest, not floored: a value exact in exact arithmetic (a
+ * pixel centre on a texel boundary) is then not biased a unit below it, which sent
+ * NEAREST samples at such ties to the texel below (tex_perspective.pass). */
+#define FX_HALF_30 ((int64_t)1 << 29)
+
+/* b / sum as 0.30 through r = 2^60 / sum, rounded, clamped.  |b| < 2^32 (l < 2^31,
+ * q <= 2^30); b * r overflows only where |b| >= 2 sum, and there the quotient is beyond
+ * 2^31 - 12, so the clamp's value is known without it.  Out of line: one copy for both
+ * weights. */
 static FX_NOINLINE int64_t fx_persp_weight(int64_t b, int64_t sum, int64_t r)
 {
     const int64_t lim = ((int64_t)1 << 30) - 1;
     if (b >= 2 * sum) return lim;
     if (b <= -2 * sum) return -lim;
-    return fx_weight_clamp(fx_shr64(b * r, 30));
+    return fx_weight_clamp(fx_shr64(b * r + FX_HALF_30, 30));
 }
 
 /* Weights from the linear barycentric weights l1, l2 (0.30) of a point.  Points off the
@@ -470,15 +489,16 @@ static void fx_weights_at(const fx_tri *t, int64_t l1, int64_t l2, fx_weights *w
     }
 }
 
-/* base + (d1 w1 + d2 w2) / 2^30, floored, for |d| < 2^32 and weights from
+/* base + (d1 w1 + d2 w2) / 2^30, rounded (halves up), for |d| < 2^32 and weights from
  * fx_weights_at (within [-2^29, 1.5 * 2^30]): each product is below 1.5 * 2^62 but
  * their sum may not be, so the two are shifted apart and their low 30 bits added
- * separately (exactly the floor of the whole sum). */
+ * separately with the half (exactly the whole sum rounded). */
 static int64_t fx_lerp2(int64_t base, int64_t d1, int64_t d2, int64_t w1, int64_t w2)
 {
     const int64_t low = ((int64_t)1 << 30) - 1;
     int64_t p1 = d1 * w1, p2 = d2 * w2;
-    return base + fx_shr64(p1, 30) + fx_shr64(p2, 30) + (((p1 & low) + (p2 & low)) >> 30);
+    return base + fx_shr64(p1, 30) + fx_shr64(p2, 30) +
+           (((p1 & low) + (p2 & low) + FX_HALF_30) >> 30);
 }
 
 static int64_t fx_attr(const fx_weights *w, int32_t a0, int32_t a1, int32_t a2)

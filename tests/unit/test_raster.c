@@ -1,5 +1,6 @@
 /* Rasterizer: fill rule against a brute-force edge-function reference, watertight
  * meshes, attribute interpolation, depth invariance, fast span == general span. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -318,6 +319,101 @@ static void test_persp_recip(void)
     CHECK(worst_num * 16777216u <= worst_den);
 }
 
+/* A grazing perspective floor as a clipped scene gives it: two near vertices 8000
+ * pixels off to the sides and below, the far edge across the window's top rows, w 256
+ * times larger there (a knot triangle).  Just below the far edge u changes by tens of
+ * texels per row, so far vertices placed 1/512 pixel off (what 23-bit position deltas
+ * left of an 8000-pixel triangle) moved the samples of the top row by 16 LSB.  The
+ * texture is a 2-texel black and white LINEAR REPEAT ramp: 255 per texel of u.  Every
+ * drawn pixel is compared with GL's perspective-correct u from the exact window
+ * positions, sampled in double precision; fixel's own budget (1/1024 texel of knot
+ * chord, 12-bit bilinear weights, the final rounding) stays within 1 LSB. */
+static void test_grazing_texcoords(void)
+{
+    static const uint8_t ramp[2] = { 0, 255 };
+    /* near left, near right, far right, far left: x, y, w in S15.16, s in texels / 2 */
+    static const int32_t corner[4][4] = {
+        { -524307157, -19705041, FX_ONE / 4, -9830400 },
+        { 524307157, -19705041, FX_ONE / 4, 9830400 },
+        { 3939512, 2673869, 64 * FX_ONE, 2621440 },
+        { 281805, 2673869, 64 * FX_ONE, -2621440 },
+    };
+    static const int tri[2][3] = { { 0, 1, 2 }, { 0, 2, 3 } };
+    fx_context ctx;
+    fx_texture tex;
+    fx_window_vertex wv[6];
+    int k, px, py, drawn = 0, worst = 0, worst_x = 0, worst_y = 0;
+    setup(&ctx, FX_RGBA8888);
+    CHECK_EQ(fx_texture_init(&tex, FX_L8, 2, 1, ramp, sizeof ramp), FX_NO_ERROR);
+    CHECK_EQ(fx_texture_filter(&tex, FX_LINEAR, FX_LINEAR), FX_NO_ERROR);
+    CHECK_EQ(fx_texture_wrap(&tex, FX_REPEAT, FX_REPEAT), FX_NO_ERROR);
+    fx_bind_texture(&ctx, &tex);
+    fx_tex_env(&ctx, FX_TEXTURE_ENV_MODE, FX_REPLACE);
+    fx_enable(&ctx, FX_TEXTURE_2D);
+    memset(wv, 0, sizeof wv);
+    for (k = 0; k < 6; k++) {
+        const int32_t *c = corner[tri[k / 3][k % 3]];
+        wv[k].x = c[0];
+        wv[k].y = c[1];
+        wv[k].w = c[2];
+        wv[k].z = FX_ONE / 2;
+        wv[k].tex[0][0] = c[3];
+        wv[k].tex[0][3] = FX_ONE;
+        wv[k].rgba[3] = 255;
+    }
+    fx_draw_window(&ctx, FX_TRIANGLES, wv, 6);
+    CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
+    for (py = 0; py < H; py++)
+        for (px = 0; px < W; px++) {
+            const uint8_t *p = color_mem + ((H - 1 - py) * W + px) * 4;
+            double X = px + 0.5, Y = py + 0.5, num = 0, den = 0, u, us, a, expect;
+            const int *t;
+            int err, i0;
+            if (p[3] == 0)
+                continue;   /* cleared to 0: not drawn */
+            /* the triangle holding the centre (the diagonal's pixels belong to one) */
+            for (t = tri[0]; t <= tri[1]; t += 3) {
+                double l[3], area = 0;
+                int inside = 1;
+                for (k = 0; k < 3; k++) {
+                    const int32_t *a0 = corner[t[(k + 1) % 3]], *a1 = corner[t[(k + 2) % 3]];
+                    double x0 = a0[0] / 65536.0, y0 = a0[1] / 65536.0;
+                    double x1 = a1[0] / 65536.0, y1 = a1[1] / 65536.0;
+                    l[k] = (x1 - x0) * (Y - y0) - (y1 - y0) * (X - x0);
+                    area += l[k];
+                }
+                for (k = 0; k < 3; k++) {
+                    l[k] /= area;
+                    inside &= l[k] >= -1e-9;
+                }
+                if (!inside && t == tri[0])
+                    continue;
+                for (k = 0; k < 3; k++) {
+                    const int32_t *c = corner[t[k]];
+                    num += l[k] / c[2] * (c[3] / 65536.0 * 2);
+                    den += l[k] / c[2];
+                }
+                break;
+            }
+            u = num / den;
+            us = u - 0.5;
+            i0 = (int)floor(us);
+            a = us - i0;
+            expect = 255.0 * ((i0 & 1) ? 1.0 - a : a);
+            err = abs(p[0] - (int)floor(expect + 0.5));
+            drawn++;
+            if (err > worst) {
+                worst = err;
+                worst_x = px;
+                worst_y = py;
+            }
+        }
+    printf("grazing floor: %d pixels, worst %d LSB at (%d, %d) (limit 1)\n", drawn, worst,
+           worst_x, worst_y);
+    CHECK(drawn > 40 * W);
+    CHECK(worst <= 1);
+}
+
 int main(void)
 {
     test_persp_recip();
@@ -327,5 +423,6 @@ int main(void)
     test_depth_invariance();
     test_fast_equals_general();
     test_depth16_units();
+    test_grazing_texcoords();
     return CHECK_END(__FILE__);
 }

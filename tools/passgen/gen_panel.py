@@ -182,17 +182,10 @@ class PassFile(passlib.PassFile):
 # (tools/harness/run-conformance -v), measured on every panel file; see set_tolerances().
 TOLERANCES = {}
 
-# Measured with tools/harness/run-conformance -v at every size (commit named in the notes):
-# per size, for the aa pass the pixels over 1 LSB on softpipe (where the floor, softpipe
-# against llvmpipe, has a coverage pixel of its own), and for the floor pass, per driver,
-# fixel's largest error and its pixels over 1 LSB.
-MEASURED_AT = "8389b78 and cdd0857"
+# Measured with tools/harness/run-conformance -v at every size: for the aa pass, per size,
+# the pixels over 1 LSB on softpipe (where the floor, softpipe against llvmpipe, has a
+# coverage pixel of its own).
 AA_SOFTPIPE_OVER = {(480, 320): 1}
-FLOOR_FIGURES = {
-    # (w, h): (softpipe max, softpipe px > 1, llvmpipe max, llvmpipe px > 1)
-    (320, 240): (26, 60, 26, 62), (240, 240): (7, 8, 7, 10), (135, 240): (3, 1, 3, 1),
-    (480, 320): (24, 80, 24, 85), (160, 128): (34, 18, 34, 17), (800, 480): (8, 44, 8, 50),
-}
 
 
 def set_tolerances():
@@ -212,19 +205,12 @@ def set_tolerances():
             "note Tolerance 1 LSB on llvmpipe: it rounds s fs and d fd separately (rule 9; the",
             "note floor is 1 LSB on every fractional cell); softpipe identical.",
             "tolerance max=1 driver=llvmpipe"]
-        smax, sover, lmax, lover = FLOOR_FIGURES[(w, h)]
         TOLERANCES[name + ":floor"] = [
-            "note Tolerance 1 LSB (the floor: the drivers agree within 1 LSB everywhere) and,",
-            "note beyond the floor, fixel's own seam pixels on the far rows, measured at",
-            "note %s:" % MEASURED_AT,
-            "note max %d on %d px over 1 LSB (softpipe), max %d on %d px (llvmpipe).  The same" % (
-                smax, sover, lmax, lover),
-            "note rows differ when the clipped polygons are given as exact window vertices,",
-            "note so it is the rasterizer's interpolation across triangles with vertices far",
-            "note off-screen, not the matrices (docs/raster.md, matrix precision).",
-            "tolerance max=1",
-            "tolerance over=%d driver=softpipe" % sover,
-            "tolerance over=%d driver=llvmpipe" % lover]
+            "note Tolerance 1 LSB: the floor (the drivers agree within 1 LSB everywhere).  The",
+            "note seam on the far rows is where it is tight: there u changes by tens of texels",
+            "note per row, and the near-plane cuts put vertices on the guard band, 10240 pixels out,",
+            "note whose position deltas the knots' weights keep whole (docs/raster.md, knots).",
+            "tolerance max=1"]
 
 
 # ---- the passes ---------------------------------------------------------------------------
