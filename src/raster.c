@@ -19,6 +19,7 @@
  */
 #include "fx_span.h"
 #include "fx_pixel.h"
+#include "fx_rows.h"
 
 static int64_t fx_floor_div64(int64_t n, int64_t d) /* d > 0 */
 {
@@ -47,7 +48,7 @@ static int32_t fx_floor_div32(int32_t n, int32_t d) /* d > 0 */
  * and the first uncovered one before a right edge (excluded), so both sides share it.
  * N = dx (yc - yl) - dy (X0 + 128 - xl) relative to the pixel X0 of the lower end: below
  * 2^30 in 32 bits for a first row within 256 of yl and sides below 2^21, else in 64. */
-static void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t yu, int32_t row)
+void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t yu, int32_t row)
 {
     int32_t dx = xu - xl, dy = yu - yl, yc = 256 * row + 128;
     int32_t px0 = fx_shr32(xl, 8), den = 256 * dy, q;
@@ -68,16 +69,6 @@ static void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t
     w->step_q = fx_floor_div32(step, den);
     /* in [0, den): the product alone may pass 2^31 (|step|, den up to 2^30.3) */
     w->step_rem = (int32_t)((int64_t)step - (int64_t)w->step_q * den);
-}
-
-static void fx_walk_step(fx_walk *w)
-{
-    w->value += w->step_q;
-    w->rem -= w->step_rem;
-    if (w->rem < 0) {
-        w->rem += w->den;
-        w->value += 1;
-    }
 }
 
 /* The number of significant bits of v >= 0. */
@@ -146,8 +137,9 @@ static int fx_tri_nonlinear(const fx_tri *t)
 #define FX_SUBPIXEL_ONE ((int32_t)1 << FX_SUBPIXEL_BITS)   /* a pixel on the coverage grid */
 
 
-/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^62, r < 2^32). */
-static FX_ALWAYS_INLINE int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
+/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^62, r < 2^32).  Inlined at
+ * the compiler's choice: -O2 does, -Os keeps one copy. */
+static int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
 {
     uint64_t m = n < 0 ? (uint64_t)-n : (uint64_t)n, q;
     uint64_t hi = (m >> 32) * r, lo = (m & 0xFFFFFFFFu) * r;   /* m r = hi 2^32 + lo */
@@ -206,13 +198,6 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
     return 1;
 }
 
-/* v (FX_PLANE_FRAC extra bits) in the attribute's units, rounded to nearest: values the
- * vertices give exactly come out exactly, whichever way the reciprocal erred. */
-static int64_t fx_plane_round(int64_t v)
-{
-    return fx_shr64(v + ((int64_t)1 << (FX_PLANE_FRAC - 1)), FX_PLANE_FRAC);
-}
-
 /* Plane k through a0, a1, a2 (|a1 - a0|, |a2 - a0| < 2^32, |a| < 2^46). */
 static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0, int64_t a1,
                           int64_t a2)
@@ -228,62 +213,6 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
     /* |gx| <= 2^46 rounds to within +-2^30: every step fits int32 */
     p->step = fx_clamp64(fx_plane_round(p->gx), -((int32_t)1 << 30), (int32_t)1 << 30);
     t->planes |= 1u << k;
-}
-
-/* Plane k's value at pixel i of the current row, in the attribute's units, from its
- * edge value: |g d| < 2^60 for distances within the guard band.  i is the edge's
- * pixel but where the clip rectangle cuts the span or a knot lies inside it. */
-static FX_ALWAYS_INLINE int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
-{
-    const fx_plane *p = &t->plane[k];
-    int64_t v = p->edge;
-    if (i != t->ex)
-        v += p->gx * (int64_t)(i - t->ex);
-    return fx_plane_round(v);
-}
-
-/* The planes' edge values at pixel x of row y (the first row a scan draws), from the
- * formula. */
-static void fx_edges_start(fx_tri *t, int32_t x, int32_t y)
-{
-    uint32_t m = t->planes, k;
-    for (k = 0; m != 0; k++, m >>= 1)
-        if (m & 1u) {
-            fx_plane *p = &t->plane[k];
-            p->edge = p->base + p->gx * (int64_t)(x - t->ri) + p->gy * (int64_t)(y - t->rj);
-        }
-    t->ex = x;
-    t->edge_q = INT32_MIN;   /* no inc yet */
-}
-
-/* The planes' edge values one row up, at pixel x: the same integers as fx_edges_start
- * would give there, by exact additions (|gx| (x - ex) < 2^61 in the guard band).  q is
- * the left walk's whole step: a move of q or q + 1 pixels adds inc, or inc and gx. */
-static void fx_edges_up(fx_tri *t, int32_t x, int32_t q)
-{
-    uint32_t m;
-    int32_t dx = x - t->ex;
-    fx_plane *p;
-    t->ex = x;
-    if (q != t->edge_q) {
-        t->edge_q = q;
-        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
-            if (m & 1u)
-                p->inc = p->gy + p->gx * (int64_t)q;
-    }
-    if (dx == q) {
-        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
-            if (m & 1u)
-                p->edge += p->inc;
-    } else if (dx == q + 1) {
-        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
-            if (m & 1u)
-                p->edge += p->inc + p->gx;
-    } else {   /* the left walk was set up anew (the middle vertex's row) */
-        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
-            if (m & 1u)
-                p->edge += p->gy + p->gx * (int64_t)dx;
-    }
 }
 
 /* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
@@ -1004,6 +933,8 @@ static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0
 {
     if (r->span_kind == FX_SPAN_FILL)
         fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_FILL);
+    else if (fx_span_rows_take(r, t))
+        fx_span_rows(r, t, shortw, row0, rowm, row1);
     else
         fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_ANY);
 }

@@ -8,6 +8,7 @@
 #include "fx_span.h"
 #include "fx_pixel.h"
 #include "fx_depth.h"
+#include "fx_rows.h"
 
 /* ---- spans ---------------------------------------------------------------------- */
 
@@ -223,30 +224,32 @@ static FX_ALWAYS_INLINE uint8_t fx_blend_fast(uint32_t blend, uint32_t s, uint32
 /* func: a depth function as a constant (FX_CMP_*, with write the depth write mask), or
  * FX_CMP_RUNTIME to read both from the raster once per run.  persp_ok: the run may be
  * divided per pixel (FX_FAST_PERSP), its colours then as fx_span_general divides them. */
-static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag_run *run,
-                                               fx_format f, uint32_t depth_bits, uint32_t blend,
-                                               uint32_t stencil, uint32_t extras, uint32_t func,
-                                               uint32_t write, uint32_t persp_ok)
+/* The pixels [x, end) of memory row `row` (crow, drow its colour and depth rows) from
+ * the values at x (z, c) and their steps; run gives what only some cases read: fog, q
+ * (persp: 1 to divide) and the facing. */
+static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_run *run,
+                                            uint8_t *crow, uint8_t *drow, uint32_t row,
+                                            int32_t x, int32_t end, uint32_t z, uint32_t dz,
+                                            const int32_t cin[4], const int32_t dcin[4],
+                                            uint32_t persp, fx_format f, uint32_t depth_bits,
+                                            uint32_t blend, uint32_t stencil, uint32_t extras,
+                                            uint32_t func, uint32_t write, uint32_t persp_ok)
 {
-    uint32_t row = (uint32_t)(r->height - 1 - run->y);
-    uint8_t *crow = r->color + row * r->color_stride;
-    uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
     /* locals: the stores below could alias the run as far as the compiler knows */
-    uint32_t z = (uint32_t)run->z, dz = (uint32_t)run->dz;
-    int32_t c[4], dc[4], x = run->x, end = run->x + run->n, fog = run->fog;
+    int32_t c[4], dc[4], fog = extras ? run->fog : 0;
     uint8_t depth_func = func == FX_CMP_RUNTIME ? r->depth_func : (uint8_t)func;
     uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
-    uint32_t persp = persp_ok ? run->persp : 0u, q = run->q, dq = run->dq;
+    uint32_t q = persp_ok ? run->q : 0u, dq = persp_ok ? run->dq : 0u;
     uint8_t rgba[4];
     /* written out: as a loop GCC copies them through the stack */
-    c[0] = run->c[0];
-    c[1] = run->c[1];
-    c[2] = run->c[2];
-    c[3] = run->c[3];
-    dc[0] = run->dc[0];
-    dc[1] = run->dc[1];
-    dc[2] = run->dc[2];
-    dc[3] = run->dc[3];
+    c[0] = cin[0];
+    c[1] = cin[1];
+    c[2] = cin[2];
+    c[3] = cin[3];
+    dc[0] = dcin[0];
+    dc[1] = dcin[1];
+    dc[2] = dcin[2];
+    dc[3] = dcin[3];
     for (; x < end; x++) {
         int live = 1;
         const int32_t *col = c;
@@ -305,6 +308,20 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
         if (extras)
             fog += run->dfog;
     }
+}
+
+/* A run's pixels. */
+static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag_run *run,
+                                               fx_format f, uint32_t depth_bits, uint32_t blend,
+                                               uint32_t stencil, uint32_t extras, uint32_t func,
+                                               uint32_t write, uint32_t persp_ok)
+{
+    uint32_t row = (uint32_t)(r->height - 1 - run->y);
+    uint8_t *crow = r->color + row * r->color_stride;
+    uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
+    fx_fast_pixels(r, run, crow, drow, row, run->x, run->x + run->n, (uint32_t)run->z,
+                   (uint32_t)run->dz, run->c, run->dc, persp_ok ? run->persp : 0u, f,
+                   depth_bits, blend, stencil, extras, func, write, persp_ok);
 }
 
 /* The template's instances: the plain depth cases also get the two usual depth tests,
@@ -377,6 +394,128 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_8888)
 FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
 #undef FX_SPAN_FORMAT
 #endif
+#endif
+
+/* ---- row spans ------------------------------------------------------------------
+ * A linear triangle proven in range (fx_tri.in_range) whose fast case is opaque with a
+ * depth test LESS or LEQUAL with writes, or with no depth test, is drawn here whole: its
+ * rows walked as raster.c's fx_scan_rows walks them, each row's pixels by the template
+ * above inlined, so no row pays the run hand-off, the span dispatch or a call.  The
+ * values are the planes' as fx_emit_linear takes them: the same bytes.  In the speed
+ * builds only (FX_FAST_EXTRAS): at -Os GCC spills the pixel loop's accumulators in a
+ * function this large, which costs more than the rows save. */
+#if FX_FAST_EXTRAS
+static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk *shortw,
+                                          int32_t row0, int32_t rowm, int32_t row1, fx_format f,
+                                          uint32_t depth_bits, uint32_t func)
+{
+    const fx_frag_run *run = &r->work->run;   /* fx_run_start's constant colours */
+    const int32_t *upper = t->upper;
+    uint32_t colours = t->colours, row = (uint32_t)(r->height - 1 - row0);
+    uint8_t *crow = r->color + row * r->color_stride;
+    uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
+    int32_t c[4], dc[4], dz = depth_bits ? t->plane[FX_PL_Z].step : 0, y;
+    c[0] = run->c[0];
+    c[1] = run->c[1];
+    c[2] = run->c[2];
+    c[3] = run->c[3];
+    dc[0] = colours ? t->plane[FX_PL_C].step : 0;
+    dc[1] = colours ? t->plane[FX_PL_C + 1].step : 0;
+    dc[2] = colours ? t->plane[FX_PL_C + 2].step : 0;
+    dc[3] = colours == 4 ? t->plane[FX_PL_C + 3].step : 0;
+    for (y = row0; y < row1; y++, row--, crow -= r->color_stride) {
+        int32_t x0, x1, z = 0;
+        if (y == rowm) {
+            if (upper[3] <= upper[1])
+                return;
+            fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
+        }
+        if (t->planes != 0) {
+            if (y == row0)
+                fx_edges_start(t, t->left.value, y);
+            else
+                fx_edges_up(t, t->left.value, t->left.step_q);
+        }
+        x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
+        x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+        if (x0 < x1) {
+            if (depth_bits)
+                z = (int32_t)fx_plane_at(t, FX_PL_Z, x0);
+            if (colours) {
+                c[0] = (int32_t)fx_plane_at(t, FX_PL_C, x0);
+                c[1] = (int32_t)fx_plane_at(t, FX_PL_C + 1, x0);
+                c[2] = (int32_t)fx_plane_at(t, FX_PL_C + 2, x0);
+                if (colours == 4)
+                    c[3] = (int32_t)fx_plane_at(t, FX_PL_C + 3, x0);
+            }
+            fx_fast_pixels(r, run, crow, drow, row, x0, x1, (uint32_t)z, (uint32_t)dz, c, dc, 0u,
+                           f, depth_bits, FX_BLEND_NONE, 0, 0, func, func != FX_CMP_RUNTIME, 0);
+        }
+        if (depth_bits)
+            drow -= r->depth_stride;
+        fx_walk_step(&t->left);
+        fx_walk_step(&t->right);
+    }
+}
+
+/* The row cases of format f. */
+static FX_ALWAYS_INLINE void fx_rows_of_format(const fx_raster *r, fx_tri *t, fx_walk *shortw,
+                                               int32_t row0, int32_t rowm, int32_t row1,
+                                               fx_format f)
+{
+    uint32_t depth_bits = r->fast_case == FX_FAST_D16 ? 16u : 24u;
+    if (r->fast_case == FX_FAST_OPAQUE) {
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 0, FX_CMP_RUNTIME);
+        return;
+    }
+    if (r->depth_func == FX_CMP_LEQUAL) {
+        if (depth_bits == 16)
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LEQUAL);
+        else
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LEQUAL);
+        return;
+    }
+    if (depth_bits == 24) {
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LESS);
+        return;
+    }
+    fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LESS);
+}
+
+int fx_span_rows_take(const fx_raster *r, const fx_tri *t)
+{
+    int usual = r->depth_write && (r->depth_func == FX_CMP_LESS || r->depth_func == FX_CMP_LEQUAL);
+    if (r->span_kind != FX_SPAN_FAST || !t->in_range)
+        return 0;
+    return r->fast_case == FX_FAST_OPAQUE ||
+           ((r->fast_case == FX_FAST_D16 || r->fast_case == FX_FAST_D24) && usual);
+}
+
+void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
+                  int32_t row1)
+{
+    switch (r->color_format) {
+#if FX_FAST_FORMATS == 4
+    case FX_RGB565: fx_rows_of_format(r, t, shortw, row0, rowm, row1, FX_RGB565); break;
+    case FX_RGBA8888: fx_rows_of_format(r, t, shortw, row0, rowm, row1, FX_RGBA8888); break;
+    case FX_XRGB8888: fx_rows_of_format(r, t, shortw, row0, rowm, row1, FX_XRGB8888); break;
+#endif
+    default: fx_rows_of_format(r, t, shortw, row0, rowm, row1, FX_RGB565_BE); break;
+    }
+}
+#else
+int fx_span_rows_take(const fx_raster *r, const fx_tri *t)
+{
+    (void)r;
+    (void)t;
+    return 0;
+}
+
+void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
+                  int32_t row1)
+{
+    (void)r; (void)t; (void)shortw; (void)row0; (void)rowm; (void)row1;
+}
 #endif
 
 void fx_span(const fx_raster *r, const fx_frag_run *run)

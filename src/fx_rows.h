@@ -1,0 +1,95 @@
+/* The row walk of a triangle: its two edges stepped from row to row (fx_walk) and its
+ * attribute planes' values carried along the left edge (fx_plane.edge).  Shared by
+ * raster.c, which walks every triangle, and span.c's row spans (fx_span_rows), which
+ * draw the linear triangles of the commonest fast cases row after row in one function,
+ * with the same values, so the same bytes. */
+#ifndef FX_ROWS_H
+#define FX_ROWS_H
+
+#include "fx_internal.h"
+
+/* raster.c */
+void fx_walk_init(fx_walk *w, int32_t xl, int32_t yl, int32_t xu, int32_t yu, int32_t row);
+
+/* The walk one row up. */
+static inline void fx_walk_step(fx_walk *w)
+{
+    w->value += w->step_q;
+    w->rem -= w->step_rem;
+    if (w->rem < 0) {
+        w->rem += w->den;
+        w->value += 1;
+    }
+}
+
+/* v (FX_PLANE_FRAC extra bits) in the attribute's units, rounded to nearest: values the
+ * vertices give exactly come out exactly, whichever way the reciprocal erred. */
+static inline int64_t fx_plane_round(int64_t v)
+{
+    return fx_shr64(v + ((int64_t)1 << (FX_PLANE_FRAC - 1)), FX_PLANE_FRAC);
+}
+
+/* Plane k's value at pixel i of the current row, in the attribute's units, from its
+ * edge value: |g d| < 2^60 for distances within the guard band.  i is the edge's
+ * pixel but where the clip rectangle cuts the span or a knot lies inside it. */
+static FX_ALWAYS_INLINE int64_t fx_plane_at(const fx_tri *t, uint32_t k, int32_t i)
+{
+    const fx_plane *p = &t->plane[k];
+    int64_t v = p->edge;
+    if (i != t->ex)
+        v += p->gx * (int64_t)(i - t->ex);
+    return fx_plane_round(v);
+}
+
+/* The planes' edge values at pixel x of row y (the first row a scan draws), from the
+ * formula. */
+static inline void fx_edges_start(fx_tri *t, int32_t x, int32_t y)
+{
+    uint32_t m = t->planes, k;
+    for (k = 0; m != 0; k++, m >>= 1)
+        if (m & 1u) {
+            fx_plane *p = &t->plane[k];
+            p->edge = p->base + p->gx * (int64_t)(x - t->ri) + p->gy * (int64_t)(y - t->rj);
+        }
+    t->ex = x;
+    t->edge_q = INT32_MIN;   /* no inc yet */
+}
+
+/* The planes' edge values one row up, at pixel x: the same integers as fx_edges_start
+ * would give there, by exact additions (|gx| (x - ex) < 2^61 in the guard band).  q is
+ * the left walk's whole step: a move of q or q + 1 pixels adds inc, or inc and gx. */
+static inline void fx_edges_up(fx_tri *t, int32_t x, int32_t q)
+{
+    uint32_t m;
+    int32_t dx = x - t->ex;
+    fx_plane *p;
+    t->ex = x;
+    if (q != t->edge_q) {
+        t->edge_q = q;
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
+            if (m & 1u)
+                p->inc = p->gy + p->gx * (int64_t)q;
+    }
+    if (dx == q) {
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
+            if (m & 1u)
+                p->edge += p->inc;
+    } else if (dx == q + 1) {
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
+            if (m & 1u)
+                p->edge += p->inc + p->gx;
+    } else {   /* the left walk was set up anew (the middle vertex's row) */
+        for (m = t->planes, p = t->plane; m != 0; m >>= 1, p++)
+            if (m & 1u)
+                p->edge += p->gy + p->gx * (int64_t)dx;
+    }
+}
+
+/* span.c: the rows [row0, row1) of triangle t as fx_scan_rows draws them (shortw the
+ * short edge's walk, set up anew at row rowm), for the cases fx_span_rows_take says it
+ * takes. */
+int fx_span_rows_take(const fx_raster *r, const fx_tri *t);
+void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
+                  int32_t row1);
+
+#endif
