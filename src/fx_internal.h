@@ -183,6 +183,13 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 #define FX_ALWAYS_INLINE inline
 #define FX_NOINLINE
 #endif
+/* Forced inline where the build optimises for speed, the compiler's choice at -Os (one
+ * copy: the size profile's flash). */
+#if defined(__OPTIMIZE_SIZE__)
+#define FX_SPEED_INLINE inline
+#else
+#define FX_SPEED_INLINE FX_ALWAYS_INLINE
+#endif
 
 /* Floor shift of signed values (floor division by 2^n).  C99 leaves >> of a negative
  * value implementation-defined; GCC and Clang define it as the arithmetic shift, which

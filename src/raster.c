@@ -137,9 +137,8 @@ static int fx_tri_nonlinear(const fx_tri *t)
 #define FX_SUBPIXEL_ONE ((int32_t)1 << FX_SUBPIXEL_BITS)   /* a pixel on the coverage grid */
 
 
-/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^62, r < 2^32).  Inlined at
- * the compiler's choice: -O2 does, -Os keeps one copy. */
-static int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
+/* |n| r / 2^sh with n's sign, held to FX_GRAD_MAX (|n| < 2^62, r < 2^32). */
+static FX_SPEED_INLINE int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
 {
     uint64_t m = n < 0 ? (uint64_t)-n : (uint64_t)n, q;
     uint64_t hi = (m >> 32) * r, lo = (m & 0xFFFFFFFFu) * r;   /* m r = hi 2^32 + lo */
