@@ -51,6 +51,12 @@
  * test and fog case, and the textured spans. */
 #define FX_FAST_EXTRAS (FX_CFG_FAST_SPANS >= 2)
 #define FX_FAST_TEXTURED (FX_CFG_FAST_SPANS >= 1 && FX_CFG_TEXTURE)
+/* The row spans (span.c, fx_span_rows): with the fast spans, except at -Os. */
+#if FX_CFG_FAST_SPANS >= 1 && !defined(__OPTIMIZE_SIZE__)
+#define FX_ROW_SPANS 1
+#else
+#define FX_ROW_SPANS 0
+#endif
 
 /* The fast spans (span.c's fx_span_fast), per colour format:
  * X(case name, depth bits, blend class, stencil test, extras).  depth bits 0: no depth

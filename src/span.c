@@ -401,10 +401,10 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
  * depth test LESS or LEQUAL with writes, or with no depth test, is drawn here whole: its
  * rows walked as raster.c's fx_scan_rows walks them, each row's pixels by the template
  * above inlined, so no row pays the run hand-off, the span dispatch or a call.  The
- * values are the planes' as fx_emit_linear takes them: the same bytes.  In the speed
- * builds only (FX_FAST_EXTRAS): at -Os GCC spills the pixel loop's accumulators in a
- * function this large, which costs more than the rows save. */
-#if FX_FAST_EXTRAS
+ * values are the planes' as fx_emit_linear takes them: the same bytes.  Not at -Os
+ * (FX_ROW_SPANS): there GCC spills the pixel loop's accumulators in a function this
+ * large, which costs more than the rows save. */
+#if FX_ROW_SPANS
 static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk *shortw,
                                           int32_t row0, int32_t rowm, int32_t row1, fx_format f,
                                           uint32_t depth_bits, uint32_t func)
@@ -463,23 +463,23 @@ static FX_ALWAYS_INLINE void fx_rows_of_format(const fx_raster *r, fx_tri *t, fx
                                                int32_t row0, int32_t rowm, int32_t row1,
                                                fx_format f)
 {
-    uint32_t depth_bits = r->fast_case == FX_FAST_D16 ? 16u : 24u;
     if (r->fast_case == FX_FAST_OPAQUE) {
         fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 0, FX_CMP_RUNTIME);
         return;
     }
-    if (r->depth_func == FX_CMP_LEQUAL) {
-        if (depth_bits == 16)
-            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LEQUAL);
-        else
+#if FX_CFG_FAST_SPANS >= 2
+    if (r->fast_case == FX_FAST_D24) {
+        if (r->depth_func == FX_CMP_LEQUAL)
             fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LEQUAL);
+        else
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LESS);
         return;
     }
-    if (depth_bits == 24) {
-        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LESS);
-        return;
-    }
-    fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LESS);
+#endif
+    if (r->depth_func == FX_CMP_LEQUAL)
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LEQUAL);
+    else
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LESS);
 }
 
 int fx_span_rows_take(const fx_raster *r, const fx_tri *t)
@@ -487,8 +487,11 @@ int fx_span_rows_take(const fx_raster *r, const fx_tri *t)
     int usual = r->depth_write && (r->depth_func == FX_CMP_LESS || r->depth_func == FX_CMP_LEQUAL);
     if (r->span_kind != FX_SPAN_FAST || !t->in_range)
         return 0;
-    return r->fast_case == FX_FAST_OPAQUE ||
-           ((r->fast_case == FX_FAST_D16 || r->fast_case == FX_FAST_D24) && usual);
+#if FX_CFG_FAST_SPANS >= 2
+    if (r->fast_case == FX_FAST_D24)
+        return usual;
+#endif
+    return r->fast_case == FX_FAST_OPAQUE || (r->fast_case == FX_FAST_D16 && usual);
 }
 
 void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
