@@ -855,7 +855,7 @@ void test_cli() {
     CHECK(rc == 0 && out.find("atlas: 15 charts") != std::string::npos && out.find("utilisation ") != std::string::npos,
           "summary: %s", out.c_str());
     // The new options' bad values are usage errors.
-    for (const char *bad : {"--chart-angle 46", "--bounces 17", "--bounce-samples 0", "--gamma 0", "--gamma rgb",
+    for (const char *bad : {"--chart-angle 91", "--bounces 17", "--bounce-samples 0", "--gamma 0", "--gamma rgb",
                             "--weld -1"}) {
         rc = run(g_tool + " " + g_data + "/cube.obj " + bad, out);
         CHECK(rc == 2, "%s: exit %d", bad, rc);
@@ -1124,8 +1124,8 @@ Seams seams(const Mesh &m, const Result &r) {
         Vec3 A = m.positions[size_t(e.first.first)], B = m.positions[size_t(e.first.second)];
         for (double t : {0.25, 0.5, 0.75}) {
             Vec3 P = A + (B - A) * t;
-            Vec3 e1 = bilinear(r.pages[size_t(c1.page)], chart_to_page(c1, chart_local(c1, P)));
-            Vec3 e2 = bilinear(r.pages[size_t(c2.page)], chart_to_page(c2, chart_local(c2, P)));
+            Vec3 e1 = bilinear(r.pages[size_t(c1.page)], chart_to_page(c1, chart_local(c1, f1, P)));
+            Vec3 e2 = bilinear(r.pages[size_t(c2.page)], chart_to_page(c2, chart_local(c2, f2, P)));
             double d = 255 * std::max({std::fabs(e1.x - e2.x), std::fabs(e1.y - e2.y), std::fabs(e1.z - e2.z)});
             s.max = std::max(s.max, d);
             all.push_back(d);
@@ -1150,7 +1150,7 @@ size_t chart_overlaps(const Mesh &m, const Result &r) {
             for (uint32_t ti = r.geo.face_tri_first[f]; ti < r.geo.face_tri_first[f] + r.geo.face_tri_count[f]; ti++) {
                 Vec2 q[3];
                 for (int k = 0; k < 3; k++) {
-                    Vec2 p = chart_to_page(c, chart_local(c, m.positions[size_t(m.corners[r.geo.tris[ti].c[k]].v)]));
+                    Vec2 p = chart_to_page(c, chart_local(c, f, m.positions[size_t(m.corners[r.geo.tris[ti].c[k]].v)]));
                     q[k] = Vec2{(p.x - c.x) * 4, (p.y - c.y) * 4};
                 }
                 double a2 = cross(q[1] - q[0], q[2] - q[0]), sg = a2 > 0 ? 1 : -1;
@@ -1183,23 +1183,47 @@ void test_curved() {
             CHECK(r.geo.degenerate_count == 0, "teapot, --distance %g: %u of %zu faces degenerate", d,
                   r.geo.degenerate_count, m.faces.size());
     }
-    // The seed's charts against curved ones at the same density: 64 texels a unit, about
-    // 6 a face side (at 16, a texel or two a face as in the issue, the curved charts
-    // reach 52%: their 1-texel border ring is a quarter of a 13 x 13 chart).
+    // The seed's charts against curved (unfolded, conformal) ones at the issue's density,
+    // 16 texels a unit: a texel or two a face side.
     Options o = small_options();
-    o.chart.texels_per_unit = 64;
+    o.chart.texels_per_unit = 16;
     o.pack.page_w = o.pack.page_h = 2048;
     o.pack.padding = 1;
     Result seed, curved;
     if (!layout_ok(m, o, seed) || !bake(m, sc, o, seed, err)) return;
-    o.chart.chart_angle_deg = 45;
+    o.chart.chart_angle_deg = 75;
     if (!layout_ok(m, o, curved) || !bake(m, sc, o, curved, err)) return;
     check_one_chart_per_face(m, curved, "curved teapot");
     check_layout_geometry(m, curved, o.pack.padding, "curved teapot");
     Seams ss = seams(m, seed), cs = seams(m, curved);
     size_t folds = chart_overlaps(m, curved);
+    // The conformal maps scale faces: the texel density over the whole mesh must stay
+    // --texels-per-unit (utilisation is not bought by shrinking), and its spread is printed.
+    std::vector<std::pair<double, double>> density;  // (texels per unit^2 / T^2, area)
+    double texels = 0, area = 0;
+    for (uint32_t f = 0; f < m.faces.size(); f++) {
+        const Face &fc = m.faces[f];
+        const Page &pg = curved.pages[size_t(curved.charts[size_t(curved.face_chart[f])].page)];
+        LmUv a = corner_uv(m, curved, f, fc.first), b = corner_uv(m, curved, f, fc.first + 1),
+             c = corner_uv(m, curved, f, fc.first + 2);
+        double ta = 0.5 * std::fabs((b.s - a.s) * (c.t - a.t) - (c.s - a.s) * (b.t - a.t)) * pg.w * pg.h;
+        double fa = curved.geo.face_area[f];
+        texels += ta, area += fa;
+        density.emplace_back(ta / (fa * o.chart.texels_per_unit * o.chart.texels_per_unit), fa);
+    }
+    std::sort(density.begin(), density.end());
+    auto quantile = [&](double q) {
+        double acc = 0;
+        for (const auto &d : density)
+            if ((acc += d.second) >= q * area) return d.first;
+        return density.back().first;
+    };
+    const double mean_density = texels / (area * o.chart.texels_per_unit * o.chart.texels_per_unit);
+    std::printf("  curved: texel density / T^2: mean %.3f, area quantiles 5%% %.2f, 50%% %.2f, 95%% %.2f\n", mean_density,
+                quantile(0.05), quantile(0.5), quantile(0.95));
+    CHECK(std::fabs(mean_density - 1) < 0.02, "curved teapot: mean texel density %.3f T^2", mean_density);
     std::printf("  curved: teapot %zu faces; seed charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB "
-                "on %zu edges; 45-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "
+                "on %zu edges; 75-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "
                 "%zu folds\n",
                 m.faces.size(), seed.charts.size(), 100 * utilisation(seed.stats), ss.max, ss.p99, ss.mean, ss.edges,
                 curved.charts.size(), 100 * utilisation(curved.stats), cs.max, cs.p99, cs.mean, cs.edges, folds);

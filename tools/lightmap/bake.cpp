@@ -398,7 +398,7 @@ struct ChartBaker {
                 const Tri &t = res.geo.tris[ti];
                 Vec2 q[3];
                 for (int k = 0; k < 3; k++)
-                    q[k] = chart_to_page(c, chart_local(c, m.positions[size_t(m.corners[t.c[k]].v)]));
+                    q[k] = chart_to_page(c, chart_local(c, f, m.positions[size_t(m.corners[t.c[k]].v)]));
                 double lx = std::min({q[0].x, q[1].x, q[2].x}), hx = std::max({q[0].x, q[1].x, q[2].x});
                 double ly = std::min({q[0].y, q[1].y, q[2].y}), hy = std::max({q[0].y, q[1].y, q[2].y});
                 int x0 = std::max(X, int(std::floor(lx)) - 1), x1 = std::min(X + PW - 1, int(std::floor(hx)) + 1);
@@ -769,7 +769,7 @@ LmUv corner_uv(const Mesh &m, const Result &res, uint32_t face, uint32_t corner)
     int32_t ci = res.face_chart[face];
     if (ci < 0) return LmUv{-1, 0, 0};
     const Chart &c = res.charts[size_t(ci)];
-    Vec2 q = chart_to_page(c, chart_local(c, m.positions[size_t(m.corners[corner].v)]));
+    Vec2 q = chart_to_page(c, chart_local(c, face, m.positions[size_t(m.corners[corner].v)]));
     double w = res.page_w[size_t(c.page)], h = res.page_h[size_t(c.page)];
     return LmUv{c.page, q.x / w, 1.0 - q.y / h};
 }
@@ -778,7 +778,7 @@ bool texel_of(const Mesh &m, const Result &res, uint32_t face, Vec3 p, int &page
     (void)m;
     if (face >= res.face_chart.size() || res.face_chart[face] < 0) return false;
     const Chart &c = res.charts[size_t(res.face_chart[face])];
-    Vec2 q = chart_to_page(c, chart_local(c, p));
+    Vec2 q = chart_to_page(c, chart_local(c, face, p));
     page = c.page;
     x = int(std::floor(q.x));
     y = int(std::floor(q.y));

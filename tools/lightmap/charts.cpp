@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <deque>
+#include <queue>
 #include <unordered_map>
 
 namespace lm {
@@ -375,14 +376,21 @@ std::vector<uint32_t> grow_chart(uint32_t seed, int32_t id, const std::vector<st
 // The corners of a chart's faces in its (u, v) plane.
 std::vector<Vec2> projected_corners(const Mesh &m, const Chart &c) {
     std::vector<Vec2> q;
+    for (const ChartTri &t : c.tri) q.insert(q.end(), t.uv, t.uv + 3);
+    if (!c.tri.empty()) return q;
     for (uint32_t f : c.faces) {
         const Face &fc = m.faces[f];
-        for (uint32_t k = 0; k < fc.count; k++) {
-            Vec3 p = m.positions[size_t(m.corners[fc.first + k].v)];
-            q.push_back(Vec2{dot(p, c.U), dot(p, c.V)});
-        }
+        for (uint32_t k = 0; k < fc.count; k++) q.push_back(chart_plane(c, f, m.positions[size_t(m.corners[fc.first + k].v)]));
     }
     return q;
+}
+
+// A point, and a plane map, turned by the unit direction d within the plane: u' = d.u,
+// v' = d x u.
+Vec2 turned(Vec2 q, Vec2 d) { return Vec2{q.x * d.x + q.y * d.y, q.y * d.x - q.x * d.y}; }
+PlaneMap turned(const PlaneMap &pm, Vec2 d) {
+    Vec2 o = turned(Vec2{pm.u0, pm.v0}, d);
+    return PlaneMap{pm.U * d.x + pm.V * d.y, pm.V * d.x - pm.U * d.y, o.x, o.y};
 }
 
 // Turns a plane-projected chart's U, V within its plane to the orientation of least AABB
@@ -425,8 +433,12 @@ void orient_min_area(const Mesh &m, Chart &c) {
         if (a < 0.99 * best_area) best_area = a, best = d;
     }
     if (best.x == 1 && best.y == 0) return;
-    Vec3 U = c.U * best.x + c.V * best.y, V = c.V * best.x - c.U * best.y;
-    c.U = U, c.V = V;
+    PlaneMap frame = turned(PlaneMap{c.U, c.V, 0, 0}, best);
+    c.U = frame.U, c.V = frame.V;
+    for (ChartTri &t : c.tri) {
+        t.map = turned(t.map, best);
+        for (Vec2 &q : t.uv) q = turned(q, best);
+    }
 }
 
 void project_chart(const Mesh &m, const Geometry &g, const ChartOptions &o, bool curved, Chart &c) {
@@ -439,7 +451,9 @@ void project_chart(const Mesh &m, const Geometry &g, const ChartOptions &o, bool
     c.axis = 0;
     for (int a = 1; a < 3; a++)
         if (std::fabs(n[a]) > std::fabs(n[c.axis])) c.axis = a;
-    if (o.plane_projection || curved) {
+    if (!c.tri.empty()) {
+        orient_min_area(m, c);  // U, V and the triangles' maps are the flattening's
+    } else if (o.plane_projection || curved) {
         basis(n, c.U, c.V);
         if (curved) orient_min_area(m, c);
     } else {
@@ -455,93 +469,360 @@ void project_chart(const Mesh &m, const Geometry &g, const ChartOptions &o, bool
     }
 }
 
-// True when two triangles of a curved chart cover the same point of its plane (the
-// surface folds over itself in the projection: a spiral ramp, a cap wider than a
-// hemisphere).  Tested at a grid of 64 x 64 points over the chart's rectangle, or finer
-// for large charts: one point per texel at most 512 on a side.
-bool projection_folds(const Mesh &m, const Geometry &g, const Chart &c) {
-    const double eu = c.umax - c.umin, ev = c.vmax - c.vmin;
-    if (!(eu > 0) || !(ev > 0)) return false;
-    const int nu = std::min(512, std::max(64, c.w)), nv = std::min(512, std::max(64, c.h));
-    std::vector<uint32_t> owner(size_t(nu) * size_t(nv), UINT32_MAX);
-    for (uint32_t f : c.faces) {
-        for (uint32_t ti = g.face_tri_first[f]; ti < g.face_tri_first[f] + g.face_tri_count[f]; ti++) {
-            Vec2 q[3];
+using Tri2 = std::array<Vec2, 3>;
+
+Vec2 map_point(const PlaneMap &pm, Vec3 p) { return Vec2{dot(p, pm.U) + pm.u0, dot(p, pm.V) + pm.v0}; }
+
+// True when the interiors of two triangles overlap by more than eps along every
+// separating axis candidate (their six edge normals).  Triangles sharing an edge or a
+// corner touch with zero overlap, so they do not count.
+bool interiors_overlap(const Tri2 &a, const Tri2 &b, double eps) {
+    for (const Tri2 *t : {&a, &b})
+        for (int k = 0; k < 3; k++) {
+            Vec2 e = (*t)[(k + 1) % 3] - (*t)[k];
+            Vec2 n{-e.y, e.x};
+            double l = std::sqrt(dot(n, n));
+            if (!(l > 0)) continue;
+            n = n * (1.0 / l);
+            double alo = 1e300, ahi = -1e300, blo = 1e300, bhi = -1e300;
+            for (int j = 0; j < 3; j++) {
+                alo = std::min(alo, dot(a[j], n)), ahi = std::max(ahi, dot(a[j], n));
+                blo = std::min(blo, dot(b[j], n)), bhi = std::max(bhi, dot(b[j], n));
+            }
+            if (ahi <= blo + eps || bhi <= alo + eps) return false;
+        }
+    return true;
+}
+
+// Triangles laid in a chart's plane, bucketed in a grid of square cells, to find overlaps.
+class LaidTriangles {
+public:
+    LaidTriangles(double cell, double eps) : cell_(cell), eps_(eps) {}
+
+    // True when none of `ts` overlaps a laid triangle.
+    bool free_for(const std::vector<Tri2> &ts) {
+        for (const Tri2 &t : ts) {
+            bool hit = false;
+            for_cells(t, [&](std::vector<uint32_t> &cell) {
+                for (uint32_t o : cell)
+                    if (!hit && interiors_overlap(t, tris_[o], eps_)) hit = true;
+            });
+            if (hit) return false;
+        }
+        return true;
+    }
+    void add(const std::vector<Tri2> &ts) {
+        for (const Tri2 &t : ts) {
+            uint32_t id = uint32_t(tris_.size());
+            tris_.push_back(t);
+            for_cells(t, [&](std::vector<uint32_t> &cell) { cell.push_back(id); });
+        }
+    }
+    bool empty() const { return tris_.empty(); }
+
+private:
+    // Calls fn on the list of every cell the triangle's bounding box touches.
+    template <class Fn>
+    void for_cells(const Tri2 &t, Fn fn) {
+        double lx = std::min({t[0].x, t[1].x, t[2].x}), hx = std::max({t[0].x, t[1].x, t[2].x});
+        double ly = std::min({t[0].y, t[1].y, t[2].y}), hy = std::max({t[0].y, t[1].y, t[2].y});
+        int64_t x0 = int64_t(std::floor(lx / cell_)), x1 = int64_t(std::floor(hx / cell_));
+        int64_t y0 = int64_t(std::floor(ly / cell_)), y1 = int64_t(std::floor(hy / cell_));
+        for (int64_t y = y0; y <= y1; y++)
+            for (int64_t x = x0; x <= x1; x++) fn(grid_[(uint64_t(uint32_t(int32_t(x))) << 32) | uint32_t(int32_t(y))]);
+    }
+
+    double cell_, eps_;
+    std::vector<Tri2> tris_;
+    std::unordered_map<uint64_t, std::vector<uint32_t>> grid_;
+};
+
+// A chart stops growing where a face would leave its bounding box (in the unfolding)
+// less than kMinFill covered, once the box holds kMinBox texels: thin strips hanging off a
+// cap (a rim, the edge of a spout) would otherwise stretch its rectangle.
+const double kMinFill = 0.5;
+const double kMinBox = 64;
+
+// One curved chart being unfolded: faces are laid in the chart's plane one at a time,
+// each turned about an edge it shares with a face already laid (an isometry: no face is
+// stretched), and refused when the chart would outgrow `max_extent` or, when `strict`,
+// a triangle of it would overlap one already laid.
+class Unfolding {
+public:
+    Unfolding(const Mesh &m, const Geometry &g, double texel, double max_extent, bool strict)
+        : m_(m), g_(g), laid_(4 * texel, 1e-3 * texel), texel_(texel), max_extent_(max_extent), strict_(strict) {}
+
+    // The seed face in its own plane (Frisvad basis of its normal).
+    PlaneMap own_plane(uint32_t f) const {
+        PlaneMap pm;
+        basis(g_.face_normal[f], pm.U, pm.V);
+        return pm;
+    }
+
+    // The map that lays face f beside the laid face h (map mh) across an edge they share
+    // (welded endpoints): f's own plane turned and moved so that the edge lands on h's.
+    // False when they share no edge (a T-junction neighbour).
+    bool hinge(uint32_t f, uint32_t h, const PlaneMap &mh, PlaneMap &out) const {
+        const Face &ff = m_.faces[f], &fh = m_.faces[h];
+        for (uint32_t i = 0; i < ff.count; i++) {
+            uint32_t fa = ff.first + i, fb = ff.first + (i + 1) % ff.count;
+            int32_t wa = weld_of(fa), wb = weld_of(fb);
+            if (wa == wb) continue;
+            for (uint32_t j = 0; j < fh.count; j++) {
+                uint32_t ha = fh.first + j, hb = fh.first + (j + 1) % fh.count;
+                int32_t xa = weld_of(ha), xb = weld_of(hb);
+                if (!((xa == wa && xb == wb) || (xa == wb && xb == wa))) continue;
+                if (xa == wb) std::swap(ha, hb);  // ha is the corner welded to fa
+                PlaneMap own = own_plane(f);
+                Vec2 a = map_point(own, pos(fa)), b = map_point(own, pos(fb));
+                Vec2 A = map_point(mh, pos(ha)), B = map_point(mh, pos(hb));
+                Vec2 d1 = b - a, d2 = B - A;
+                double l1 = std::sqrt(dot(d1, d1)), l2 = std::sqrt(dot(d2, d2));
+                if (!(l1 > 0) || !(l2 > 0)) continue;
+                d1 = d1 * (1.0 / l1), d2 = d2 * (1.0 / l2);
+                // turned by the rotation that takes d1 to d2 (as a direction: its conjugate)
+                out = turned(own, Vec2{dot(d1, d2), -cross(d1, d2)});
+                Vec2 a2 = map_point(out, pos(fa));
+                out.u0 += A.x - a2.x, out.v0 += A.y - a2.y;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // Lays face f under map pm if its triangles face up and overlap nothing laid, and the
+    // chart stays within max_extent on both axes.
+    bool place(uint32_t f, const PlaneMap &pm) {
+        std::vector<Tri2> mine;
+        double lo_u = lo_u_, hi_u = hi_u_, lo_v = lo_v_, hi_v = hi_v_;
+        for (uint32_t ti = g_.face_tri_first[f]; ti < g_.face_tri_first[f] + g_.face_tri_count[f]; ti++) {
+            Tri2 t;
             for (int k = 0; k < 3; k++) {
-                Vec3 p = m.positions[size_t(m.corners[g.tris[ti].c[k]].v)];
-                q[k] = Vec2{(dot(p, c.U) - c.umin) / eu * nu, (dot(p, c.V) - c.vmin) / ev * nv};
+                t[size_t(k)] = map_point(pm, pos(g_.tris[ti].c[k]));
+                lo_u = std::min(lo_u, t[size_t(k)].x), hi_u = std::max(hi_u, t[size_t(k)].x);
+                lo_v = std::min(lo_v, t[size_t(k)].y), hi_v = std::max(hi_v, t[size_t(k)].y);
             }
-            double area2 = cross(q[1] - q[0], q[2] - q[0]);
-            if (area2 == 0) continue;
-            double sg = area2 > 0 ? 1 : -1;
-            int x0 = std::max(0, int(std::floor(std::min({q[0].x, q[1].x, q[2].x}))));
-            int x1 = std::min(nu - 1, int(std::floor(std::max({q[0].x, q[1].x, q[2].x}))));
-            int y0 = std::max(0, int(std::floor(std::min({q[0].y, q[1].y, q[2].y}))));
-            int y1 = std::min(nv - 1, int(std::floor(std::max({q[0].y, q[1].y, q[2].y}))));
-            for (int y = y0; y <= y1; y++)
-                for (int x = x0; x <= x1; x++) {
-                    Vec2 p{x + 0.5, y + 0.5};
-                    // strictly inside: points on a shared edge belong to neither
-                    if (sg * cross(q[1] - q[0], p - q[0]) <= 0 || sg * cross(q[2] - q[1], p - q[1]) <= 0 ||
-                        sg * cross(q[0] - q[2], p - q[2]) <= 0)
-                        continue;
-                    uint32_t &o = owner[size_t(y) * size_t(nu) + size_t(x)];
-                    if (o != UINT32_MAX && o != f) return true;
-                    o = f;
-                }
+            if (!(cross(t[1] - t[0], t[2] - t[0]) > 0))  // turned over
+                return false;
+            mine.push_back(t);
         }
+        if (!laid_.empty() && (hi_u - lo_u > max_extent_ || hi_v - lo_v > max_extent_)) return false;
+        const double area = area_ + g_.face_area[f], box = (hi_u - lo_u) * (hi_v - lo_v);
+        if (!laid_.empty() && box > kMinBox * texel_ * texel_ && area < kMinFill * box) return false;
+        if (strict_ && !laid_.free_for(mine)) return false;
+        laid_.add(mine);
+        area_ = area;
+        lo_u_ = lo_u, hi_u_ = hi_u, lo_v_ = lo_v, hi_v_ = hi_v;
+        return true;
     }
-    return false;
-}
 
-// Curved charts leave faces caught between charts whose seeds turned too far from them,
-// as charts of one or two faces (a texel border for a sliver).  Each such face joins the
-// neighbouring chart whose mean normal is nearest to its own, when that is within 45
-// degrees (the projection then shrinks it by at most cos 45) and the chart does not fold.
-void absorb_leftovers(const Mesh &m, const Geometry &g, const ChartOptions &o,
-                      const std::vector<std::vector<uint32_t>> &adj, std::vector<Chart> &charts,
-                      std::vector<int32_t> &face_chart) {
-    const size_t kLeftover = 2;
-    const double cos_join = std::cos(45.0 * kPi / 180.0);
-    auto mean_normal = [&](const Chart &c) {
-        Vec3 n{};
-        for (uint32_t f : c.faces) n = n + g.face_normal[f] * g.face_area[f];
-        return normalize(n);
+    Vec3 pos(uint32_t corner) const { return m_.positions[size_t(m_.corners[corner].v)]; }
+
+private:
+    int32_t weld_of(uint32_t corner) const { return g_.weld[size_t(m_.corners[corner].v)]; }
+
+    const Mesh &m_;
+    const Geometry &g_;
+    LaidTriangles laid_;
+    double texel_, max_extent_;
+    bool strict_;
+    double area_ = 0;  // of the faces laid
+    double lo_u_ = 1e300, hi_u_ = -1e300, lo_v_ = 1e300, hi_v_ = -1e300;
+};
+
+// The affine map of a triangle's plane that takes its corners P[k] to uv[k] (U and V in
+// the triangle's plane, so any point of the plane maps as barycentric interpolation).
+PlaneMap affine_map(const Vec3 P[3], const Vec2 uv[3]) {
+    Vec3 e1 = P[1] - P[0], e2 = P[2] - P[0];
+    double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2), det = g11 * g22 - g12 * g12;
+    auto solve = [&](double d1, double d2) {  // the vector of span(e1, e2) with dot e1 = d1, dot e2 = d2
+        double a = (d1 * g22 - d2 * g12) / det, b = (d2 * g11 - d1 * g12) / det;
+        return e1 * a + e2 * b;
     };
-    for (size_t ci = 0; ci < charts.size(); ci++) {
-        if (charts[ci].faces.empty() || charts[ci].faces.size() > kLeftover) continue;
-        std::vector<uint32_t> faces = charts[ci].faces;
-        for (uint32_t f : faces) {
-            int32_t best = -1;
-            double best_dot = cos_join;
-            for (uint32_t h : adj[f]) {
-                int32_t hc = face_chart[h];
-                if (hc < 0 || size_t(hc) == ci || charts[size_t(hc)].faces.size() <= kLeftover) continue;
-                double d = dot(g.face_normal[f], mean_normal(charts[size_t(hc)]));
-                if (d > best_dot || (d == best_dot && best >= 0 && hc < best)) best_dot = d, best = hc;
-            }
-            if (best < 0) continue;
-            Chart grown = charts[size_t(best)];
-            grown.faces.insert(std::lower_bound(grown.faces.begin(), grown.faces.end(), f), f);
-            project_chart(m, g, o, true, grown);
-            size_chart(grown, o.texels_per_unit);
-            if (projection_folds(m, g, grown)) continue;
-            charts[size_t(best)].faces = grown.faces;
-            auto &own = charts[ci].faces;
-            own.erase(std::find(own.begin(), own.end(), f));
-            face_chart[f] = best;
-        }
-    }
-    // Emptied charts removed, the rest renumbered in order.
-    std::vector<Chart> kept;
-    for (Chart &c : charts) {
-        if (c.faces.empty()) continue;
-        for (uint32_t f : c.faces) face_chart[f] = int32_t(kept.size());
-        kept.push_back(std::move(c));
-    }
-    charts.swap(kept);
+    PlaneMap pm;
+    pm.U = solve(uv[1].x - uv[0].x, uv[2].x - uv[0].x);
+    pm.V = solve(uv[1].y - uv[0].y, uv[2].y - uv[0].y);
+    pm.u0 = uv[0].x - dot(P[0], pm.U);
+    pm.v0 = uv[0].y - dot(P[0], pm.V);
+    return pm;
 }
 
+// Least-squares conformal map (Levy, Petitjean, Ray and Maillot 2002) of an unfolded
+// chart: one (u, v) per welded vertex, minimising over the triangles sum A |grad u -
+// rot90 grad v|^2 with the two vertices farthest apart along u held where the unfolding
+// put them, by conjugate gradients from the unfolding.  The unfolding leaves a crack at
+// every vertex where the surface is curved (a 45-degree cap of a sphere opens 105 degrees
+// of cracks); the conformal map closes them with no face turned over, shearing none and
+// scaling each a little (rescaled so that the chart's area is its faces' area: the mean
+// density is --texels-per-unit).  False, changing nothing, when a triangle would turn
+// over or two would overlap: the chart keeps its unfolding.
+bool conformal_map(const Mesh &m, const Geometry &g, double texel, Chart &c) {
+    struct Coef {
+        uint32_t v[3];
+        Vec2 grad[3];  // gradient of each corner's barycentric weight, x sqrt(area)
+    };
+    std::unordered_map<int32_t, uint32_t> index;  // welded vertex -> unknown
+    std::vector<Vec2> x;                           // the unknowns, from the unfolding
+    std::vector<Coef> coef;
+    double area3 = 0;
+    size_t k = 0;
+    for (uint32_t f : c.faces)
+        for (uint32_t ti = g.face_tri_first[f]; ti < g.face_tri_first[f] + g.face_tri_count[f]; ti++, k++) {
+            Coef cf;
+            Vec3 P[3];
+            for (int j = 0; j < 3; j++) {
+                uint32_t corner = g.tris[ti].c[j];
+                P[j] = m.positions[size_t(m.corners[corner].v)];
+                auto ins = index.emplace(g.weld[size_t(m.corners[corner].v)], uint32_t(x.size()));
+                if (ins.second) x.push_back(c.tri[k].uv[j]);
+                cf.v[j] = ins.first->second;
+            }
+            // the triangle in its own plane
+            Vec3 n = cross(P[1] - P[0], P[2] - P[0]), t, b;
+            double a2 = length(n);
+            basis(n * (1.0 / a2), t, b);
+            Vec2 q[3];
+            for (int j = 0; j < 3; j++) q[j] = Vec2{dot(P[j] - P[0], t), dot(P[j] - P[0], b)};
+            double s = std::sqrt(0.5 * a2) / a2;  // sqrt(area) / (2 area)
+            for (int j = 0; j < 3; j++) {
+                Vec2 e = q[(j + 2) % 3] - q[(j + 1) % 3];
+                cf.grad[j] = Vec2{-e.y, e.x} * s;
+            }
+            coef.push_back(cf);
+            area3 += 0.5 * a2;
+        }
+    const size_t nv = x.size();
+    if (nv < 3) return false;
+    size_t pin0 = 0, pin1 = 0;
+    for (size_t i = 1; i < nv; i++) {
+        if (x[i].x < x[pin0].x) pin0 = i;
+        if (x[i].x > x[pin1].x) pin1 = i;
+    }
+    // y = R^T R x (the energy's gradient / 2), pinned entries zero.  Per triangle the
+    // residual is (du/dx - dv/dy, du/dy + dv/dx) x sqrt(area).
+    auto apply = [&](const std::vector<Vec2> &in, std::vector<Vec2> &out) {
+        out.assign(nv, Vec2{});
+        for (const Coef &cf : coef) {
+            double r1 = 0, r2 = 0;
+            for (int j = 0; j < 3; j++) {
+                Vec2 u = in[cf.v[j]], gr = cf.grad[j];
+                r1 += gr.x * u.x - gr.y * u.y;
+                r2 += gr.y * u.x + gr.x * u.y;
+            }
+            for (int j = 0; j < 3; j++) {
+                Vec2 gr = cf.grad[j];
+                out[cf.v[j]] = out[cf.v[j]] + Vec2{gr.x * r1 + gr.y * r2, -gr.y * r1 + gr.x * r2};
+            }
+        }
+        out[pin0] = out[pin1] = Vec2{};
+    };
+    auto dotv = [](const std::vector<Vec2> &a, const std::vector<Vec2> &b) {
+        double s = 0;
+        for (size_t i = 0; i < a.size(); i++) s += dot(a[i], b[i]);
+        return s;
+    };
+    std::vector<Vec2> r, p, Ap;
+    apply(x, r);
+    for (Vec2 &v : r) v = v * -1.0;
+    p = r;
+    double rr = dotv(r, r), rr0 = rr;
+    // Bounded: the chart's conditioning grows with its size; 2 per unknown is ample.
+    const size_t max_iter = 4 * nv + 100;
+    for (size_t it = 0; it < max_iter && rr > 1e-24 * rr0 && rr > 0; it++) {
+        apply(p, Ap);
+        double pAp = dotv(p, Ap);
+        if (!(pAp > 0)) break;
+        double alpha = rr / pAp;
+        for (size_t i = 0; i < nv; i++) x[i] = x[i] + p[i] * alpha, r[i] = r[i] - Ap[i] * alpha;
+        double rr1 = dotv(r, r);
+        for (size_t i = 0; i < nv; i++) p[i] = r[i] + p[i] * (rr1 / rr);
+        rr = rr1;
+    }
+    // Scale to the faces' area, and refuse folds.
+    double area2 = 0;
+    for (const Coef &cf : coef) {
+        double a = cross(x[cf.v[1]] - x[cf.v[0]], x[cf.v[2]] - x[cf.v[0]]);
+        if (!(a > 0)) return false;
+        area2 += 0.5 * a;
+    }
+    const double scale = std::sqrt(area3 / area2);
+    LaidTriangles laid(4 * texel, 1e-3 * texel);
+    std::vector<ChartTri> out(c.tri.size());
+    k = 0;
+    for (uint32_t f : c.faces)
+        for (uint32_t ti = g.face_tri_first[f]; ti < g.face_tri_first[f] + g.face_tri_count[f]; ti++, k++) {
+            Vec3 P[3];
+            std::vector<Tri2> one(1);
+            for (int j = 0; j < 3; j++) {
+                P[j] = m.positions[size_t(m.corners[g.tris[ti].c[j]].v)];
+                out[k].uv[j] = one[0][size_t(j)] = x[coef[k].v[j]] * scale;
+            }
+            if (!laid.free_for(one)) return false;
+            laid.add(one);
+            out[k].map = affine_map(P, out[k].uv);
+        }
+    c.tri.swap(out);
+    return true;
+}
+
+// Grows and unfolds a curved chart from `seed` across shared edges to the faces not yet
+// in a chart that `accept` admits.  Nearest first, by the larger of the u and v distances
+// of a face's centroid from the seed's (so charts grow square rather than along the first
+// strip they meet); a face that cannot be laid stays free for a later chart.
+template <class Accept>
+Chart unfold_chart(const Mesh &m, const Geometry &g, const ChartOptions &o, uint32_t seed, int32_t id,
+                   const std::vector<std::vector<uint32_t>> &adj, std::vector<int32_t> &face_chart, bool strict,
+                   Accept accept) {
+    const double texel = 1.0 / o.texels_per_unit;
+    // Any turn of the chart by orient_min_area still fits the page: sides of at most
+    // (page - border) / sqrt(2).
+    const double max_extent = (std::min(o.page_w, o.page_h) - 2) * texel / std::sqrt(2.0);
+    Unfolding unf(m, g, texel, max_extent, strict);
+    auto centroid = [&](uint32_t f, const PlaneMap &pm) {
+        const Face &fc = m.faces[f];
+        Vec2 s{};
+        for (uint32_t k = 0; k < fc.count; k++) s = s + map_point(pm, unf.pos(fc.first + k));
+        return s * (1.0 / fc.count);
+    };
+    struct Candidate {
+        double key;
+        uint32_t face;
+        PlaneMap map;
+    };
+    auto later = [](const Candidate &a, const Candidate &b) { return a.key != b.key ? a.key > b.key : a.face > b.face; };
+    std::priority_queue<Candidate, std::vector<Candidate>, decltype(later)> queue(later);
+    std::vector<std::pair<uint32_t, PlaneMap>> laid;
+    const PlaneMap seed_map = unf.own_plane(seed);
+    const Vec2 origin = centroid(seed, seed_map);
+    queue.push(Candidate{0, seed, seed_map});
+    while (!queue.empty()) {
+        Candidate cd = queue.top();
+        queue.pop();
+        if (face_chart[cd.face] >= 0 || !unf.place(cd.face, cd.map)) continue;
+        face_chart[cd.face] = id;
+        laid.emplace_back(cd.face, cd.map);
+        for (uint32_t h : adj[cd.face]) {
+            PlaneMap hm;
+            if (face_chart[h] >= 0 || !accept(h) || !unf.hinge(h, cd.face, cd.map, hm)) continue;
+            Vec2 d = centroid(h, hm) - origin;
+            queue.push(Candidate{std::max(std::fabs(d.x), std::fabs(d.y)), h, hm});
+        }
+    }
+    std::sort(laid.begin(), laid.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+    Chart c;
+    c.U = seed_map.U, c.V = seed_map.V;
+    for (const auto &l : laid) {
+        c.faces.push_back(l.first);
+        c.face_tri.push_back(uint32_t(c.tri.size()));
+        for (uint32_t ti = g.face_tri_first[l.first]; ti < g.face_tri_first[l.first] + g.face_tri_count[l.first]; ti++) {
+            ChartTri t;
+            t.map = l.second;
+            for (int k = 0; k < 3; k++) t.uv[k] = map_point(l.second, unf.pos(g.tris[ti].c[k]));
+            c.tri.push_back(t);
+        }
+    }
+    return c;
+}
 }  // namespace
 
 void build_charts(const Mesh &m, const Geometry &g, const ChartOptions &o, std::vector<Chart> &charts,
@@ -580,23 +861,25 @@ void build_charts(const Mesh &m, const Geometry &g, const ChartOptions &o, std::
         Chart c;
         if (curved) {
             Vec3 n0 = g.face_normal[seed];
-            c.faces = grow_chart(seed, id, adj, face_chart, [&, n0](uint32_t h) {
-                return !g.degenerate[h] && dot(g.face_normal[h], n0) >= cos_curved;
-            });
-            project_chart(m, g, o, true, c);
-            size_chart(c, o.texels_per_unit);
-            if (c.faces.size() > 1 && projection_folds(m, g, c)) {
-                // Folds over itself: this seed's coplanar set instead (never folds).
+            auto within = [&, n0](uint32_t h) { return !g.degenerate[h] && dot(g.face_normal[h], n0) >= cos_curved; };
+            // Every face within the angle, its cracks closed by the conformal map; where
+            // that folds, only the faces whose unfolding overlaps nothing, conformal when
+            // that does not fold either, else as unfolded (which never overlaps).
+            const double texel = 1.0 / o.texels_per_unit;
+            c = unfold_chart(m, g, o, seed, id, adj, face_chart, false, within);
+            if (c.faces.size() > 1 && !conformal_map(m, g, texel, c)) {
                 for (uint32_t f : c.faces) face_chart[f] = -1;
-                c = Chart();
-                c.faces = grow_chart(seed, id, adj, face_chart, coplanar_with(seed));
+                c = unfold_chart(m, g, o, seed, id, adj, face_chart, true, within);
+                if (c.faces.size() > 1) conformal_map(m, g, texel, c);
             }
+            // A seed that cannot be laid in its own plane (a self-intersecting polygon
+            // with a triangle turned over) gets its coplanar set, projected.
+            if (c.faces.empty()) c.faces = grow_chart(seed, id, adj, face_chart, coplanar_with(seed));
         } else {
             c.faces = grow_chart(seed, id, adj, face_chart, coplanar_with(seed));
         }
         charts.push_back(std::move(c));
     }
-    if (curved) absorb_leftovers(m, g, o, adj, charts, face_chart);
     // Projection and AABB.
     for (size_t ci = 0; ci < charts.size(); ci++) {
         Chart &c = charts[ci];
@@ -623,8 +906,30 @@ void build_charts(const Mesh &m, const Geometry &g, const ChartOptions &o, std::
     }
 }
 
-Vec2 chart_local(const Chart &c, Vec3 p) {
-    return Vec2{1.0 + (dot(p, c.U) - c.umin) * c.scale, 1.0 + (dot(p, c.V) - c.vmin) * c.scale};
+Vec2 chart_plane(const Chart &c, uint32_t face, Vec3 p) {
+    auto it = std::lower_bound(c.faces.begin(), c.faces.end(), face);
+    if (c.tri.empty() || it == c.faces.end() || *it != face) return Vec2{dot(p, c.U), dot(p, c.V)};
+    size_t i = size_t(it - c.faces.begin());
+    size_t t0 = c.face_tri[i], t1 = i + 1 < c.faces.size() ? c.face_tri[i + 1] : c.tri.size();
+    // A polygon's triangles may be mapped differently: the one whose corners surround the
+    // point (largest least barycentric weight) maps it.
+    Vec2 best{};
+    double best_w = -1e300;
+    for (size_t k = t0; k < t1; k++) {
+        const ChartTri &t = c.tri[k];
+        Vec2 q = map_point(t.map, p);
+        double a = cross(t.uv[1] - t.uv[0], t.uv[2] - t.uv[0]);
+        if (!(a != 0)) continue;
+        double w = std::min({cross(t.uv[1] - q, t.uv[2] - q), cross(t.uv[2] - q, t.uv[0] - q),
+                             cross(t.uv[0] - q, t.uv[1] - q)}) / a;
+        if (w > best_w) best_w = w, best = q;
+    }
+    return best_w > -1e300 ? best : map_point(c.tri[t0].map, p);
+}
+
+Vec2 chart_local(const Chart &c, uint32_t face, Vec3 p) {
+    Vec2 q = chart_plane(c, face, p);
+    return Vec2{1.0 + (q.x - c.umin) * c.scale, 1.0 + (q.y - c.vmin) * c.scale};
 }
 
 Vec2 chart_to_page(const Chart &c, Vec2 l) {

@@ -1,6 +1,8 @@
 // Light-map charts: the seed's construction.  Sets of coplanar, edge-connected polygons;
 // the AABB of each set in its projection plane; projection onto the dominant axis plane
-// (or, optionally, the set's own plane); one chart index per polygon.
+// (or, optionally, the set's own plane); one chart index per polygon.  Curved charts are
+// unfolded instead: every face keeps its own shape, turned about the edge it shares with
+// a face already in the chart.
 #ifndef FIXEL_LIGHTMAP_CHARTS_H
 #define FIXEL_LIGHTMAP_CHARTS_H
 
@@ -42,10 +44,10 @@ struct ChartOptions {
     double distance = -1;        // coplanar: corners this close to the chart's plane;
                                  // < 0: 1e-4 of the mesh's bounding-box diagonal
     double weld = -1;            // positions this close are one vertex; < 0: 1e-5 of the diagonal
-    // > 0: curved charts.  A chart grows across every edge-connected face whose normal is
-    // within this many degrees of its seed face's (no plane-distance test), is projected
-    // on its own plane, and is split back into coplanar sets if its projection folds over
-    // itself.  0: the seed's coplanar sets (angle_deg and distance).
+    // > 0: curved charts.  A chart grows across shared edges to every face whose normal is
+    // within this many degrees of its seed face's (no plane-distance test) and whose
+    // unfolded triangles overlap none of the chart's.  0: the seed's coplanar sets
+    // (angle_deg and distance).
     double chart_angle_deg = 0;
     double texels_per_unit = 8;
     bool plane_projection = false;  // false: the seed's dominant axis plane (curved charts
@@ -54,8 +56,24 @@ struct ChartOptions {
     bool allow_rotate = true;
 };
 
+// Where a face's points land in its chart's plane: u = dot(p, U) + u0, v = dot(p, V) + v0.
+struct PlaneMap {
+    Vec3 U, V;
+    double u0 = 0, v0 = 0;
+};
+
+// A triangle of a flattened chart: its map and its corners in the chart's plane.
+struct ChartTri {
+    PlaneMap map;
+    Vec2 uv[3];
+};
+
 struct Chart {
     std::vector<uint32_t> faces;  // ascending
+    // Flattened (curved) charts: every triangle of the faces, in face order, and per face
+    // (parallel to `faces`) the index of its first one.  Empty when U, V project every face.
+    std::vector<ChartTri> tri;
+    std::vector<uint32_t> face_tri;
     Vec3 normal;                  // area-weighted, unit
     int axis = 0;                 // dominant axis of the normal (0 x, 1 y, 2 z)
     Vec3 U, V;                    // projection: u = dot(p, U), v = dot(p, V)
@@ -79,9 +97,11 @@ void build_charts(const Mesh &mesh, const Geometry &geo, const ChartOptions &opt
                   std::vector<Chart> &charts, std::vector<int32_t> &face_chart,
                   std::vector<std::string> &warnings);
 
-// Light-map texel coordinates of a point: chart-local (border included), and in its page
-// (x right, y down from the page's top row), continuous, texel centres at +0.5.
-Vec2 chart_local(const Chart &c, Vec3 p);
+// A point of one of the chart's faces in the chart's plane (before the AABB and scale).
+Vec2 chart_plane(const Chart &c, uint32_t face, Vec3 p);
+// Light-map texel coordinates of a point of a face: chart-local (border included), and in
+// its page (x right, y down from the page's top row), continuous, texel centres at +0.5.
+Vec2 chart_local(const Chart &c, uint32_t face, Vec3 p);
 Vec2 chart_to_page(const Chart &c, Vec2 local);
 // Width and height of the chart's rectangle in its page (swapped when rotated).
 inline int placed_w(const Chart &c) { return c.rotated ? c.h : c.w; }

@@ -83,7 +83,7 @@ $(LM_TEAPOT_OBJ): $(LM_OUT)/lightmap-test
 LM_TEAPOT := $(LM_OUT)/teapot/teapot.pass
 $(LM_TEAPOT): $(OUT)/fixel-lightmap $(LM_TEAPOT_OBJ) tests/lightmap/teapot.lights
 	$(OUT)/fixel-lightmap $(LM_TEAPOT_OBJ) -l tests/lightmap/teapot.lights -o $(LM_OUT)/teapot -t 16 --atlas 512 \
-	    -p 1 --chart-angle 45 --overbright 2 --camera 5,4,6,0,1.4,0,40
+	    -p 1 --chart-angle 75 --overbright 2 --camera 5,4,6,0,1.4,0,40
 
 lightmap-demo: $(LM_ROOM) $(LM_CORNELL) $(LM_TEAPOT)
 

@@ -172,10 +172,10 @@ int main(int argc, char **argv) {
             if (!value(v) || !parse_num(v, opt.chart.weld) || opt.chart.weld < 0)
                 return usage_error(a + " needs a distance >= 0");
         } else if (a == "--chart-angle") {
-            // beyond 45 degrees a face could turn more than 90 from the chart's mean normal
+            // up to 90: faces are unfolded, not projected, so no face is seen edge-on
             if (!value(v) || !parse_num(v, opt.chart.chart_angle_deg) || opt.chart.chart_angle_deg < 0 ||
-                opt.chart.chart_angle_deg > 45)
-                return usage_error(a + " needs 0..45 degrees");
+                opt.chart.chart_angle_deg > 90)
+                return usage_error(a + " needs 0..90 degrees");
         } else if (a == "--bounces") {
             if (!value(v) || !parse_int(v, opt.bake.bounces, 0, 16)) return usage_error(a + " needs 0..16");
         } else if (a == "--bounce-samples") {
