@@ -21,15 +21,17 @@ PACKAGES="$PACKAGES libgpiod-dev debian-archive-keyring qemu-system-x86 busybox-
 PACKAGES="$PACKAGES clang libclang-rt-dev llvm"
 # make bench: gnuplot draws out/bench.png from the CSV (tools/harness/bench-plot).
 PACKAGES="$PACKAGES gnuplot-nox"
-# fixel-lightmap (docs/lightmap.md): libpng for its pages (OpenImageIO's start-up is too
-# slow for it); make lightmap-test loads its OBJ output with assimp (assimp-utils).
-PACKAGES="$PACKAGES libpng-dev assimp-utils"
+# fixel-lightmap (docs/lightmap.md): libpng for its pages and PNG textures, libjpeg for
+# JPEG textures (OpenImageIO's start-up is too slow for it); make lightmap-test loads its
+# OBJ output with assimp (assimp-utils).
+PACKAGES="$PACKAGES libpng-dev libjpeg62-turbo-dev assimp-utils"
 # make packaging-test (docs/packaging.md): cmake and meson (with ninja) for the consumer
 # builds, debhelper and lintian for dpkg-buildpackage and its check, the armhf cross
 # toolchain for the cross-built package, picolibc for the Cortex-M4 consumer; libpng-dev
-# is a build dependency of the fixel-tools package (fixel-lightmap writes PNG through it).
+# and libjpeg62-turbo-dev are build dependencies of the fixel-tools package (fixel-lightmap
+# writes PNG and reads PNG and JPEG through them).
 PACKAGES="$PACKAGES cmake meson ninja-build debhelper lintian crossbuild-essential-armhf
-  picolibc-arm-none-eabi libpng-dev"
+  picolibc-arm-none-eabi libpng-dev libjpeg62-turbo-dev"
 PACKAGES=$(echo $PACKAGES)
 
 if ! command -v dpkg-query >/dev/null 2>&1; then

@@ -22,7 +22,12 @@
 #include <thread>
 #include <vector>
 
+#include <jpeglib.h>
+
+#include <algorithm>
+
 #include "image_io.h"
+#include "lm_image.h"
 #include "lightmap.h"
 #include "meshes.h"
 #include "output.h"
@@ -1075,6 +1080,255 @@ void test_smoothing() {
     }
 }
 
+// ---- base textures: PNG, JPEG, TGA, and the albedo of the bounces (issue 19) ----------
+
+// A JPEG of an RGBA image (alpha dropped), through libjpeg at the given quality.
+std::vector<uint8_t> encode_jpeg(int w, int h, const std::vector<uint8_t> &rgba, int quality) {
+    jpeg_compress_struct ci;
+    jpeg_error_mgr je;
+    ci.err = jpeg_std_error(&je);
+    jpeg_create_compress(&ci);
+    unsigned char *buf = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&ci, &buf, &size);
+    ci.image_width = JDIMENSION(w), ci.image_height = JDIMENSION(h), ci.input_components = 3;
+    ci.in_color_space = JCS_RGB;
+    jpeg_set_defaults(&ci);
+    jpeg_set_quality(&ci, quality, TRUE);
+    for (int c = 0; c < 3; c++) ci.comp_info[c].h_samp_factor = ci.comp_info[c].v_samp_factor = 1;  // no chroma subsampling
+    jpeg_start_compress(&ci, TRUE);
+    std::vector<uint8_t> row(size_t(w) * 3);
+    while (ci.next_scanline < ci.image_height) {
+        for (int x = 0; x < w; x++)
+            for (int c = 0; c < 3; c++) row[size_t(x) * 3 + size_t(c)] = rgba[(size_t(ci.next_scanline) * size_t(w) + size_t(x)) * 4 + size_t(c)];
+        JSAMPROW r[1] = {row.data()};
+        jpeg_write_scanlines(&ci, r, 1);
+    }
+    jpeg_finish_compress(&ci);
+    std::vector<uint8_t> out(buf, buf + size);
+    jpeg_destroy_compress(&ci);
+    std::free(buf);
+    return out;
+}
+
+// A TGA of an RGBA image written as the format says, independently of the reader: type
+// 2/3/10/11 or 1 (with a colour map of the image's distinct colours), `bits` a pixel,
+// rows from the top or the bottom; runs of equal pixels for the RLE types.
+std::vector<uint8_t> encode_tga(int w, int h, const std::vector<uint8_t> &rgba, int type, int bits, bool top) {
+    std::vector<uint8_t> out(18, 0), map;
+    std::vector<uint32_t> colours;
+    auto px = [&](size_t i) { return uint32_t(rgba[i * 4]) | uint32_t(rgba[i * 4 + 1]) << 8 | uint32_t(rgba[i * 4 + 2]) << 16 | uint32_t(rgba[i * 4 + 3]) << 24; };
+    out[0] = 3;  // an image id, skipped by readers
+    out[2] = uint8_t(type);
+    out[12] = uint8_t(w), out[13] = uint8_t(w >> 8), out[14] = uint8_t(h), out[15] = uint8_t(h >> 8);
+    out[16] = uint8_t((type & 7) == 1 ? 8 : bits);
+    out[17] = uint8_t((top ? 0x20 : 0) | (bits == 32 ? 8 : bits == 16 ? 1 : 0));
+    if ((type & 7) == 1) {
+        for (size_t i = 0; i < size_t(w) * size_t(h); i++)
+            if (std::find(colours.begin(), colours.end(), px(i)) == colours.end()) colours.push_back(px(i));
+        out[1] = 1, out[5] = uint8_t(colours.size()), out[7] = uint8_t(bits);
+    }
+    out.insert(out.end(), {'i', 'd', '!'});
+    auto put = [&](std::vector<uint8_t> &o, uint32_t c, int b) {
+        uint8_t r = uint8_t(c), g = uint8_t(c >> 8), bl = uint8_t(c >> 16), a = uint8_t(c >> 24);
+        if (b == 8) o.push_back(r);
+        else if (b == 16) {
+            uint32_t v = uint32_t(r >> 3) << 10 | uint32_t(g >> 3) << 5 | uint32_t(bl >> 3) | (a >= 128 ? 0x8000u : 0);
+            o.push_back(uint8_t(v)), o.push_back(uint8_t(v >> 8));
+        } else {
+            o.push_back(bl), o.push_back(g), o.push_back(r);
+            if (b == 32) o.push_back(a);
+        }
+    };
+    for (uint32_t c : colours) put(out, c, bits);
+    std::vector<uint32_t> seq;
+    for (int fy = 0; fy < h; fy++) {
+        int y = top ? fy : h - 1 - fy;
+        for (int x = 0; x < w; x++) {
+            uint32_t c = px(size_t(y) * size_t(w) + size_t(x));
+            if ((type & 7) == 1) c = uint32_t(std::find(colours.begin(), colours.end(), c) - colours.begin());
+            seq.push_back(c);
+        }
+    }
+    int pb = (type & 7) == 1 ? 8 : bits;
+    for (size_t i = 0; i < seq.size();) {
+        if (!(type & 8)) {
+            put(out, seq[i++], pb);
+            continue;
+        }
+        size_t n = 1;
+        while (i + n < seq.size() && n < 128 && seq[i + n] == seq[i]) n++;
+        if (n > 1) {
+            out.push_back(uint8_t(0x80 | (n - 1)));
+            put(out, seq[i], pb);
+        } else {
+            n = 1;
+            while (i + n < seq.size() && n < 128 && seq[i + n] != seq[i + n - 1]) n++;
+            out.push_back(uint8_t(n - 1));
+            for (size_t k = 0; k < n; k++) put(out, seq[i + k], pb);
+        }
+        i += n;
+    }
+    return out;
+}
+
+void test_textures() {
+    // 5 x 3 with runs and a distinct colour a column, alpha 255 (grey variants: r = g = b).
+    const int W = 5, H = 3;
+    std::vector<uint8_t> img, grey;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            uint8_t r = uint8_t(y == 1 ? 200 : 40 * x), g = uint8_t(255 - 50 * y), b = uint8_t(x < 3 ? 16 : 248);
+            img.insert(img.end(), {r, g, b, 255});
+            grey.insert(grey.end(), {r, r, r, 255});
+        }
+    auto decoded = [&](const std::string &name, const std::vector<uint8_t> &bytes, const std::vector<uint8_t> &want,
+                       int tol) {
+        int w = 0, h = 0;
+        std::vector<uint8_t> got;
+        std::string err;
+        if (!decode_image(name, bytes, 2048, w, h, got, err)) {
+            CHECK(false, "%s: %s", name.c_str(), err.c_str());
+            return;
+        }
+        int worst = 0;
+        for (size_t i = 0; i < want.size() && got.size() == want.size(); i++) worst = std::max(worst, std::abs(int(got[i]) - int(want[i])));
+        CHECK(w == W && h == H && got.size() == want.size() && worst <= tol, "%s: %dx%d, largest difference %d", name.c_str(),
+              w, h, worst);
+    };
+    std::vector<uint8_t> png;
+    std::string err;
+    CHECK(encode_png("t.png", W, H, img, png, err), "%s", err.c_str());
+    decoded("t.png", png, img, 0);
+    // JPEG at quality 100 without chroma subsampling: within a few steps.
+    decoded("t.jpg", encode_jpeg(W, H, img, 100), img, 4);
+    for (bool top : {false, true}) {
+        decoded("t2-24.tga", encode_tga(W, H, img, 2, 24, top), img, 0);
+        decoded("t2-32.tga", encode_tga(W, H, img, 2, 32, top), img, 0);
+        decoded("t10-24.tga", encode_tga(W, H, img, 10, 24, top), img, 0);
+        decoded("t10-32.tga", encode_tga(W, H, img, 10, 32, top), img, 0);
+        decoded("t3.tga", encode_tga(W, H, grey, 3, 8, top), grey, 0);
+        decoded("t11.tga", encode_tga(W, H, grey, 11, 8, top), grey, 0);
+        decoded("t1.tga", encode_tga(W, H, img, 1, 24, top), img, 0);
+        decoded("t9.tga", encode_tga(W, H, img, 9, 32, top), img, 0);
+        // 5 bits a channel (the writer truncates): within a step of 255/31
+        decoded("t2-16.tga", encode_tga(W, H, img, 2, 16, top), img, 8);
+    }
+    // A JPEG of a large smooth image is close, not exact.
+    {
+        std::vector<uint8_t> big;
+        for (int y = 0; y < 64; y++)
+            for (int x = 0; x < 64; x++) big.insert(big.end(), {uint8_t(x * 4), uint8_t(y * 4), 128, 255});
+        int w, h;
+        std::vector<uint8_t> got;
+        CHECK(decode_image("big.jpg", encode_jpeg(64, 64, big, 95), 2048, w, h, got, err) && w == 64 && h == 64, "%s",
+              err.c_str());
+        double sum = 0;
+        for (size_t i = 0; i < got.size() && got.size() == big.size(); i++) sum += std::abs(int(got[i]) - int(big[i]));
+        CHECK(got.size() == big.size() && sum / double(big.size()) < 2, "big.jpg: mean difference %g", sum / double(big.size()));
+    }
+    // Errors: named, and the outputs left as they were.
+    auto refused = [&](const std::string &name, const std::vector<uint8_t> &bytes, int max_side, const char *want) {
+        int w = 7, h = 9;
+        std::vector<uint8_t> got(3, 1);
+        std::string e;
+        bool ok = decode_image(name, bytes, max_side, w, h, got, e);
+        CHECK(!ok && e.find(name + ": ") == 0 && e.find(want) != std::string::npos && w == 7 && h == 9 && got.size() == 3,
+              "%s: ok %d, \"%s\" (want \"%s\")", name.c_str(), ok, e.c_str(), want);
+    };
+    std::vector<uint8_t> tga = encode_tga(W, H, img, 2, 24, false), rle = encode_tga(W, H, img, 10, 32, true);
+    refused("cut.tga", std::vector<uint8_t>(tga.begin(), tga.end() - 1), 2048, "truncated");
+    refused("cutrle.tga", std::vector<uint8_t>(rle.begin(), rle.end() - 3), 2048, "truncated");
+    refused("short.tga", std::vector<uint8_t>(tga.begin(), tga.begin() + 10), 2048, "not a PNG, JPEG or TGA");
+    std::vector<uint8_t> odd = tga;
+    odd[16] = 12;  // 12 bits a pixel
+    refused("odd.tga", odd, 2048, "type 2 with 12 bits");
+    refused("big.tga", tga, 4, "larger than 4 on a side");
+    std::vector<uint8_t> mapped = encode_tga(W, H, img, 1, 24, false);
+    mapped[mapped.size() - 1] = 200;  // an index past the map
+    refused("index.tga", mapped, 2048, "outside its colour map");
+    std::vector<uint8_t> jpg = encode_jpeg(W, H, img, 90);
+    refused("cut.jpg", std::vector<uint8_t>(jpg.begin(), jpg.begin() + 20), 2048, "JPEG decoding failed");
+    refused("cut.png", std::vector<uint8_t>(png.begin(), png.begin() + 30), 2048, "PNG");
+    refused("text.txt", std::vector<uint8_t>{'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '\n', 0, 0, 0, 0, 0, 0, 0}, 2048,
+            "not a PNG, JPEG or TGA");
+    {
+        int w = 7, h = 9;
+        std::vector<uint8_t> got;
+        std::string e;
+        CHECK(!read_image(g_out + "/no-such.tga", 2048, w, h, got, e) && e.find("cannot be opened") != std::string::npos,
+              "missing file: %s", e.c_str());
+        CHECK(!read_image(g_out, 2048, w, h, got, e) && e.find("is a directory") != std::string::npos && w == 7,
+              "directory: %s", e.c_str());
+    }
+
+    // read_materials loads map_Kd from every format, relative to the .mtl.
+    std::string dir = g_out + "/textures";
+    std::string mk = "mkdir -p " + dir + "/tex";
+    CHECK(std::system(mk.c_str()) == 0, "%s", mk.c_str());
+    auto write = [&](const std::string &path, const std::vector<uint8_t> &bytes) {
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
+    };
+    write(dir + "/tex/a.png", png);
+    write(dir + "/tex/b.jpg", encode_jpeg(W, H, img, 100));
+    write(dir + "/tex/c.tga", encode_tga(W, H, img, 10, 24, false));
+    write(dir + "/tex/bad.tga", std::vector<uint8_t>(tga.begin(), tga.end() - 1));
+    std::ofstream(dir + "/t.mtl") << "newmtl a\nmap_Kd tex/a.png\nnewmtl b\nmap_Kd -s 1 1 1 tex/b.jpg\nnewmtl c\n"
+                                     "map_Kd tex/c.tga\nnewmtl bad\nKd 0.5 0.5 0.5\nmap_Kd tex/bad.tga\n";
+    Mesh mm;
+    mm.path = dir + "/t.obj";
+    mm.mtllibs = {"t.mtl"};
+    std::vector<Material> mats;
+    std::vector<std::string> warnings;
+    read_materials(mm, mats, warnings);
+    CHECK(mats.size() == 4 && mats[0].tex_w == W && mats[1].tex_h == H && mats[2].tex == img && mats[3].tex.empty(),
+          "materials %zu, textures %d wide, %d high", mats.size(), mats.empty() ? 0 : mats[0].tex_w,
+          mats.size() > 1 ? mats[1].tex_h : 0);
+    CHECK(warnings.size() == 1 && warnings[0].find("bad.tga: TGA truncated") != std::string::npos &&
+              warnings[0].find("reflects its Kd alone") != std::string::npos,
+          "warnings: %s", warnings.empty() ? "none" : warnings[0].c_str());
+    std::printf("  textures: PNG, JPEG, TGA types 1 2 3 9 10 11 both origins read; %zu materials, warning: %s\n",
+                mats.size(), warnings.empty() ? "none" : warnings[0].c_str());
+
+    // The bounces reflect Kd x the texture: a closed box of Kd (0.5, 1, 1) and a texture
+    // of (255, 128, 0), lit by ambient 0.2, reflects (0.5, 128/255, 0) of what it receives.
+    std::string box = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl tex\n"
+                      "f 1/1 2/2 3/3 4/4\nf 5/1 8/2 7/3 6/4\nf 1/1 5/2 6/3 2/4\nf 4/1 3/2 7/3 8/4\nf 1/1 4/2 8/3 5/4\n"
+                      "f 2/1 6/2 7/3 3/4\n";
+    Mesh m = parse(box);
+    Scene sc;
+    CHECK(parse_lights("b.lights", "ambient 0.2 0.2 0.2\n", sc, err), "%s", err.c_str());
+    std::vector<Material> tm(1);
+    tm[0].name = "tex";
+    tm[0].kd = Vec3{0.5, 1, 1};
+    tm[0].tex_w = 3, tm[0].tex_h = 2;
+    for (int i = 0; i < 6; i++) tm[0].tex.insert(tm[0].tex.end(), {255, 128, 0, 255});
+    const Vec3 rho{0.5, 128.0 / 255.0, 0};
+    for (int bounces : {1, 2}) {
+        Options o = small_options();
+        o.chart.texels_per_unit = 8;
+        o.bake.bounces = bounces;
+        o.bake.bounce_samples = 16;
+        Result r;
+        if (!layout_ok(m, o, r) || !bake(m, sc, o, r, err, &tm)) return;
+        double worst = 0;
+        size_t n = 0;
+        for (const Page &pg : r.pages)
+            for (size_t i = 0; i < pg.state.size(); i++) {
+                if (pg.state[i] != 1) continue;
+                for (int k = 0; k < 3; k++) {
+                    double want = 0.2 * (1 + rho[k] + (bounces == 2 ? rho[k] * rho[k] : 0));
+                    worst = std::max(worst, std::fabs(pg.texel[i * 4 + size_t(k)] - want));
+                }
+                n++;
+            }
+        std::printf("  textures: %d bounce%s in a textured box: %zu texels, largest error %.2g\n", bounces,
+                    bounces == 1 ? "" : "s", n, worst);
+        CHECK(n > 0 && worst < 1e-4, "textured box, %d bounces: error %g", bounces, worst);
+    }
+}
+
 // ---- curved meshes (issue 19) ----------------------------------------------------------
 
 // Bilinear sample of a page's irradiance at page coordinates (texel centres at +0.5), as
@@ -1487,7 +1741,7 @@ int main(int argc, char **argv) {
         {"lambert", test_lambert},   {"shadow", test_shadow},   {"bake", test_bake_properties},
         {"obj", test_obj},           {"lights", test_lights},   {"cli", test_cli},
         {"spot", test_spot},         {"emissive", test_emissive}, {"bounce", test_bounce},
-        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved},
+        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved}, {"textures", test_textures},
         {"timing", test_timing},     {"fuzz", [&] { test_fuzz(fuzz); }},
     };
     if (fuzz > 0 && only.empty()) only = "fuzz";  // the sanitizer run: fuzz plus the quick tests

@@ -339,6 +339,63 @@ struct SurfacePoint {
     uint32_t face;
 };
 
+// What a face reflects at a point: Kd (clamped to 0..1, white without a material) times its
+// material's map_Kd texture at the point's texture coordinates (bilinear, repeating, t = 0
+// the image's bottom row as in OBJ), where it has one and the triangle's corners have vt.
+// A texture's bytes / 255 are the albedo, as the pass file's texture x light map draws it.
+// Each gather ray reads the texture where it lands, so a texel's bounce light averages the
+// texture over what it sees.
+struct Albedo {
+    std::vector<Vec3> kd;                   // per face
+    std::vector<const Material *> texture;  // per face: its material when that has a texture
+
+    Vec3 at(const Mesh &m, const Tri &t, Vec3 p) const {
+        Vec3 a = kd[t.face];
+        const Material *mt = texture[t.face];
+        if (!mt) return a;
+        Vec3 P[3];
+        for (int k = 0; k < 3; k++) {
+            if (m.corners[t.c[k]].vt < 0) return a;
+            P[k] = m.positions[size_t(m.corners[t.c[k]].v)];
+        }
+        double w[3];
+        barycentric(p, P, w);
+        double s = 0, tt = 0;
+        for (int k = 0; k < 3; k++) {
+            const Vec3 &uv = m.uvs[size_t(m.corners[t.c[k]].vt)];
+            s += uv.x * w[k], tt += uv.y * w[k];
+        }
+        return mul(a, texel(*mt, s, tt));
+    }
+
+private:
+    // Barycentric weights of p (on the triangle's plane) in triangle P.
+    static void barycentric(Vec3 p, const Vec3 P[3], double w[3]) {
+        Vec3 e1 = P[1] - P[0], e2 = P[2] - P[0], d = p - P[0];
+        double d11 = dot(e1, e1), d12 = dot(e1, e2), d22 = dot(e2, e2), det = d11 * d22 - d12 * d12;
+        double a = dot(d, e1), b = dot(d, e2);
+        w[1] = det != 0 ? (a * d22 - b * d12) / det : 0;
+        w[2] = det != 0 ? (b * d11 - a * d12) / det : 0;
+        w[0] = 1 - w[1] - w[2];
+    }
+    static Vec3 texel(const Material &mt, double s, double t) {
+        double fx = s * mt.tex_w - 0.5, fy = (1 - t) * mt.tex_h - 0.5;
+        double x0 = std::floor(fx), y0 = std::floor(fy), ax = fx - x0, ay = fy - y0;
+        auto wrap = [](double v, int n) {
+            double r = std::fmod(v, double(n));
+            return size_t(r < 0 ? r + n : r);
+        };
+        Vec3 out{};
+        for (int k = 0; k < 4; k++) {
+            size_t x = wrap(x0 + (k & 1), mt.tex_w), y = wrap(y0 + (k >> 1), mt.tex_h);
+            double wk = ((k & 1) ? ax : 1 - ax) * ((k >> 1) ? ay : 1 - ay);
+            const uint8_t *px = &mt.tex[(y * size_t(mt.tex_w) + x) * 4];
+            out = out + Vec3{double(px[0]), double(px[1]), double(px[2])} * (wk / 255.0);
+        }
+        return out;
+    }
+};
+
 struct ChartBaker {
     const Mesh &m;
     const Result &res;
@@ -475,7 +532,7 @@ struct ChartBaker {
     // of a face brings that face's albedo x what `prev` holds at the point it meets (the
     // light the previous bounce left there), so E = mean(albedo x prev).
     void gather(const Chart &c, const Page &pg, const Bvh &bvh, const std::vector<std::vector<float>> &prev,
-                const std::vector<Vec3> &albedo, int samples, int bounce, float *next, uint64_t &rays,
+                const Albedo &albedo, int samples, int bounce, float *next, uint64_t &rays,
                 std::atomic<uint64_t> &progress) const {
         const int X = c.x, Y = c.y, PW = placed_w(c), PH = placed_h(c);
         const double far = 4 * res.geo.diagonal + 1;
@@ -501,11 +558,12 @@ struct ChartBaker {
                     if (dot(dir, res.geo.face_normal[f]) >= 0) continue;  // the back of a face
                     const Chart &hc = res.charts[size_t(res.face_chart[f])];
                     int hp, hx, hy;
-                    texel_of(m, res, f, o + dir * (far * th), hp, hx, hy);
+                    const Vec3 at = o + dir * (far * th);
+                    texel_of(m, res, f, at, hp, hx, hy);
                     hx = std::min(std::max(hx, hc.x), hc.x + placed_w(hc) - 1);
                     hy = std::min(std::max(hy, hc.y), hc.y + placed_h(hc) - 1);
                     const float *v = &prev[size_t(hp)][(size_t(hy) * size_t(res.pages[size_t(hp)].w) + size_t(hx)) * 3];
-                    sum = sum + mul(albedo[f], Vec3{v[0], v[1], v[2]});
+                    sum = sum + mul(albedo.at(m, res.geo.tris[hit], at), Vec3{v[0], v[1], v[2]});
                 }
                 Vec3 e = sum * (1.0 / samples);
                 next[pix * 3 + 0] = float(e.x);
@@ -560,22 +618,24 @@ std::string human(uint64_t n) {
 }
 
 
-// Per face: albedo (Kd clamped to 0..1, white without a material) and emission (Ke x the
-// emissive intensity), from the materials of the same name.
-void face_materials(const Mesh &m, const Scene &scene, const std::vector<Material> *materials,
-                    std::vector<Vec3> &albedo, std::vector<Vec3> &emission) {
+// Per face: albedo and emission (Ke x the emissive intensity), from the materials of the
+// same name.
+void face_materials(const Mesh &m, const Scene &scene, const std::vector<Material> *materials, Albedo &albedo,
+                    std::vector<Vec3> &emission) {
     std::vector<int> mat_of(m.materials.size(), -1);
     if (materials)
         for (size_t i = 0; i < m.materials.size(); i++)
             for (size_t k = 0; k < materials->size(); k++)
                 if ((*materials)[k].name == m.materials[i]) mat_of[i] = int(k);
-    albedo.assign(m.faces.size(), Vec3{1, 1, 1});
+    albedo.kd.assign(m.faces.size(), Vec3{1, 1, 1});
+    albedo.texture.assign(m.faces.size(), nullptr);
     emission.assign(m.faces.size(), Vec3{});
     for (size_t f = 0; f < m.faces.size(); f++) {
         int32_t mi = m.faces[f].material;
         if (mi < 0 || mat_of[size_t(mi)] < 0) continue;
         const Material &mt = (*materials)[size_t(mat_of[size_t(mi)])];
-        for (int a = 0; a < 3; a++) albedo[f][a] = std::min(1.0, std::max(0.0, mt.kd[a]));
+        for (int a = 0; a < 3; a++) albedo.kd[f][a] = std::min(1.0, std::max(0.0, mt.kd[a]));
+        if (mt.tex_w > 0 && mt.tex_h > 0) albedo.texture[f] = &mt;
         emission[f] = mt.ke * scene.emissive_intensity;
     }
 }
@@ -643,7 +703,8 @@ bool bake(const Mesh &m, const Scene &scene, const Options &opt, Result &res, st
     bvh.build(tris);
     res.stats.seconds_bvh = seconds_since(t0);
     Clock::time_point t1 = Clock::now();
-    std::vector<Vec3> albedo, emission;
+    Albedo albedo;
+    std::vector<Vec3> emission;
     face_materials(m, scene, materials, albedo, emission);
     std::vector<Emitter> emitters;
     res.stats.emissive_faces = 0;

@@ -14,9 +14,9 @@ LM_LIB_SRC  := $(filter-out $(LM_DIR)/main.cpp,$(wildcard $(LM_DIR)/*.cpp))
 LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/harness/image_io.h tools/harness/output_file.h
 # No fused multiply-adds: the same bake on every architecture the compiler targets.
 LM_CXXFLAGS  = $(HOST_CXXFLAGS) -I$(LM_DIR) -ffp-contract=off -pthread
-# The builder writes its PNGs through libpng (tools/lightmap/png_io.h: OpenImageIO's start-up
+# The builder writes its PNGs through libpng (tools/lightmap/lm_image.h: OpenImageIO's start-up
 # alone took 0.6 s and 130 MB); the tests read them back through OpenImageIO.
-LM_LIBS     := -lpng
+LM_LIBS     := -lpng -ljpeg
 LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/output_file.o
 LM_TEST_SRC := tests/lightmap/test_lightmap.cpp
 LM_TEST_HDR := tests/lightmap/meshes.h

@@ -1,5 +1,7 @@
 #include "obj.h"
 
+#include "lm_image.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -391,8 +393,19 @@ void read_materials(const Mesh &mesh, std::vector<Material> &out, std::vector<st
     std::filesystem::path dir = std::filesystem::path(mesh.path).parent_path();
     for (const std::string &lib : mesh.mtllibs) {
         std::string err;
-        if (!read_mtl((dir / lib).string(), out, err))
+        size_t first = out.size();
+        std::filesystem::path lp = dir / lib;
+        if (!read_mtl(lp.string(), out, err)) {
             warnings.push_back(err + " (its materials reflect white and emit nothing)");
+            continue;
+        }
+        for (size_t i = first; i < out.size(); i++) {
+            if (out[i].map_kd.empty()) continue;
+            // fixel textures stop at 2048 (FX_MAX_SIZE), as the pass file's do
+            if (!read_image((lp.parent_path() / out[i].map_kd).string(), 2048, out[i].tex_w, out[i].tex_h, out[i].tex,
+                            err))
+                warnings.push_back(err + " (material " + out[i].name + " reflects its Kd alone)");
+        }
     }
 }
 

@@ -55,12 +55,17 @@ struct Material {
     Vec3 kd{1, 1, 1};
     Vec3 ke{0, 0, 0};    // emission: faces of this material are area lights
     std::string map_kd;  // as written, resolved against the .mtl's directory by the caller
+    // map_Kd as read_materials read it (PNG, JPEG or TGA; none when absent or unreadable):
+    // RGBA, top row first
+    int tex_w = 0, tex_h = 0;
+    std::vector<uint8_t> tex;
 };
 // Reads the newmtl / Kd / Ke / map_Kd statements of an MTL file (missing file: false, err set).
 bool read_mtl(const std::string &path, std::vector<Material> &out, std::string &err);
 
-// The materials of every `mtllib` of the mesh (paths relative to the OBJ); a library that
-// cannot be read is a warning (its materials are white, not emissive).
+// The materials of every `mtllib` of the mesh (paths relative to the OBJ), with their
+// map_Kd textures (relative to the .mtl); a library that cannot be read is a warning (its
+// materials are white, not emissive), as is a texture (its material reflects Kd alone).
 void read_materials(const Mesh &mesh, std::vector<Material> &out, std::vector<std::string> &warnings);
 
 // Formats a double so that it reads back exactly (shortest of %.9g/%.17g that round-trips).

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "output_file.h"
-#include "png_io.h"
+#include "lm_image.h"
 
 namespace lm {
 
@@ -511,7 +511,7 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
                 fs::path tp = mat_dir[i] / mats[i].map_kd;
                 std::string e;
                 // fixel textures stop at 2048 (FX_MAX_SIZE)
-                if (read_png(tp.string(), 2048, t.w, t.h, t.rgba, e)) {
+                if (read_image(tp.string(), 2048, t.w, t.h, t.rgba, e)) {
                     t.name = "mat" + std::to_string(i);
                     t.file = rel(tp.string(), o.dir);
                 } else {
