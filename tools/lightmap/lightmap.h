@@ -1,7 +1,8 @@
 // fixel-lightmap: the builder's pipeline as a library (the command line is main.cpp, the
 // tests link the same objects).
 //
-//   layout(): geometry -> coplanar edge-connected charts -> packed into atlas pages
+//   layout(): geometry -> coplanar edge-connected charts (or curved ones, unfolded and
+//             flattened) -> packed into atlas pages
 //   bake():   per-texel lighting (Lambert, attenuation, spot cones, BVH shadow rays,
 //             ambient and optional occlusion, soft shadows from area lights, emissive
 //             faces as area lights), diffuse bounces gathered from the previous bounce's

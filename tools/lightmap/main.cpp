@@ -29,7 +29,7 @@ const char *kUsage =
     "      --distance D           coplanar: corners within D of the plane (default 1e-4 x diagonal)\n"
     "      --weld D               positions within D are one vertex (default 1e-5 x diagonal)\n"
     "      --chart-angle DEG      curved charts: grow across faces within DEG of the seed face\n"
-    "                             (0..45, default 0: coplanar sets only)\n"
+    "                             (0..90, unfolded and flattened; default 0: coplanar sets)\n"
     "      --projection axis|plane  dominant axis plane (the seed's, default) or the chart's plane\n"
     "      --overbright 1|2|4     store irradiance / K; the pass draws with COMBINE scale K\n"
     "      --gamma srgb|G         8-bit pages through the sRGB curve or a power 1/G (default linear)\n"
