@@ -1327,6 +1327,44 @@ void test_textures() {
                     bounces == 1 ? "" : "s", n, worst);
         CHECK(n > 0 && worst < 1e-4, "textured box, %d bounces: error %g", bounces, worst);
     }
+
+    // Through the command line: the box with its texture as a TGA (and a JPEG of the same
+    // colour for the pass file's second material), baked with a bounce: the pass file
+    // inlines both textures, nothing is drawn untextured, and the box's texels are less blue
+    // than green (Kd alone would add as much blue as green; the triangle outside the box,
+    // lit by the ambient alone, is grey).
+    if (g_tool.empty()) return;
+    std::vector<uint8_t> orange;
+    for (int i = 0; i < 6; i++) orange.insert(orange.end(), {255, 128, 0, 255});
+    write(dir + "/tex/orange.tga", encode_tga(3, 2, orange, 2, 24, false));
+    write(dir + "/tex/orange.jpg", encode_jpeg(3, 2, orange, 100));
+    std::ofstream(dir + "/box.mtl") << "newmtl tex\nKd 0.5 1 1\nmap_Kd tex/orange.tga\nnewmtl jpeg\nmap_Kd tex/orange.jpg\n";
+    std::ofstream(dir + "/box.obj") << "mtllib box.mtl\n" << box << "usemtl jpeg\nv 2 0 0\nv 3 0 0\nv 3 1 0\nf 9/1 10/2 11/3\n";
+    std::ofstream(dir + "/box.lights") << "ambient 0.2 0.2 0.2\n";
+    std::string out;
+    int rc = run(g_tool + " " + dir + "/box.obj -l " + dir + "/box.lights -o " + dir + "/box -t 8 --bounces 1 "
+                 "--bounce-samples 16",
+                 out);
+    CHECK(rc == 0 && out.find("untextured") == std::string::npos && out.find("warning") == std::string::npos,
+          "textured box bake exit %d: %s", rc, out.c_str());
+    std::ifstream ps(dir + "/box/box.pass");
+    std::stringstream pss;
+    pss << ps.rdbuf();
+    for (const char *want : {"texture mat0 rgba8888 3 2\ntexels ff8000ff ff8000ff", "texture mat1 rgba8888 3 2\ntexels ",
+                             "bind_texture mat0", "bind_texture mat1"})
+        CHECK(pss.str().find(want) != std::string::npos, "box.pass lacks '%s'", want);
+    int w = 0, h = 0;
+    std::vector<uint8_t> lm;
+    CHECK(img::read_rgba8(dir + "/box/box.lm0.png", w, h, lm, err), "box light map: %s", err.c_str());
+    size_t bluer = 0, lit = 0;
+    for (size_t i = 0; i + 3 < lm.size(); i += 4) {
+        if (lm[i] == 0) continue;  // empty page area
+        lit++;
+        if (lm[i + 2] >= lm[i + 1]) bluer++;
+    }
+    std::printf("  textures: the textured box through the command line: %zu lit texels, %zu with blue >= green\n", lit,
+                bluer);
+    CHECK(lit > 0 && bluer * 4 < lit, "textured box: %zu of %zu texels no less blue than green", bluer, lit);
 }
 
 // ---- curved meshes (issue 19) ----------------------------------------------------------
@@ -1476,6 +1514,11 @@ void test_curved() {
     std::printf("  curved: texel density / T^2: mean %.3f, area quantiles 5%% %.2f, 50%% %.2f, 95%% %.2f\n", mean_density,
                 quantile(0.05), quantile(0.5), quantile(0.95));
     CHECK(std::fabs(mean_density - 1) < 0.02, "curved teapot: mean texel density %.3f T^2", mean_density);
+    size_t conformal = 0;
+    for (const Chart &c : curved.charts)
+        if (c.flattening == Flattening::conformal) conformal += c.faces.size();
+    std::printf("  curved: %zu of %zu faces in conformally flattened charts\n", conformal, m.faces.size());
+    CHECK(conformal * 10 >= m.faces.size() * 9, "curved teapot: %zu faces flattened", conformal);
     std::printf("  curved: teapot %zu faces; seed charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB "
                 "on %zu edges; 75-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "
                 "%zu folds\n",
@@ -1488,6 +1531,50 @@ void test_curved() {
     // Where charts meet, both sides' bilinear filters read the same light within a few
     // steps on average (the largest differences are shadow edges crossing a seam).
     CHECK(cs.mean < 4, "curved teapot seams: mean %.2f LSB", cs.mean);
+}
+
+// A spiral ramp of two turns (radii 1 to 2, rising 0.3 a turn, 48 x 2 quads a turn, as
+// triangles): its normals stay within 6 degrees of vertical, so a chart would take it
+// all, but flattened it overlaps itself after a turn.  The conformal map of the whole ramp
+// folds; the chart is grown again refusing overlapping faces.
+void test_flatten() {
+    std::ostringstream o;
+    const int seg = 96, rings = 3;
+    for (int i = 0; i <= seg; i++)
+        for (int j = 0; j < rings; j++) {
+            double a = 2 * 3.14159265358979 * 2 * i / seg, r = 1 + double(j) / (rings - 1);
+            o << "v " << fmt_num(r * std::cos(a)) << " " << fmt_num(0.3 * 2 * i / seg) << " " << fmt_num(-r * std::sin(a)) << "\n";
+        }
+    for (int i = 0; i < seg; i++)
+        for (int j = 0; j + 1 < rings; j++) {
+            int a = i * rings + j + 1, b = a + 1, c = a + rings + 1, d = a + rings;
+            o << "f " << a << " " << b << " " << c << "\nf " << a << " " << c << " " << d << "\n";
+        }
+    Mesh m = parse(o.str());
+    Options opt = small_options();
+    opt.chart.texels_per_unit = 16;
+    opt.chart.chart_angle_deg = 30;
+    opt.pack.page_w = opt.pack.page_h = 1024;
+    Result r;
+    if (!layout_ok(m, opt, r)) return;
+    Scene sc;
+    std::string err;
+    CHECK(parse_lights("f.lights", "ambient 0.5 0.5 0.5\n", sc, err) && bake(m, sc, opt, r, err), "%s", err.c_str());
+    check_one_chart_per_face(m, r, "spiral ramp");
+    check_layout_geometry(m, r, opt.pack.padding, "spiral ramp");
+    size_t folds = chart_overlaps(m, r), conformal = 0, several = 0;
+    for (const Chart &c : r.charts) {
+        several += c.faces.size() > 1;
+        conformal += c.faces.size() > 1 && c.flattening == Flattening::conformal;
+    }
+    std::printf("  flatten: spiral ramp of %zu faces -> %zu charts (%zu of several faces, all conformal: %s), "
+                "utilisation %.1f%%, %zu folds\n",
+                m.faces.size(), r.charts.size(), several, conformal == several ? "yes" : "no", 100 * utilisation(r.stats),
+                folds);
+    // two turns need two charts at least; not shattered into slivers either
+    CHECK(r.charts.size() >= 2 && r.charts.size() <= 8 && folds == 0, "spiral ramp: %zu charts, %zu folds",
+          r.charts.size(), folds);
+    CHECK(conformal == several, "spiral ramp: %zu of %zu charts conformal", conformal, several);
 }
 
 // ---- timing ----------------------------------------------------------------------------
@@ -1741,7 +1828,7 @@ int main(int argc, char **argv) {
         {"lambert", test_lambert},   {"shadow", test_shadow},   {"bake", test_bake_properties},
         {"obj", test_obj},           {"lights", test_lights},   {"cli", test_cli},
         {"spot", test_spot},         {"emissive", test_emissive}, {"bounce", test_bounce},
-        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved}, {"textures", test_textures},
+        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved}, {"textures", test_textures}, {"flatten", test_flatten},
         {"timing", test_timing},     {"fuzz", [&] { test_fuzz(fuzz); }},
     };
     if (fuzz > 0 && only.empty()) only = "fuzz";  // the sanitizer run: fuzz plus the quick tests

@@ -393,12 +393,11 @@ PlaneMap turned(const PlaneMap &pm, Vec2 d) {
     return PlaneMap{pm.U * d.x + pm.V * d.y, pm.V * d.x - pm.U * d.y, o.x, o.y};
 }
 
-// Turns a plane-projected chart's U, V within its plane to the orientation of least AABB
-// area: the best rectangle has a side along an edge of the convex hull of the corners
-// (Freeman and Shapira), so every hull edge is tried.  Curved charts are often long
-// diagonal strips, whose axis-aligned boxes would be mostly empty.
-void orient_min_area(const Mesh &m, Chart &c) {
-    std::vector<Vec2> q = projected_corners(m, c);
+// The direction d of the least-area rectangle around points (u along d, v along d x u):
+// it has a side along an edge of their convex hull (Freeman and Shapira), so every hull
+// edge is tried.  (1, 0) unless another is 1% better, so that an aligned rectangle keeps
+// its exact axes.
+Vec2 min_area_direction(std::vector<Vec2> q) {
     std::sort(q.begin(), q.end(), [](Vec2 a, Vec2 b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
     // Andrew's monotone chain.
     std::vector<Vec2> hull(2 * q.size());
@@ -412,7 +411,8 @@ void orient_min_area(const Mesh &m, Chart &c) {
         hull[k++] = q[i];
     }
     hull.resize(k > 1 ? k - 1 : k);
-    if (hull.size() < 3) return;
+    Vec2 best{1, 0};
+    if (hull.size() < 3) return best;
     auto box_area = [&](Vec2 d) {
         double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
         for (Vec2 p : hull) {
@@ -421,7 +421,6 @@ void orient_min_area(const Mesh &m, Chart &c) {
         }
         return (hi_u - lo_u) * (hi_v - lo_v);
     };
-    Vec2 best{1, 0};
     double best_area = box_area(best);
     for (size_t i = 0; i < hull.size(); i++) {
         Vec2 e = hull[(i + 1) % hull.size()] - hull[i];
@@ -429,9 +428,16 @@ void orient_min_area(const Mesh &m, Chart &c) {
         if (!(l > 0)) continue;
         Vec2 d = e * (1.0 / l);
         double a = box_area(d);
-        // 1% better at least: an already aligned rectangle keeps its exact axes
         if (a < 0.99 * best_area) best_area = a, best = d;
     }
+    return best;
+}
+
+// Turns a plane-projected or flattened chart's U, V (and its triangles' maps) within its
+// plane to the orientation of least AABB area: curved charts are often long diagonal
+// strips, whose axis-aligned boxes would be mostly empty.
+void orient_min_area(const Mesh &m, Chart &c) {
+    Vec2 best = min_area_direction(projected_corners(m, c));
     if (best.x == 1 && best.y == 0) return;
     PlaneMap frame = turned(PlaneMap{c.U, c.V, 0, 0}, best);
     c.U = frame.U, c.V = frame.V;
@@ -540,7 +546,7 @@ private:
 // A chart stops growing where a face would leave its bounding box (in the unfolding)
 // less than kMinFill covered, once the box holds kMinBox texels: thin strips hanging off a
 // cap (a rim, the edge of a spout) would otherwise stretch its rectangle.
-const double kMinFill = 0.5;
+const double kMinFill = 0.4;
 const double kMinBox = 64;
 
 // One curved chart being unfolded: faces are laid in the chart's plane one at a time,
@@ -590,29 +596,34 @@ public:
         return false;
     }
 
-    // Lays face f under map pm if its triangles face up and overlap nothing laid, and the
-    // chart stays within max_extent on both axes.
+    // Lays face f under map pm if its triangles face up, the chart's box (in the direction
+    // of its least-area box, found again each time the corners double) stays within
+    // max_extent and, past kMinBox texels, kMinFill covered, and, when strict, nothing
+    // laid overlaps.
     bool place(uint32_t f, const PlaneMap &pm) {
         std::vector<Tri2> mine;
-        double lo_u = lo_u_, hi_u = hi_u_, lo_v = lo_v_, hi_v = hi_v_;
+        Box box = box_;
         for (uint32_t ti = g_.face_tri_first[f]; ti < g_.face_tri_first[f] + g_.face_tri_count[f]; ti++) {
             Tri2 t;
-            for (int k = 0; k < 3; k++) {
-                t[size_t(k)] = map_point(pm, pos(g_.tris[ti].c[k]));
-                lo_u = std::min(lo_u, t[size_t(k)].x), hi_u = std::max(hi_u, t[size_t(k)].x);
-                lo_v = std::min(lo_v, t[size_t(k)].y), hi_v = std::max(hi_v, t[size_t(k)].y);
-            }
+            for (int k = 0; k < 3; k++) box.add(t[size_t(k)] = map_point(pm, pos(g_.tris[ti].c[k])), dir_);
             if (!(cross(t[1] - t[0], t[2] - t[0]) > 0))  // turned over
                 return false;
             mine.push_back(t);
         }
-        if (!laid_.empty() && (hi_u - lo_u > max_extent_ || hi_v - lo_v > max_extent_)) return false;
-        const double area = area_ + g_.face_area[f], box = (hi_u - lo_u) * (hi_v - lo_v);
-        if (!laid_.empty() && box > kMinBox * texel_ * texel_ && area < kMinFill * box) return false;
+        const double area = area_ + g_.face_area[f], eu = box.hi_u - box.lo_u, ev = box.hi_v - box.lo_v;
+        if (!laid_.empty() && (eu > max_extent_ || ev > max_extent_)) return false;
+        if (!laid_.empty() && eu * ev > kMinBox * texel_ * texel_ && area < kMinFill * eu * ev) return false;
         if (strict_ && !laid_.free_for(mine)) return false;
         laid_.add(mine);
         area_ = area;
-        lo_u_ = lo_u, hi_u_ = hi_u, lo_v_ = lo_v, hi_v_ = hi_v;
+        box_ = box;
+        for (const Tri2 &t : mine) corners_.insert(corners_.end(), t.begin(), t.end());
+        if (corners_.size() >= next_orient_) {
+            next_orient_ *= 2;
+            dir_ = min_area_direction(corners_);
+            box_ = Box();
+            for (Vec2 q : corners_) box_.add(q, dir_);
+        }
         return true;
     }
 
@@ -627,7 +638,18 @@ private:
     double texel_, max_extent_;
     bool strict_;
     double area_ = 0;  // of the faces laid
-    double lo_u_ = 1e300, hi_u_ = -1e300, lo_v_ = 1e300, hi_v_ = -1e300;
+    // The laid corners' box along dir_ (u = dot(q, dir_), v = dir_ x q).
+    struct Box {
+        double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
+        void add(Vec2 q, Vec2 d) {
+            double u = dot(q, d), v = cross(d, q);
+            lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u), lo_v = std::min(lo_v, v), hi_v = std::max(hi_v, v);
+        }
+    };
+    Box box_;
+    Vec2 dir_{1, 0};
+    std::vector<Vec2> corners_;
+    size_t next_orient_ = 8;
 };
 
 // The affine map of a triangle's plane that takes its corners P[k] to uv[k] (U and V in
@@ -762,6 +784,7 @@ bool conformal_map(const Mesh &m, const Geometry &g, double texel, Chart &c) {
             out[k].map = affine_map(P, out[k].uv);
         }
     c.tri.swap(out);
+    c.flattening = Flattening::conformal;
     return true;
 }
 
@@ -811,6 +834,7 @@ Chart unfold_chart(const Mesh &m, const Geometry &g, const ChartOptions &o, uint
     std::sort(laid.begin(), laid.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
     Chart c;
     c.U = seed_map.U, c.V = seed_map.V;
+    if (!laid.empty()) c.flattening = Flattening::unfolded;
     for (const auto &l : laid) {
         c.faces.push_back(l.first);
         c.face_tri.push_back(uint32_t(c.tri.size()));

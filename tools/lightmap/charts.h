@@ -68,8 +68,16 @@ struct ChartTri {
     Vec2 uv[3];
 };
 
+// How a chart's faces reach its plane (section 4 of docs/lightmap.md).
+enum class Flattening : uint8_t {
+    projected,  // by U, V: the seed's coplanar sets
+    unfolded,   // each face turned about a shared edge (cracks left open)
+    conformal,  // the unfolding's cracks closed by a least-squares conformal map
+};
+
 struct Chart {
     std::vector<uint32_t> faces;  // ascending
+    Flattening flattening = Flattening::projected;
     // Flattened (curved) charts: every triangle of the faces, in face order, and per face
     // (parallel to `faces`) the index of its first one.  Empty when U, V project every face.
     std::vector<ChartTri> tri;

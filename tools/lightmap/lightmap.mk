@@ -76,8 +76,8 @@ $(LM_CORNELL): $(OUT)/fixel-lightmap tests/lightmap/cornell.obj tests/lightmap/c
 	    -t 0.15 --atlas 256 --overbright 2 --bounces 2 --camera 278,273,-800,278,273,0,39.3 --pass-size 160x160
 
 # The generated teapot (tests/lightmap/meshes.h, written by lightmap-test --write-meshes)
-# with curved charts (75 degrees, flattened): 44 charts where the seed's sets make 3,498,
-# utilisation 62.8%, no facet seams.
+# with curved charts (75 degrees, flattened): 29 charts where the seed's sets make 3,498,
+# utilisation 62.6%, no facet seams.
 LM_TEAPOT_OBJ := $(LM_OUT)/meshes/teapot.obj
 $(LM_TEAPOT_OBJ): $(LM_OUT)/lightmap-test
 	$(LM_OUT)/lightmap-test --write-meshes $(LM_OUT)/meshes

@@ -167,7 +167,9 @@ std::string charts_json(const Mesh &m, const Result &res, const std::vector<std:
         const Chart &c = res.charts[i];
         o << (i ? ",\n    " : "\n    ") << "{\"id\": " << i << ", \"page\": " << c.page << ", \"x\": " << c.x
           << ", \"y\": " << c.y << ", \"w\": " << c.w << ", \"h\": " << c.h
-          << ", \"rotated\": " << (c.rotated ? "true" : "false") << ", \"axis\": \"" << axis_name(c.axis)
+          << ", \"rotated\": " << (c.rotated ? "true" : "false") << ", \"flattening\": \""
+          << (c.flattening == Flattening::projected ? "projected" : c.flattening == Flattening::unfolded ? "unfolded" : "conformal")
+          << "\", \"axis\": \"" << axis_name(c.axis)
           << "\", \"normal\": " << vec_json(c.normal) << ", \"u_axis\": " << vec_json(c.U)
           << ", \"v_axis\": " << vec_json(c.V) << ", \"aabb\": [" << fmt_num(c.umin) << ", " << fmt_num(c.vmin)
           << ", " << fmt_num(c.umax) << ", " << fmt_num(c.vmax) << "], \"texels_per_unit\": " << fmt_num(c.scale)
