@@ -339,6 +339,52 @@ void test_packer() {
     // Rotation is used when it is the only way in.
     o.max_pages = 4;
     CHECK(pack({PackItem{8, 30}, PackItem{30, 20}}, o, pl, pages, err), "%s", err.c_str());
+
+    // The smallest page: 100 random sets, each into the smallest power-of-two page that
+    // holds it; no overlaps there, and no smaller power-of-two page holds it.
+    size_t smallest_ok = 0;
+    double smallest_fill = 0;
+    const int sets = 100;
+    for (int t = 0; t < sets; t++) {
+        PackOptions so;
+        so.page_w = so.page_h = 1024;
+        so.padding = rnd(0, 2);
+        so.rotate = rnd(0, 1) == 1;
+        std::vector<PackItem> items;
+        long need = 0;
+        for (int i = rnd(1, 60); i > 0; i--) {
+            items.push_back(PackItem{rnd(1, 40), rnd(1, 40)});
+            need += long(items.back().w) * items.back().h;
+        }
+        int w = 0, h = 0;
+        if (!pack_smallest_page(items, so, pl, w, h)) {
+            CHECK(false, "smallest page, set %d: none", t);
+            continue;
+        }
+        std::vector<Placed> p;
+        for (size_t i = 0; i < items.size(); i++)
+            p.push_back(Placed{pl[i].page, pl[i].x, pl[i].y, pl[i].rotated ? items[i].h : items[i].w,
+                               pl[i].rotated ? items[i].w : items[i].h});
+        std::string why;
+        bool pow2 = (w & (w - 1)) == 0 && (h & (h - 1)) == 0;
+        bool smaller_fits = false;
+        for (int sw = 1; sw <= 1024; sw *= 2)
+            for (int sh = 1; sh <= 1024; sh *= 2) {
+                if (long(sw) * sh >= long(w) * h) continue;
+                PackOptions one = so;
+                one.page_w = sw, one.page_h = sh, one.max_pages = 1;
+                int pages1;
+                std::vector<PackPlace> pl1;
+                smaller_fits = smaller_fits || pack(items, one, pl1, pages1, err);
+            }
+        bool ok = pow2 && long(w) * h >= need && pack_violations(p, w, h, so.padding, why) == 0 && !smaller_fits;
+        CHECK(ok, "smallest page, set %d: %dx%d for %ld texels, %s, smaller fits %d", t, w, h, need, why.c_str(),
+              smaller_fits);
+        smallest_ok += ok;
+        smallest_fill += double(need) / (double(w) * h);
+    }
+    std::printf("  packer: smallest pages of %d random sets: %zu right, mean fill %.0f%%\n", sets, smallest_ok,
+                100 * smallest_fill / sets);
 }
 
 // The charts of a real layout: inside their pages, apart by the padding, and bilinear
@@ -1017,7 +1063,7 @@ void test_bounce() {
     CHECK(read_lights(g_data + "/cornell.lights", sc, err), "%s", err.c_str());
     Options o = small_options();
     o.chart.texels_per_unit = 0.05;
-    o.bake.bounce_samples = 32;
+    o.bake.bounce_samples = 256;
     o.bake.samples = 8;
     Result direct, bounced;
     if (!layout_ok(cb, o, direct) || !bake(cb, sc, o, direct, err, &cm)) return;
@@ -1039,7 +1085,10 @@ void test_bounce() {
                 "by the red wall r/g %.2f, by the green wall g/r %.2f\n",
                 ceiling0.x, ceiling1.x, by_red.x / by_red.y, by_green.y / by_green.x);
     CHECK(ceiling0.x == 0 && ceiling1.x > 0.02, "ceiling %g -> %g", ceiling0.x, ceiling1.x);
-    CHECK(by_red.x > 1.2 * by_red.y && by_green.y > 1.2 * by_green.x, "colour bleeding: %g %g / %g %g", by_red.x,
+    // 256 gather rays: the noise of one texel is a few percent, under the margins (measured
+    // r/g 3.98, g/r 1.21: the green wall's reflectance is the less saturated, and the white
+    // walls bounce grey light too; with 32 rays g/r read 1.14 to 1.34 as the texel moved).
+    CHECK(by_red.x > 2 * by_red.y && by_green.y > 1.1 * by_green.x, "colour bleeding: %g %g / %g %g", by_red.x,
           by_red.y, by_green.y, by_green.x);
 }
 
@@ -1517,7 +1566,11 @@ void test_curved() {
     size_t conformal = 0;
     for (const Chart &c : curved.charts)
         if (c.flattening == Flattening::conformal) conformal += c.faces.size();
-    std::printf("  curved: %zu of %zu faces in conformally flattened charts\n", conformal, m.faces.size());
+    // One page, packed again into the smallest power-of-two page that holds its charts.
+    const double full = double(curved.stats.texels) / double(curved.stats.page_texels);
+    std::printf("  curved: %zu of %zu faces in conformally flattened charts; %zu page(s), %dx%d, %.0f%% full\n", conformal,
+                m.faces.size(), curved.pages.size(), curved.page_w[0], curved.page_h[0], 100 * full);
+    CHECK(curved.pages.size() == 1 && full >= 0.5, "curved teapot: %zu pages, %.2f full", curved.pages.size(), full);
     CHECK(conformal * 10 >= m.faces.size() * 9, "curved teapot: %zu faces flattened", conformal);
     std::printf("  curved: teapot %zu faces; seed charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB "
                 "on %zu edges; 75-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "

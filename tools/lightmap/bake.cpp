@@ -90,6 +90,33 @@ struct DiscSampler {
 
 // ---- layout ---------------------------------------------------------------------------
 
+namespace {
+
+// The last page holds what the others left: its charts are packed again into the smallest
+// power-of-two page that holds them, when that is smaller than the one trimming would give.
+void shrink_last_page(const std::vector<PackItem> &items, const PackOptions &o, int pages, std::vector<PackPlace> &place) {
+    std::vector<size_t> last;
+    std::vector<PackItem> sub;
+    int w = 0, h = 0;
+    for (size_t i = 0; i < items.size(); i++) {
+        if (place[i].page != pages - 1) continue;
+        last.push_back(i);
+        sub.push_back(items[i]);
+        w = std::max(w, place[i].x + (place[i].rotated ? items[i].h : items[i].w));
+        h = std::max(h, place[i].y + (place[i].rotated ? items[i].w : items[i].h));
+    }
+    const long trimmed = long(std::min(next_pow2(w), o.page_w)) * std::min(next_pow2(h), o.page_h);
+    std::vector<PackPlace> repacked;
+    int sw, sh;
+    if (!pack_smallest_page(sub, o, repacked, sw, sh) || long(sw) * sh >= trimmed) return;
+    for (size_t k = 0; k < last.size(); k++) {
+        place[last[k]] = repacked[k];
+        place[last[k]].page = pages - 1;
+    }
+}
+
+}  // namespace
+
 bool layout(const Mesh &mesh, const Options &opt, Result &res, std::string &err) {
     Clock::time_point t0 = Clock::now();
     res = Result();
@@ -128,6 +155,7 @@ bool layout(const Mesh &mesh, const Options &opt, Result &res, std::string &err)
     std::vector<PackPlace> place;
     int pages = 0;
     if (!pack(items, opt.pack, place, pages, err)) return false;
+    if (opt.trim) shrink_last_page(items, opt.pack, pages, place);
     res.page_w.assign(size_t(pages), 0);
     res.page_h.assign(size_t(pages), 0);
     for (size_t i = 0; i < res.charts.size(); i++) {

@@ -134,4 +134,33 @@ bool pack(const std::vector<PackItem> &items, const PackOptions &o, std::vector<
     return true;
 }
 
+bool pack_smallest_page(const std::vector<PackItem> &items, const PackOptions &opt, std::vector<PackPlace> &out, int &w,
+                        int &h) {
+    long need = 0;
+    for (const PackItem &it : items) need += long(it.w) * it.h;
+    struct Size {
+        int w, h;
+    };
+    std::vector<Size> sizes;
+    for (int sw = 1; sw <= opt.page_w; sw *= 2)
+        for (int sh = 1; sh <= opt.page_h; sh *= 2)
+            if (long(sw) * sh >= need) sizes.push_back(Size{sw, sh});
+    std::sort(sizes.begin(), sizes.end(), [](Size a, Size b) {
+        long aa = long(a.w) * a.h, ab = long(b.w) * b.h;
+        if (aa != ab) return aa < ab;
+        int da = std::abs(a.w - a.h), db = std::abs(b.w - b.h);
+        return da != db ? da < db : a.w > b.w;
+    });
+    for (Size sz : sizes) {
+        PackOptions one = opt;
+        one.page_w = sz.w, one.page_h = sz.h, one.max_pages = 1;
+        int pages = 0;
+        std::string err;
+        if (!pack(items, one, out, pages, err)) continue;
+        w = sz.w, h = sz.h;
+        return true;
+    }
+    return false;
+}
+
 }  // namespace lm

@@ -30,6 +30,12 @@ struct PackOptions {
 bool pack(const std::vector<PackItem> &items, const PackOptions &opt, std::vector<PackPlace> &out,
           int &pages, std::string &err);
 
+// The smallest power-of-two page, at most opt.page_w x opt.page_h, that holds every item
+// by itself (least area first, then the squarer, then the wider): its size in w, h and the
+// places in `out` (all on page 0).  False when none holds them.
+bool pack_smallest_page(const std::vector<PackItem> &items, const PackOptions &opt, std::vector<PackPlace> &out, int &w,
+                        int &h);
+
 }  // namespace lm
 
 #endif
