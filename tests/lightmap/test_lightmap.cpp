@@ -886,7 +886,7 @@ void test_cli() {
     rc = run(g_tool + " " + g_data + "/cube.obj -l " + g_out + "/bad.lights -o " + dir + " -q", out);
     CHECK(rc == 1 && out.find("bad.lights:2: unknown statement") != std::string::npos, "bad lights: %d %s", rc,
           out.c_str());
-    rc = run(g_tool + " " + g_data + "/cube.obj --atlas 3", out);
+    rc = run(g_tool + " " + g_data + "/cube.obj -o " + dir + "-usage --atlas 3", out);
     CHECK(rc == 2, "bad atlas exit %d", rc);
     rc = run(g_tool + " " + g_out + "/missing.obj -q", out);
     CHECK(rc == 1 && out.find("missing.obj: cannot open") != std::string::npos, "missing file: %s", out.c_str());
@@ -908,7 +908,8 @@ void test_cli() {
     // The new options' bad values are usage errors.
     for (const char *bad : {"--chart-angle 91", "--bounces 17", "--bounce-samples 0", "--gamma 0", "--gamma rgb",
                             "--weld -1"}) {
-        rc = run(g_tool + " " + g_data + "/cube.obj " + bad, out);
+        // (into the test's directory, should one ever be accepted)
+        rc = run(g_tool + " " + g_data + "/cube.obj -o " + dir + "-usage " + bad, out);
         CHECK(rc == 2, "%s: exit %d", bad, rc);
     }
     // NAME.lm.obj loads in assimp (Debian's assimp-utils): the light-map UVs ride in
