@@ -22,7 +22,12 @@
 #include <thread>
 #include <vector>
 
+#include <jpeglib.h>
+
+#include <algorithm>
+
 #include "image_io.h"
+#include "lm_image.h"
 #include "lightmap.h"
 #include "meshes.h"
 #include "output.h"
@@ -334,6 +339,52 @@ void test_packer() {
     // Rotation is used when it is the only way in.
     o.max_pages = 4;
     CHECK(pack({PackItem{8, 30}, PackItem{30, 20}}, o, pl, pages, err), "%s", err.c_str());
+
+    // The smallest page: 100 random sets, each into the smallest power-of-two page that
+    // holds it; no overlaps there, and no smaller power-of-two page holds it.
+    size_t smallest_ok = 0;
+    double smallest_fill = 0;
+    const int sets = 100;
+    for (int t = 0; t < sets; t++) {
+        PackOptions so;
+        so.page_w = so.page_h = 1024;
+        so.padding = rnd(0, 2);
+        so.rotate = rnd(0, 1) == 1;
+        std::vector<PackItem> items;
+        long need = 0;
+        for (int i = rnd(1, 60); i > 0; i--) {
+            items.push_back(PackItem{rnd(1, 40), rnd(1, 40)});
+            need += long(items.back().w) * items.back().h;
+        }
+        int w = 0, h = 0;
+        if (!pack_smallest_page(items, so, pl, w, h)) {
+            CHECK(false, "smallest page, set %d: none", t);
+            continue;
+        }
+        std::vector<Placed> p;
+        for (size_t i = 0; i < items.size(); i++)
+            p.push_back(Placed{pl[i].page, pl[i].x, pl[i].y, pl[i].rotated ? items[i].h : items[i].w,
+                               pl[i].rotated ? items[i].w : items[i].h});
+        std::string why;
+        bool pow2 = (w & (w - 1)) == 0 && (h & (h - 1)) == 0;
+        bool smaller_fits = false;
+        for (int sw = 1; sw <= 1024; sw *= 2)
+            for (int sh = 1; sh <= 1024; sh *= 2) {
+                if (long(sw) * sh >= long(w) * h) continue;
+                PackOptions one = so;
+                one.page_w = sw, one.page_h = sh, one.max_pages = 1;
+                int pages1;
+                std::vector<PackPlace> pl1;
+                smaller_fits = smaller_fits || pack(items, one, pl1, pages1, err);
+            }
+        bool ok = pow2 && long(w) * h >= need && pack_violations(p, w, h, so.padding, why) == 0 && !smaller_fits;
+        CHECK(ok, "smallest page, set %d: %dx%d for %ld texels, %s, smaller fits %d", t, w, h, need, why.c_str(),
+              smaller_fits);
+        smallest_ok += ok;
+        smallest_fill += double(need) / (double(w) * h);
+    }
+    std::printf("  packer: smallest pages of %d random sets: %zu right, mean fill %.0f%%\n", sets, smallest_ok,
+                100 * smallest_fill / sets);
 }
 
 // The charts of a real layout: inside their pages, apart by the padding, and bilinear
@@ -835,7 +886,7 @@ void test_cli() {
     rc = run(g_tool + " " + g_data + "/cube.obj -l " + g_out + "/bad.lights -o " + dir + " -q", out);
     CHECK(rc == 1 && out.find("bad.lights:2: unknown statement") != std::string::npos, "bad lights: %d %s", rc,
           out.c_str());
-    rc = run(g_tool + " " + g_data + "/cube.obj --atlas 3", out);
+    rc = run(g_tool + " " + g_data + "/cube.obj -o " + dir + "-usage --atlas 3", out);
     CHECK(rc == 2, "bad atlas exit %d", rc);
     rc = run(g_tool + " " + g_out + "/missing.obj -q", out);
     CHECK(rc == 1 && out.find("missing.obj: cannot open") != std::string::npos, "missing file: %s", out.c_str());
@@ -855,9 +906,10 @@ void test_cli() {
     CHECK(rc == 0 && out.find("atlas: 15 charts") != std::string::npos && out.find("utilisation ") != std::string::npos,
           "summary: %s", out.c_str());
     // The new options' bad values are usage errors.
-    for (const char *bad : {"--chart-angle 46", "--bounces 17", "--bounce-samples 0", "--gamma 0", "--gamma rgb",
+    for (const char *bad : {"--chart-angle 91", "--bounces 17", "--bounce-samples 0", "--gamma 0", "--gamma rgb",
                             "--weld -1"}) {
-        rc = run(g_tool + " " + g_data + "/cube.obj " + bad, out);
+        // (into the test's directory, should one ever be accepted)
+        rc = run(g_tool + " " + g_data + "/cube.obj -o " + dir + "-usage " + bad, out);
         CHECK(rc == 2, "%s: exit %d", bad, rc);
     }
     // NAME.lm.obj loads in assimp (Debian's assimp-utils): the light-map UVs ride in
@@ -1012,7 +1064,7 @@ void test_bounce() {
     CHECK(read_lights(g_data + "/cornell.lights", sc, err), "%s", err.c_str());
     Options o = small_options();
     o.chart.texels_per_unit = 0.05;
-    o.bake.bounce_samples = 32;
+    o.bake.bounce_samples = 256;
     o.bake.samples = 8;
     Result direct, bounced;
     if (!layout_ok(cb, o, direct) || !bake(cb, sc, o, direct, err, &cm)) return;
@@ -1034,7 +1086,10 @@ void test_bounce() {
                 "by the red wall r/g %.2f, by the green wall g/r %.2f\n",
                 ceiling0.x, ceiling1.x, by_red.x / by_red.y, by_green.y / by_green.x);
     CHECK(ceiling0.x == 0 && ceiling1.x > 0.02, "ceiling %g -> %g", ceiling0.x, ceiling1.x);
-    CHECK(by_red.x > 1.2 * by_red.y && by_green.y > 1.2 * by_green.x, "colour bleeding: %g %g / %g %g", by_red.x,
+    // 256 gather rays: the noise of one texel is a few percent, under the margins (measured
+    // r/g 3.98, g/r 1.21: the green wall's reflectance is the less saturated, and the white
+    // walls bounce grey light too; with 32 rays g/r read 1.14 to 1.34 as the texel moved).
+    CHECK(by_red.x > 2 * by_red.y && by_green.y > 1.1 * by_green.x, "colour bleeding: %g %g / %g %g", by_red.x,
           by_red.y, by_green.y, by_green.x);
 }
 
@@ -1073,6 +1128,293 @@ void test_smoothing() {
             CHECK(length(on_fold) == 0 && length(off_fold) == 0, "s off: no corner normals");
         }
     }
+}
+
+// ---- base textures: PNG, JPEG, TGA, and the albedo of the bounces (issue 19) ----------
+
+// A JPEG of an RGBA image (alpha dropped), through libjpeg at the given quality.
+std::vector<uint8_t> encode_jpeg(int w, int h, const std::vector<uint8_t> &rgba, int quality) {
+    jpeg_compress_struct ci;
+    jpeg_error_mgr je;
+    ci.err = jpeg_std_error(&je);
+    jpeg_create_compress(&ci);
+    unsigned char *buf = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&ci, &buf, &size);
+    ci.image_width = JDIMENSION(w), ci.image_height = JDIMENSION(h), ci.input_components = 3;
+    ci.in_color_space = JCS_RGB;
+    jpeg_set_defaults(&ci);
+    jpeg_set_quality(&ci, quality, TRUE);
+    for (int c = 0; c < 3; c++) ci.comp_info[c].h_samp_factor = ci.comp_info[c].v_samp_factor = 1;  // no chroma subsampling
+    jpeg_start_compress(&ci, TRUE);
+    std::vector<uint8_t> row(size_t(w) * 3);
+    while (ci.next_scanline < ci.image_height) {
+        for (int x = 0; x < w; x++)
+            for (int c = 0; c < 3; c++) row[size_t(x) * 3 + size_t(c)] = rgba[(size_t(ci.next_scanline) * size_t(w) + size_t(x)) * 4 + size_t(c)];
+        JSAMPROW r[1] = {row.data()};
+        jpeg_write_scanlines(&ci, r, 1);
+    }
+    jpeg_finish_compress(&ci);
+    std::vector<uint8_t> out(buf, buf + size);
+    jpeg_destroy_compress(&ci);
+    std::free(buf);
+    return out;
+}
+
+// A TGA of an RGBA image written as the format says, independently of the reader: type
+// 2/3/10/11 or 1 (with a colour map of the image's distinct colours), `bits` a pixel,
+// rows from the top or the bottom; runs of equal pixels for the RLE types.
+std::vector<uint8_t> encode_tga(int w, int h, const std::vector<uint8_t> &rgba, int type, int bits, bool top) {
+    std::vector<uint8_t> out(18, 0), map;
+    std::vector<uint32_t> colours;
+    auto px = [&](size_t i) { return uint32_t(rgba[i * 4]) | uint32_t(rgba[i * 4 + 1]) << 8 | uint32_t(rgba[i * 4 + 2]) << 16 | uint32_t(rgba[i * 4 + 3]) << 24; };
+    out[0] = 3;  // an image id, skipped by readers
+    out[2] = uint8_t(type);
+    out[12] = uint8_t(w), out[13] = uint8_t(w >> 8), out[14] = uint8_t(h), out[15] = uint8_t(h >> 8);
+    out[16] = uint8_t((type & 7) == 1 ? 8 : bits);
+    out[17] = uint8_t((top ? 0x20 : 0) | (bits == 32 ? 8 : bits == 16 ? 1 : 0));
+    if ((type & 7) == 1) {
+        for (size_t i = 0; i < size_t(w) * size_t(h); i++)
+            if (std::find(colours.begin(), colours.end(), px(i)) == colours.end()) colours.push_back(px(i));
+        out[1] = 1, out[5] = uint8_t(colours.size()), out[7] = uint8_t(bits);
+    }
+    out.insert(out.end(), {'i', 'd', '!'});
+    auto put = [&](std::vector<uint8_t> &o, uint32_t c, int b) {
+        uint8_t r = uint8_t(c), g = uint8_t(c >> 8), bl = uint8_t(c >> 16), a = uint8_t(c >> 24);
+        if (b == 8) o.push_back(r);
+        else if (b == 16) {
+            uint32_t v = uint32_t(r >> 3) << 10 | uint32_t(g >> 3) << 5 | uint32_t(bl >> 3) | (a >= 128 ? 0x8000u : 0);
+            o.push_back(uint8_t(v)), o.push_back(uint8_t(v >> 8));
+        } else {
+            o.push_back(bl), o.push_back(g), o.push_back(r);
+            if (b == 32) o.push_back(a);
+        }
+    };
+    for (uint32_t c : colours) put(out, c, bits);
+    std::vector<uint32_t> seq;
+    for (int fy = 0; fy < h; fy++) {
+        int y = top ? fy : h - 1 - fy;
+        for (int x = 0; x < w; x++) {
+            uint32_t c = px(size_t(y) * size_t(w) + size_t(x));
+            if ((type & 7) == 1) c = uint32_t(std::find(colours.begin(), colours.end(), c) - colours.begin());
+            seq.push_back(c);
+        }
+    }
+    int pb = (type & 7) == 1 ? 8 : bits;
+    for (size_t i = 0; i < seq.size();) {
+        if (!(type & 8)) {
+            put(out, seq[i++], pb);
+            continue;
+        }
+        size_t n = 1;
+        while (i + n < seq.size() && n < 128 && seq[i + n] == seq[i]) n++;
+        if (n > 1) {
+            out.push_back(uint8_t(0x80 | (n - 1)));
+            put(out, seq[i], pb);
+        } else {
+            n = 1;
+            while (i + n < seq.size() && n < 128 && seq[i + n] != seq[i + n - 1]) n++;
+            out.push_back(uint8_t(n - 1));
+            for (size_t k = 0; k < n; k++) put(out, seq[i + k], pb);
+        }
+        i += n;
+    }
+    return out;
+}
+
+void test_textures() {
+    // 5 x 3 with runs and a distinct colour a column, alpha 255 (grey variants: r = g = b).
+    const int W = 5, H = 3;
+    std::vector<uint8_t> img, grey;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            uint8_t r = uint8_t(y == 1 ? 200 : 40 * x), g = uint8_t(255 - 50 * y), b = uint8_t(x < 3 ? 16 : 248);
+            img.insert(img.end(), {r, g, b, 255});
+            grey.insert(grey.end(), {r, r, r, 255});
+        }
+    auto decoded = [&](const std::string &name, const std::vector<uint8_t> &bytes, const std::vector<uint8_t> &want,
+                       int tol) {
+        int w = 0, h = 0;
+        std::vector<uint8_t> got;
+        std::string err;
+        if (!decode_image(name, bytes, 2048, w, h, got, err)) {
+            CHECK(false, "%s: %s", name.c_str(), err.c_str());
+            return;
+        }
+        int worst = 0;
+        for (size_t i = 0; i < want.size() && got.size() == want.size(); i++) worst = std::max(worst, std::abs(int(got[i]) - int(want[i])));
+        CHECK(w == W && h == H && got.size() == want.size() && worst <= tol, "%s: %dx%d, largest difference %d", name.c_str(),
+              w, h, worst);
+    };
+    std::vector<uint8_t> png;
+    std::string err;
+    CHECK(encode_png("t.png", W, H, img, png, err), "%s", err.c_str());
+    decoded("t.png", png, img, 0);
+    // JPEG at quality 100 without chroma subsampling: within a few steps.
+    decoded("t.jpg", encode_jpeg(W, H, img, 100), img, 4);
+    for (bool top : {false, true}) {
+        decoded("t2-24.tga", encode_tga(W, H, img, 2, 24, top), img, 0);
+        decoded("t2-32.tga", encode_tga(W, H, img, 2, 32, top), img, 0);
+        decoded("t10-24.tga", encode_tga(W, H, img, 10, 24, top), img, 0);
+        decoded("t10-32.tga", encode_tga(W, H, img, 10, 32, top), img, 0);
+        decoded("t3.tga", encode_tga(W, H, grey, 3, 8, top), grey, 0);
+        decoded("t11.tga", encode_tga(W, H, grey, 11, 8, top), grey, 0);
+        decoded("t1.tga", encode_tga(W, H, img, 1, 24, top), img, 0);
+        decoded("t9.tga", encode_tga(W, H, img, 9, 32, top), img, 0);
+        // 5 bits a channel (the writer truncates): within a step of 255/31
+        decoded("t2-16.tga", encode_tga(W, H, img, 2, 16, top), img, 8);
+    }
+    // A JPEG of a large smooth image is close, not exact.
+    {
+        std::vector<uint8_t> big;
+        for (int y = 0; y < 64; y++)
+            for (int x = 0; x < 64; x++) big.insert(big.end(), {uint8_t(x * 4), uint8_t(y * 4), 128, 255});
+        int w, h;
+        std::vector<uint8_t> got;
+        CHECK(decode_image("big.jpg", encode_jpeg(64, 64, big, 95), 2048, w, h, got, err) && w == 64 && h == 64, "%s",
+              err.c_str());
+        double sum = 0;
+        for (size_t i = 0; i < got.size() && got.size() == big.size(); i++) sum += std::abs(int(got[i]) - int(big[i]));
+        CHECK(got.size() == big.size() && sum / double(big.size()) < 2, "big.jpg: mean difference %g", sum / double(big.size()));
+    }
+    // Errors: named, and the outputs left as they were.
+    auto refused = [&](const std::string &name, const std::vector<uint8_t> &bytes, int max_side, const char *want) {
+        int w = 7, h = 9;
+        std::vector<uint8_t> got(3, 1);
+        std::string e;
+        bool ok = decode_image(name, bytes, max_side, w, h, got, e);
+        CHECK(!ok && e.find(name + ": ") == 0 && e.find(want) != std::string::npos && w == 7 && h == 9 && got.size() == 3,
+              "%s: ok %d, \"%s\" (want \"%s\")", name.c_str(), ok, e.c_str(), want);
+    };
+    std::vector<uint8_t> tga = encode_tga(W, H, img, 2, 24, false), rle = encode_tga(W, H, img, 10, 32, true);
+    refused("cut.tga", std::vector<uint8_t>(tga.begin(), tga.end() - 1), 2048, "truncated");
+    refused("cutrle.tga", std::vector<uint8_t>(rle.begin(), rle.end() - 3), 2048, "truncated");
+    refused("short.tga", std::vector<uint8_t>(tga.begin(), tga.begin() + 10), 2048, "not a PNG, JPEG or TGA");
+    std::vector<uint8_t> odd = tga;
+    odd[16] = 12;  // 12 bits a pixel
+    refused("odd.tga", odd, 2048, "type 2 with 12 bits");
+    refused("big.tga", tga, 4, "larger than 4 on a side");
+    std::vector<uint8_t> mapped = encode_tga(W, H, img, 1, 24, false);
+    mapped[mapped.size() - 1] = 200;  // an index past the map
+    refused("index.tga", mapped, 2048, "outside its colour map");
+    std::vector<uint8_t> jpg = encode_jpeg(W, H, img, 90);
+    refused("cut.jpg", std::vector<uint8_t>(jpg.begin(), jpg.begin() + 20), 2048, "JPEG decoding failed");
+    refused("cut.png", std::vector<uint8_t>(png.begin(), png.begin() + 30), 2048, "PNG");
+    refused("text.txt", std::vector<uint8_t>{'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd', '\n', 0, 0, 0, 0, 0, 0, 0}, 2048,
+            "not a PNG, JPEG or TGA");
+    {
+        int w = 7, h = 9;
+        std::vector<uint8_t> got;
+        std::string e;
+        CHECK(!read_image(g_out + "/no-such.tga", 2048, w, h, got, e) && e.find("cannot be opened") != std::string::npos,
+              "missing file: %s", e.c_str());
+        CHECK(!read_image(g_out, 2048, w, h, got, e) && e.find("is a directory") != std::string::npos && w == 7,
+              "directory: %s", e.c_str());
+    }
+
+    // read_materials loads map_Kd from every format, relative to the .mtl.
+    std::string dir = g_out + "/textures";
+    std::string mk = "mkdir -p " + dir + "/tex";
+    CHECK(std::system(mk.c_str()) == 0, "%s", mk.c_str());
+    auto write = [&](const std::string &path, const std::vector<uint8_t> &bytes) {
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
+    };
+    write(dir + "/tex/a.png", png);
+    write(dir + "/tex/b.jpg", encode_jpeg(W, H, img, 100));
+    write(dir + "/tex/c.tga", encode_tga(W, H, img, 10, 24, false));
+    write(dir + "/tex/bad.tga", std::vector<uint8_t>(tga.begin(), tga.end() - 1));
+    std::ofstream(dir + "/t.mtl") << "newmtl a\nmap_Kd tex/a.png\nnewmtl b\nmap_Kd -s 1 1 1 tex/b.jpg\nnewmtl c\n"
+                                     "map_Kd tex/c.tga\nnewmtl bad\nKd 0.5 0.5 0.5\nmap_Kd tex/bad.tga\n";
+    Mesh mm;
+    mm.path = dir + "/t.obj";
+    mm.mtllibs = {"t.mtl"};
+    std::vector<Material> mats;
+    std::vector<std::string> warnings;
+    read_materials(mm, mats, warnings);
+    CHECK(mats.size() == 4 && mats[0].tex_w == W && mats[1].tex_h == H && mats[2].tex == img && mats[3].tex.empty(),
+          "materials %zu, textures %d wide, %d high", mats.size(), mats.empty() ? 0 : mats[0].tex_w,
+          mats.size() > 1 ? mats[1].tex_h : 0);
+    CHECK(warnings.size() == 1 && warnings[0].find("bad.tga: TGA truncated") != std::string::npos &&
+              warnings[0].find("reflects its Kd alone") != std::string::npos,
+          "warnings: %s", warnings.empty() ? "none" : warnings[0].c_str());
+    std::printf("  textures: PNG, JPEG, TGA types 1 2 3 9 10 11 both origins read; %zu materials, warning: %s\n",
+                mats.size(), warnings.empty() ? "none" : warnings[0].c_str());
+
+    // The bounces reflect Kd x the texture: a closed box of Kd (0.5, 1, 1) and a texture
+    // of (255, 128, 0), lit by ambient 0.2, reflects (0.5, 128/255, 0) of what it receives.
+    std::string box = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                      "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl tex\n"
+                      "f 1/1 2/2 3/3 4/4\nf 5/1 8/2 7/3 6/4\nf 1/1 5/2 6/3 2/4\nf 4/1 3/2 7/3 8/4\nf 1/1 4/2 8/3 5/4\n"
+                      "f 2/1 6/2 7/3 3/4\n";
+    Mesh m = parse(box);
+    Scene sc;
+    CHECK(parse_lights("b.lights", "ambient 0.2 0.2 0.2\n", sc, err), "%s", err.c_str());
+    std::vector<Material> tm(1);
+    tm[0].name = "tex";
+    tm[0].kd = Vec3{0.5, 1, 1};
+    tm[0].tex_w = 3, tm[0].tex_h = 2;
+    for (int i = 0; i < 6; i++) tm[0].tex.insert(tm[0].tex.end(), {255, 128, 0, 255});
+    const Vec3 rho{0.5, 128.0 / 255.0, 0};
+    for (int bounces : {1, 2}) {
+        Options o = small_options();
+        o.chart.texels_per_unit = 8;
+        o.bake.bounces = bounces;
+        o.bake.bounce_samples = 16;
+        Result r;
+        if (!layout_ok(m, o, r) || !bake(m, sc, o, r, err, &tm)) return;
+        double worst = 0;
+        size_t n = 0;
+        for (const Page &pg : r.pages)
+            for (size_t i = 0; i < pg.state.size(); i++) {
+                if (pg.state[i] != 1) continue;
+                for (int k = 0; k < 3; k++) {
+                    double want = 0.2 * (1 + rho[k] + (bounces == 2 ? rho[k] * rho[k] : 0));
+                    worst = std::max(worst, std::fabs(pg.texel[i * 4 + size_t(k)] - want));
+                }
+                n++;
+            }
+        std::printf("  textures: %d bounce%s in a textured box: %zu texels, largest error %.2g\n", bounces,
+                    bounces == 1 ? "" : "s", n, worst);
+        CHECK(n > 0 && worst < 1e-4, "textured box, %d bounces: error %g", bounces, worst);
+    }
+
+    // Through the command line: the box with its texture as a TGA (and a JPEG of the same
+    // colour for the pass file's second material), baked with a bounce: the pass file
+    // inlines both textures, nothing is drawn untextured, and the box's texels are less blue
+    // than green (Kd alone would add as much blue as green; the triangle outside the box,
+    // lit by the ambient alone, is grey).
+    if (g_tool.empty()) return;
+    std::vector<uint8_t> orange;
+    for (int i = 0; i < 6; i++) orange.insert(orange.end(), {255, 128, 0, 255});
+    write(dir + "/tex/orange.tga", encode_tga(3, 2, orange, 2, 24, false));
+    write(dir + "/tex/orange.jpg", encode_jpeg(3, 2, orange, 100));
+    std::ofstream(dir + "/box.mtl") << "newmtl tex\nKd 0.5 1 1\nmap_Kd tex/orange.tga\nnewmtl jpeg\nmap_Kd tex/orange.jpg\n";
+    std::ofstream(dir + "/box.obj") << "mtllib box.mtl\n" << box << "usemtl jpeg\nv 2 0 0\nv 3 0 0\nv 3 1 0\nf 9/1 10/2 11/3\n";
+    std::ofstream(dir + "/box.lights") << "ambient 0.2 0.2 0.2\n";
+    std::string out;
+    int rc = run(g_tool + " " + dir + "/box.obj -l " + dir + "/box.lights -o " + dir + "/box -t 8 --bounces 1 "
+                 "--bounce-samples 16",
+                 out);
+    CHECK(rc == 0 && out.find("untextured") == std::string::npos && out.find("warning") == std::string::npos,
+          "textured box bake exit %d: %s", rc, out.c_str());
+    std::ifstream ps(dir + "/box/box.pass");
+    std::stringstream pss;
+    pss << ps.rdbuf();
+    for (const char *want : {"texture mat0 rgba8888 3 2\ntexels ff8000ff ff8000ff", "texture mat1 rgba8888 3 2\ntexels ",
+                             "bind_texture mat0", "bind_texture mat1"})
+        CHECK(pss.str().find(want) != std::string::npos, "box.pass lacks '%s'", want);
+    int w = 0, h = 0;
+    std::vector<uint8_t> lm;
+    CHECK(img::read_rgba8(dir + "/box/box.lm0.png", w, h, lm, err), "box light map: %s", err.c_str());
+    size_t bluer = 0, lit = 0;
+    for (size_t i = 0; i + 3 < lm.size(); i += 4) {
+        if (lm[i] == 0) continue;  // empty page area
+        lit++;
+        if (lm[i + 2] >= lm[i + 1]) bluer++;
+    }
+    std::printf("  textures: the textured box through the command line: %zu lit texels, %zu with blue >= green\n", lit,
+                bluer);
+    CHECK(lit > 0 && bluer * 4 < lit, "textured box: %zu of %zu texels no less blue than green", bluer, lit);
 }
 
 // ---- curved meshes (issue 19) ----------------------------------------------------------
@@ -1124,8 +1466,8 @@ Seams seams(const Mesh &m, const Result &r) {
         Vec3 A = m.positions[size_t(e.first.first)], B = m.positions[size_t(e.first.second)];
         for (double t : {0.25, 0.5, 0.75}) {
             Vec3 P = A + (B - A) * t;
-            Vec3 e1 = bilinear(r.pages[size_t(c1.page)], chart_to_page(c1, chart_local(c1, P)));
-            Vec3 e2 = bilinear(r.pages[size_t(c2.page)], chart_to_page(c2, chart_local(c2, P)));
+            Vec3 e1 = bilinear(r.pages[size_t(c1.page)], chart_to_page(c1, chart_local(c1, f1, P)));
+            Vec3 e2 = bilinear(r.pages[size_t(c2.page)], chart_to_page(c2, chart_local(c2, f2, P)));
             double d = 255 * std::max({std::fabs(e1.x - e2.x), std::fabs(e1.y - e2.y), std::fabs(e1.z - e2.z)});
             s.max = std::max(s.max, d);
             all.push_back(d);
@@ -1150,7 +1492,7 @@ size_t chart_overlaps(const Mesh &m, const Result &r) {
             for (uint32_t ti = r.geo.face_tri_first[f]; ti < r.geo.face_tri_first[f] + r.geo.face_tri_count[f]; ti++) {
                 Vec2 q[3];
                 for (int k = 0; k < 3; k++) {
-                    Vec2 p = chart_to_page(c, chart_local(c, m.positions[size_t(m.corners[r.geo.tris[ti].c[k]].v)]));
+                    Vec2 p = chart_to_page(c, chart_local(c, f, m.positions[size_t(m.corners[r.geo.tris[ti].c[k]].v)]));
                     q[k] = Vec2{(p.x - c.x) * 4, (p.y - c.y) * 4};
                 }
                 double a2 = cross(q[1] - q[0], q[2] - q[0]), sg = a2 > 0 ? 1 : -1;
@@ -1183,23 +1525,56 @@ void test_curved() {
             CHECK(r.geo.degenerate_count == 0, "teapot, --distance %g: %u of %zu faces degenerate", d,
                   r.geo.degenerate_count, m.faces.size());
     }
-    // The seed's charts against curved ones at the same density: 64 texels a unit, about
-    // 6 a face side (at 16, a texel or two a face as in the issue, the curved charts
-    // reach 52%: their 1-texel border ring is a quarter of a 13 x 13 chart).
+    // The seed's charts against curved (unfolded, conformal) ones at the issue's density,
+    // 16 texels a unit: a texel or two a face side.
     Options o = small_options();
-    o.chart.texels_per_unit = 64;
+    o.chart.texels_per_unit = 16;
     o.pack.page_w = o.pack.page_h = 2048;
     o.pack.padding = 1;
     Result seed, curved;
     if (!layout_ok(m, o, seed) || !bake(m, sc, o, seed, err)) return;
-    o.chart.chart_angle_deg = 45;
+    o.chart.chart_angle_deg = 75;
     if (!layout_ok(m, o, curved) || !bake(m, sc, o, curved, err)) return;
     check_one_chart_per_face(m, curved, "curved teapot");
     check_layout_geometry(m, curved, o.pack.padding, "curved teapot");
     Seams ss = seams(m, seed), cs = seams(m, curved);
     size_t folds = chart_overlaps(m, curved);
+    // The conformal maps scale faces: the texel density over the whole mesh must stay
+    // --texels-per-unit (utilisation is not bought by shrinking), and its spread is printed.
+    std::vector<std::pair<double, double>> density;  // (texels per unit^2 / T^2, area)
+    double texels = 0, area = 0;
+    for (uint32_t f = 0; f < m.faces.size(); f++) {
+        const Face &fc = m.faces[f];
+        const Page &pg = curved.pages[size_t(curved.charts[size_t(curved.face_chart[f])].page)];
+        LmUv a = corner_uv(m, curved, f, fc.first), b = corner_uv(m, curved, f, fc.first + 1),
+             c = corner_uv(m, curved, f, fc.first + 2);
+        double ta = 0.5 * std::fabs((b.s - a.s) * (c.t - a.t) - (c.s - a.s) * (b.t - a.t)) * pg.w * pg.h;
+        double fa = curved.geo.face_area[f];
+        texels += ta, area += fa;
+        density.emplace_back(ta / (fa * o.chart.texels_per_unit * o.chart.texels_per_unit), fa);
+    }
+    std::sort(density.begin(), density.end());
+    auto quantile = [&](double q) {
+        double acc = 0;
+        for (const auto &d : density)
+            if ((acc += d.second) >= q * area) return d.first;
+        return density.back().first;
+    };
+    const double mean_density = texels / (area * o.chart.texels_per_unit * o.chart.texels_per_unit);
+    std::printf("  curved: texel density / T^2: mean %.3f, area quantiles 5%% %.2f, 50%% %.2f, 95%% %.2f\n", mean_density,
+                quantile(0.05), quantile(0.5), quantile(0.95));
+    CHECK(std::fabs(mean_density - 1) < 0.02, "curved teapot: mean texel density %.3f T^2", mean_density);
+    size_t conformal = 0;
+    for (const Chart &c : curved.charts)
+        if (c.flattening == Flattening::conformal) conformal += c.faces.size();
+    // One page, packed again into the smallest power-of-two page that holds its charts.
+    const double full = double(curved.stats.texels) / double(curved.stats.page_texels);
+    std::printf("  curved: %zu of %zu faces in conformally flattened charts; %zu page(s), %dx%d, %.0f%% full\n", conformal,
+                m.faces.size(), curved.pages.size(), curved.page_w[0], curved.page_h[0], 100 * full);
+    CHECK(curved.pages.size() == 1 && full >= 0.5, "curved teapot: %zu pages, %.2f full", curved.pages.size(), full);
+    CHECK(conformal * 10 >= m.faces.size() * 9, "curved teapot: %zu faces flattened", conformal);
     std::printf("  curved: teapot %zu faces; seed charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB "
-                "on %zu edges; 45-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "
+                "on %zu edges; 75-degree charts %zu, utilisation %.1f%%, seams max %.1f p99 %.1f mean %.2f LSB on %zu edges, "
                 "%zu folds\n",
                 m.faces.size(), seed.charts.size(), 100 * utilisation(seed.stats), ss.max, ss.p99, ss.mean, ss.edges,
                 curved.charts.size(), 100 * utilisation(curved.stats), cs.max, cs.p99, cs.mean, cs.edges, folds);
@@ -1210,6 +1585,50 @@ void test_curved() {
     // Where charts meet, both sides' bilinear filters read the same light within a few
     // steps on average (the largest differences are shadow edges crossing a seam).
     CHECK(cs.mean < 4, "curved teapot seams: mean %.2f LSB", cs.mean);
+}
+
+// A spiral ramp of two turns (radii 1 to 2, rising 0.3 a turn, 48 x 2 quads a turn, as
+// triangles): its normals stay within 6 degrees of vertical, so a chart would take it
+// all, but flattened it overlaps itself after a turn.  The conformal map of the whole ramp
+// folds; the chart is grown again refusing overlapping faces.
+void test_flatten() {
+    std::ostringstream o;
+    const int seg = 96, rings = 3;
+    for (int i = 0; i <= seg; i++)
+        for (int j = 0; j < rings; j++) {
+            double a = 2 * 3.14159265358979 * 2 * i / seg, r = 1 + double(j) / (rings - 1);
+            o << "v " << fmt_num(r * std::cos(a)) << " " << fmt_num(0.3 * 2 * i / seg) << " " << fmt_num(-r * std::sin(a)) << "\n";
+        }
+    for (int i = 0; i < seg; i++)
+        for (int j = 0; j + 1 < rings; j++) {
+            int a = i * rings + j + 1, b = a + 1, c = a + rings + 1, d = a + rings;
+            o << "f " << a << " " << b << " " << c << "\nf " << a << " " << c << " " << d << "\n";
+        }
+    Mesh m = parse(o.str());
+    Options opt = small_options();
+    opt.chart.texels_per_unit = 16;
+    opt.chart.chart_angle_deg = 30;
+    opt.pack.page_w = opt.pack.page_h = 1024;
+    Result r;
+    if (!layout_ok(m, opt, r)) return;
+    Scene sc;
+    std::string err;
+    CHECK(parse_lights("f.lights", "ambient 0.5 0.5 0.5\n", sc, err) && bake(m, sc, opt, r, err), "%s", err.c_str());
+    check_one_chart_per_face(m, r, "spiral ramp");
+    check_layout_geometry(m, r, opt.pack.padding, "spiral ramp");
+    size_t folds = chart_overlaps(m, r), conformal = 0, several = 0;
+    for (const Chart &c : r.charts) {
+        several += c.faces.size() > 1;
+        conformal += c.faces.size() > 1 && c.flattening == Flattening::conformal;
+    }
+    std::printf("  flatten: spiral ramp of %zu faces -> %zu charts (%zu of several faces, all conformal: %s), "
+                "utilisation %.1f%%, %zu folds\n",
+                m.faces.size(), r.charts.size(), several, conformal == several ? "yes" : "no", 100 * utilisation(r.stats),
+                folds);
+    // two turns need two charts at least; not shattered into slivers either
+    CHECK(r.charts.size() >= 2 && r.charts.size() <= 8 && folds == 0, "spiral ramp: %zu charts, %zu folds",
+          r.charts.size(), folds);
+    CHECK(conformal == several, "spiral ramp: %zu of %zu charts conformal", conformal, several);
 }
 
 // ---- timing ----------------------------------------------------------------------------
@@ -1463,7 +1882,7 @@ int main(int argc, char **argv) {
         {"lambert", test_lambert},   {"shadow", test_shadow},   {"bake", test_bake_properties},
         {"obj", test_obj},           {"lights", test_lights},   {"cli", test_cli},
         {"spot", test_spot},         {"emissive", test_emissive}, {"bounce", test_bounce},
-        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved},
+        {"tone", test_tone},         {"smoothing", test_smoothing}, {"curved", test_curved}, {"textures", test_textures}, {"flatten", test_flatten},
         {"timing", test_timing},     {"fuzz", [&] { test_fuzz(fuzz); }},
     };
     if (fuzz > 0 && only.empty()) only = "fuzz";  // the sanitizer run: fuzz plus the quick tests

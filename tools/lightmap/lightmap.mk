@@ -14,9 +14,9 @@ LM_LIB_SRC  := $(filter-out $(LM_DIR)/main.cpp,$(wildcard $(LM_DIR)/*.cpp))
 LM_HDR      := $(wildcard $(LM_DIR)/*.h) tools/harness/image_io.h tools/harness/output_file.h
 # No fused multiply-adds: the same bake on every architecture the compiler targets.
 LM_CXXFLAGS  = $(HOST_CXXFLAGS) -I$(LM_DIR) -ffp-contract=off -pthread
-# The builder writes its PNGs through libpng (tools/lightmap/png_io.h: OpenImageIO's start-up
+# The builder writes its PNGs through libpng (tools/lightmap/lm_image.h: OpenImageIO's start-up
 # alone took 0.6 s and 130 MB); the tests read them back through OpenImageIO.
-LM_LIBS     := -lpng
+LM_LIBS     := -lpng -ljpeg
 LM_OBJ      := $(patsubst $(LM_DIR)/%.cpp,$(LM_OUT)/obj/%.o,$(LM_LIB_SRC)) $(LM_OUT)/obj/output_file.o
 LM_TEST_SRC := tests/lightmap/test_lightmap.cpp
 LM_TEST_HDR := tests/lightmap/meshes.h
@@ -76,14 +76,15 @@ $(LM_CORNELL): $(OUT)/fixel-lightmap tests/lightmap/cornell.obj tests/lightmap/c
 	    -t 0.15 --atlas 256 --overbright 2 --bounces 2 --camera 278,273,-800,278,273,0,39.3 --pass-size 160x160
 
 # The generated teapot (tests/lightmap/meshes.h, written by lightmap-test --write-meshes)
-# with curved charts: 61 charts where the seed's sets make 3,498, no facet seams.
+# with curved charts (75 degrees, flattened): 29 charts where the seed's sets make 3,498,
+# utilisation 62.6%, no facet seams.
 LM_TEAPOT_OBJ := $(LM_OUT)/meshes/teapot.obj
 $(LM_TEAPOT_OBJ): $(LM_OUT)/lightmap-test
 	$(LM_OUT)/lightmap-test --write-meshes $(LM_OUT)/meshes
 LM_TEAPOT := $(LM_OUT)/teapot/teapot.pass
 $(LM_TEAPOT): $(OUT)/fixel-lightmap $(LM_TEAPOT_OBJ) tests/lightmap/teapot.lights
 	$(OUT)/fixel-lightmap $(LM_TEAPOT_OBJ) -l tests/lightmap/teapot.lights -o $(LM_OUT)/teapot -t 16 --atlas 512 \
-	    -p 1 --chart-angle 45 --overbright 2 --camera 5,4,6,0,1.4,0,40
+	    -p 1 --chart-angle 75 --overbright 2 --camera 5,4,6,0,1.4,0,40
 
 lightmap-demo: $(LM_ROOM) $(LM_CORNELL) $(LM_TEAPOT)
 

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "output_file.h"
-#include "png_io.h"
+#include "lm_image.h"
 
 namespace lm {
 
@@ -167,7 +167,9 @@ std::string charts_json(const Mesh &m, const Result &res, const std::vector<std:
         const Chart &c = res.charts[i];
         o << (i ? ",\n    " : "\n    ") << "{\"id\": " << i << ", \"page\": " << c.page << ", \"x\": " << c.x
           << ", \"y\": " << c.y << ", \"w\": " << c.w << ", \"h\": " << c.h
-          << ", \"rotated\": " << (c.rotated ? "true" : "false") << ", \"axis\": \"" << axis_name(c.axis)
+          << ", \"rotated\": " << (c.rotated ? "true" : "false") << ", \"flattening\": \""
+          << (c.flattening == Flattening::projected ? "projected" : c.flattening == Flattening::unfolded ? "unfolded" : "conformal")
+          << "\", \"axis\": \"" << axis_name(c.axis)
           << "\", \"normal\": " << vec_json(c.normal) << ", \"u_axis\": " << vec_json(c.U)
           << ", \"v_axis\": " << vec_json(c.V) << ", \"aabb\": [" << fmt_num(c.umin) << ", " << fmt_num(c.vmin)
           << ", " << fmt_num(c.umax) << ", " << fmt_num(c.vmax) << "], \"texels_per_unit\": " << fmt_num(c.scale)
@@ -511,7 +513,7 @@ bool write_outputs(const Mesh &m, const Result &res, const Scene &scene, const O
                 fs::path tp = mat_dir[i] / mats[i].map_kd;
                 std::string e;
                 // fixel textures stop at 2048 (FX_MAX_SIZE)
-                if (read_png(tp.string(), 2048, t.w, t.h, t.rgba, e)) {
+                if (read_image(tp.string(), 2048, t.w, t.h, t.rgba, e)) {
                     t.name = "mat" + std::to_string(i);
                     t.file = rel(tp.string(), o.dir);
                 } else {
