@@ -13,9 +13,20 @@
 #define FX_TO6(v) (((v) * 253u + 505u) >> 10)
 static FX_ALWAYS_INLINE uint32_t fx_to5(uint32_t v) { return FX_TO5(v); }
 static FX_ALWAYS_INLINE uint32_t fx_to6(uint32_t v) { return FX_TO6(v); }
-/* Back to 8 bits by bit replication, as GL expands a 565 buffer on read. */
-static inline uint8_t fx_from5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
-static inline uint8_t fx_from6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
+/* 4-, 5- and 6-bit channels back to 8 bits by bit replication, as GL expands a 565
+ * buffer on read and a 565, 5551 or 4444 texel on sampling. */
+static inline uint8_t fx_expand4(uint32_t v) { return (uint8_t)(v * 17u); }
+static inline uint8_t fx_expand5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
+static inline uint8_t fx_expand6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
+
+/* An RGB565 value (R in the top bits) as 8-bit RGBA, alpha 1. */
+static inline void fx_unpack565(uint32_t v, uint8_t out[4])
+{
+    out[0] = fx_expand5(v >> 11);
+    out[1] = fx_expand6((v >> 5) & 63u);
+    out[2] = fx_expand5(v & 31u);
+    out[3] = 255;
+}
 
 /* fx_to5 and fx_to6 of every byte (pixel.c; test_pixel.c checks every entry): one load
  * where the arithmetic takes four instructions.  Hidden: position-independent builds
@@ -157,14 +168,9 @@ static FX_ALWAYS_INLINE void fx_pixel_load(fx_format f, const uint8_t *row, int3
     case FX_XRGB8888:
         rgba[0] = p[2]; rgba[1] = p[1]; rgba[2] = p[0]; rgba[3] = 255;
         break;
-    default: {
-        uint32_t v = fx_load565(f, p);
-        rgba[0] = fx_from5(v >> 11);
-        rgba[1] = fx_from6((v >> 5) & 63u);
-        rgba[2] = fx_from5(v & 31u);
-        rgba[3] = 255;
+    default:
+        fx_unpack565(fx_load565(f, p), rgba);
         break;
-    }
     }
 }
 

@@ -4,20 +4,7 @@
 #define FX_TEXEL_H
 
 #include "fx_internal.h"
-
-/* 4-, 5- and 6-bit channels to 8 bits by bit replication (GL's expansion). */
-static inline uint8_t fx_expand4(uint32_t v) { return (uint8_t)(v * 17u); }
-static inline uint8_t fx_expand5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
-static inline uint8_t fx_expand6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
-
-/* An RGB565 value (R in the top bits) as 8-bit RGBA, alpha 1. */
-static inline void fx_unpack565(uint32_t v, uint8_t out[4])
-{
-    out[0] = fx_expand5(v >> 11);
-    out[1] = fx_expand6((v >> 5) & 63u);
-    out[2] = fx_expand5(v & 31u);
-    out[3] = 255;
-}
+#include "fx_pixel.h"   /* the channel expansions, shared with the colour buffers */
 
 /* The 8.8 product of two 8.8 values (1.0 == FX_C88_ONE), rounded. */
 static inline uint32_t fx_mul88(uint32_t a, uint32_t b)

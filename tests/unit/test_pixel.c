@@ -56,9 +56,9 @@ static void test_expand_packs_back(void)
 {
     uint32_t v, bad = 0;
     for (v = 0; v < 32u; v++)
-        if (fx_to5(fx_from5(v)) != v) bad++;
+        if (fx_to5(fx_expand5(v)) != v) bad++;
     for (v = 0; v < 64u; v++)
-        if (fx_to6(fx_from6(v)) != v) bad++;
+        if (fx_to6(fx_expand6(v)) != v) bad++;
     CHECK_EQ(bad, 0);
 }
 
