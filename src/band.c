@@ -55,6 +55,44 @@ static uint32_t fx_align8(uint32_t n)
     return (n + 7u) & ~7u;
 }
 
+/* ---- band geometry: where the attached buffers lie in the frame (every build: a frame
+ * outside band mode is one band of the buffers' height) ---- */
+
+int32_t fx_frame_rows(const fx_context *ctx, const fx_buffer *b)
+{
+    return ctx->frame_height ? ctx->frame_height : b->height;
+}
+
+void fx_band_window_rows(const fx_context *ctx, const fx_buffer *b, int32_t *y0, int32_t *y1)
+{
+    int32_t frame = fx_frame_rows(ctx, b);
+    int32_t rows = ctx->frame_height ? ctx->band_rows : b->height;
+    *y1 = frame - ctx->band_row0;
+    *y0 = *y1 - rows < 0 ? 0 : *y1 - rows;
+}
+
+int fx_window_box(const fx_context *ctx, const fx_buffer *b, fx_rect *box)
+{
+    int32_t x0 = 0, x1 = b->width, y0, y1;
+    int32_t top = fx_frame_rows(ctx, b) - ctx->band_row0;  /* window row of memory row -1 */
+    const fx_rect *s = &ctx->state.scissor;
+    fx_band_window_rows(ctx, b, &y0, &y1);
+    if (ctx->state.enables & FX_EN_SCISSOR) {
+        if (s->x > x0) x0 = s->x;
+        if (s->y > y0) y0 = s->y;
+        if (s->x + s->w < x1) x1 = s->x + s->w;
+        if (s->y + s->h < y1) y1 = s->y + s->h;
+    }
+    if (x0 >= x1 || y0 >= y1)
+        return 0;
+    /* window rows y0..y1-1 are memory rows top-y1 .. top-1-y0 */
+    box->x = x0;
+    box->w = x1 - x0;
+    box->y = top - y1;
+    box->h = y1 - y0;
+    return 1;
+}
+
 #if FX_CFG_BAND
 
 /* Room for a record of `bytes` payload: its payload pointer, or NULL after setting

@@ -430,41 +430,6 @@ void fx_dirty_reset(fx_context *ctx)
     memset(&ctx->dirty, 0, sizeof ctx->dirty);
 }
 
-int32_t fx_frame_rows(const fx_context *ctx, const fx_buffer *b)
-{
-    return ctx->frame_height ? ctx->frame_height : b->height;
-}
-
-void fx_band_window_rows(const fx_context *ctx, const fx_buffer *b, int32_t *y0, int32_t *y1)
-{
-    int32_t frame = fx_frame_rows(ctx, b);
-    int32_t rows = ctx->frame_height ? ctx->band_rows : b->height;
-    *y1 = frame - ctx->band_row0;
-    *y0 = *y1 - rows < 0 ? 0 : *y1 - rows;
-}
-
-int fx_window_box(const fx_context *ctx, const fx_buffer *b, fx_rect *box)
-{
-    int32_t x0 = 0, x1 = b->width, y0, y1;
-    int32_t top = fx_frame_rows(ctx, b) - ctx->band_row0;  /* window row of memory row -1 */
-    const fx_rect *s = &ctx->state.scissor;
-    fx_band_window_rows(ctx, b, &y0, &y1);
-    if (ctx->state.enables & FX_EN_SCISSOR) {
-        if (s->x > x0) x0 = s->x;
-        if (s->y > y0) y0 = s->y;
-        if (s->x + s->w < x1) x1 = s->x + s->w;
-        if (s->y + s->h < y1) y1 = s->y + s->h;
-    }
-    if (x0 >= x1 || y0 >= y1)
-        return 0;
-    /* window rows y0..y1-1 are memory rows top-y1 .. top-1-y0 */
-    box->x = x0;
-    box->w = x1 - x0;
-    box->y = top - y1;
-    box->h = y1 - y0;
-    return 1;
-}
-
 void fx_dirty_add(fx_rect *dirty, int32_t x0, int32_t row0, int32_t x1, int32_t row1)
 {
     if (dirty == NULL || x0 >= x1 || row0 >= row1)

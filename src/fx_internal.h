@@ -32,8 +32,8 @@ void fx_set_error(fx_context *ctx, fx_error err);
 /* 1 if a colour buffer to draw into is attached, else sets FX_INVALID_OPERATION. */
 int fx_have_target(fx_context *ctx);
 
-/* Band geometry: rows of the whole frame, and the window rows [y0, y1) the attached
- * buffers hold now (all of them outside band mode). */
+/* Band geometry (band.c): rows of the whole frame, and the window rows [y0, y1) the
+ * attached buffers hold now (all of them outside band mode). */
 int32_t fx_frame_rows(const fx_context *ctx, const fx_buffer *b);
 void fx_band_window_rows(const fx_context *ctx, const fx_buffer *b, int32_t *y0, int32_t *y1);
 
