@@ -346,7 +346,7 @@ static void raster_unclipped(const fx_raster *r, const fx_viewmap *m,
     for (k = 0; k < 3; k++)
         map_vertex(m, &tri[k], &tri[k], win ? win[k].c : NULL,
                    win ? round_shift(win[k].c[3], (int)ws) : tri[k].a[FX_ATTR_POS + 3], &v[k]);
-    fx_raster_triangle(r, &v[0], &v[1], &v[2]);
+    fx_submit_triangle(r, &v[0], &v[1], &v[2]);
 }
 
 /* The polygon as a fan from its first vertex, in its winding, through window vertices
@@ -361,7 +361,7 @@ static void raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_ve
     clip_to_window(m, tri, &poly[1], flat, win, ws, &v[1]);
     for (k = 2; k < n; k++) {
         clip_to_window(m, tri, &poly[k], flat, win, ws, &v[cur]);
-        fx_raster_triangle(r, &v[0], &v[prev], &v[cur]);
+        fx_submit_triangle(r, &v[0], &v[prev], &v[cur]);
         prev = cur;
         cur = (uint8_t)(3u - cur);
     }

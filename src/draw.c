@@ -233,3 +233,11 @@ int fx_raster_begin(fx_context *ctx, fx_raster *r, int with_viewport)
     fx_pick_span(r, r->key, ctx->force_general_spans);
     return 1;
 }
+
+void fx_submit_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2)
+{
+    if (r->rec)
+        fx_record_triangle(r, v0, v1, v2);
+    else
+        fx_raster_triangle(r, v0, v1, v2);
+}

@@ -151,6 +151,11 @@ void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
  * order (the last one provokes flat colour). */
 void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2);
 
+/* draw.c: where a draw's triangles leave the geometry stages (clip.c, and vertex.c for
+ * window-coordinate draws): recorded while a frame is being recorded, else rasterised.
+ * The one place band mode takes triangles; band.c's replay rasterises them. */
+void fx_submit_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2);
+
 /* The value a clear to z24 (24-bit scale) stores in a `bits`-bit depth buffer: the same
  * rounding a fragment at that depth gets, so EQUAL after a clear works. */
 uint32_t fx_depth_clear_value(uint8_t bits, uint32_t z24);

@@ -1110,10 +1110,6 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1,
     int64_t area2;
     int ccw;
     int32_t row0, row1;
-    if (r->rec) {
-        fx_record_triangle(r, v0, v1, v2);
-        return;
-    }
     v[0] = v0;
     v[1] = v1;
     v[2] = v2;

@@ -210,7 +210,7 @@ static void draw_window_triangle(const vertex_source *src, uint32_t i0, uint32_t
     window_to_vtx(&src->window[i0], textured, &v[0]);
     window_to_vtx(&src->window[i1], textured, &v[1]);
     window_to_vtx(&src->window[i2], textured, &v[2]);
-    fx_raster_triangle(src->raster, &v[0], &v[1], &v[2]);
+    fx_submit_triangle(src->raster, &v[0], &v[1], &v[2]);
 }
 
 static void draw_array_triangle(const vertex_source *src, uint32_t i0, uint32_t i1,
