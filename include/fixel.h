@@ -75,12 +75,14 @@
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:
- *     2  every colour format, every case (default, except with -Os): 47 KB at -Os,
- *        61 KB at -O2: for hosts and large flash
+ *     2  every colour format, every case (default, except with -Os): 46 KB at -Os,
+ *        77 KB at -O2 (with the row spans, src/fx_span.h FX_ROW_SPANS): for hosts and
+ *        large flash
  *     1  the RGB565_BE panel set: opaque and SRC_ALPHA blend with and without D16, D16
- *        with stencil, RGB565 textures (default with -Os): 7.8 KB at -Os, 9.8 KB at -O2
+ *        with stencil, stencil-only with D16, RGB565 textures (default with -Os):
+ *        6.9 KB at -Os, 11.3 KB at -O2 (with the row spans)
  *     0  none: every state but constant-colour fills takes the general span (slower,
- *        identical bytes): 1.4 KB at -Os
+ *        identical bytes): 1.6 KB at -Os
  */
 #ifndef FX_CFG_STENCIL
 #define FX_CFG_STENCIL 1
