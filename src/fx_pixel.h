@@ -15,12 +15,13 @@ static FX_ALWAYS_INLINE uint32_t fx_to5(uint32_t v) { return FX_TO5(v); }
 static FX_ALWAYS_INLINE uint32_t fx_to6(uint32_t v) { return FX_TO6(v); }
 /* 4-, 5- and 6-bit channels back to 8 bits by bit replication, as GL expands a 565
  * buffer on read and a 565, 5551 or 4444 texel on sampling. */
-static inline uint8_t fx_expand4(uint32_t v) { return (uint8_t)(v * 17u); }
-static inline uint8_t fx_expand5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
-static inline uint8_t fx_expand6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
+static FX_ALWAYS_INLINE uint8_t fx_expand4(uint32_t v) { return (uint8_t)(v * 17u); }
+static FX_ALWAYS_INLINE uint8_t fx_expand5(uint32_t v) { return (uint8_t)((v << 3) | (v >> 2)); }
+static FX_ALWAYS_INLINE uint8_t fx_expand6(uint32_t v) { return (uint8_t)((v << 2) | (v >> 4)); }
 
-/* An RGB565 value (R in the top bits) as 8-bit RGBA, alpha 1. */
-static inline void fx_unpack565(uint32_t v, uint8_t out[4])
+/* An RGB565 value (R in the top bits) as 8-bit RGBA, alpha 1; forced inline, as the fast
+ * spans' blending reads every destination pixel through it. */
+static FX_ALWAYS_INLINE void fx_unpack565(uint32_t v, uint8_t out[4])
 {
     out[0] = fx_expand5(v >> 11);
     out[1] = fx_expand6((v >> 5) & 63u);

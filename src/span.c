@@ -407,7 +407,7 @@ FX_FAST_FORMAT_FUNCTION(fx_span_fast_x888)
 #if FX_ROW_SPANS
 static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk *shortw,
                                           int32_t row0, int32_t rowm, int32_t row1, fx_format f,
-                                          uint32_t depth_bits, uint32_t func)
+                                          uint32_t depth_bits, uint32_t blend, uint32_t func)
 {
     const fx_frag_run *run = &r->work->run;   /* fx_run_start's constant colours */
     const int32_t *upper = t->upper;
@@ -449,7 +449,7 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
                     c[3] = (int32_t)fx_plane_at(t, FX_PL_C + 3, x0);
             }
             fx_fast_pixels(r, run, crow, drow, row, x0, x1, (uint32_t)z, (uint32_t)dz, c, dc, 0u,
-                           f, depth_bits, FX_BLEND_NONE, 0, 0, func, func != FX_CMP_RUNTIME, 0);
+                           f, depth_bits, blend, 0, 0, func, func != FX_CMP_RUNTIME, 0);
         }
         if (depth_bits)
             drow -= r->depth_stride;
@@ -458,40 +458,57 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
     }
 }
 
-/* The row cases of format f. */
+/* The row cases of format f: fx_span_rows_take's. */
 static FX_ALWAYS_INLINE void fx_rows_of_format(const fx_raster *r, fx_tri *t, fx_walk *shortw,
                                                int32_t row0, int32_t rowm, int32_t row1,
                                                fx_format f)
 {
-    if (r->fast_case == FX_FAST_OPAQUE) {
-        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 0, FX_CMP_RUNTIME);
-        return;
-    }
+    uint32_t leq = r->depth_func == FX_CMP_LEQUAL;
+    switch (r->fast_case) {
+    case FX_FAST_OPAQUE:
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 0, FX_BLEND_NONE, FX_CMP_RUNTIME);
+        break;
 #if FX_CFG_FAST_SPANS >= 2
-    if (r->fast_case == FX_FAST_D24) {
-        if (r->depth_func == FX_CMP_LEQUAL)
-            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LEQUAL);
+    case FX_FAST_BLEND:
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 0, FX_BLEND_ALPHA, FX_CMP_RUNTIME);
+        break;
+    case FX_FAST_D16_BLEND:
+        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_BLEND_ALPHA, FX_CMP_LESS);
+        break;
+    case FX_FAST_D24:
+        if (leq)
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_BLEND_NONE, FX_CMP_LEQUAL);
         else
-            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_CMP_LESS);
-        return;
-    }
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 24, FX_BLEND_NONE, FX_CMP_LESS);
+        break;
 #endif
-    if (r->depth_func == FX_CMP_LEQUAL)
-        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LEQUAL);
-    else
-        fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_CMP_LESS);
+    default:   /* FX_FAST_D16 */
+        if (leq)
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_BLEND_NONE, FX_CMP_LEQUAL);
+        else
+            fx_rows_fast(r, t, shortw, row0, rowm, row1, f, 16, FX_BLEND_NONE, FX_CMP_LESS);
+        break;
+    }
 }
 
+/* The cases with row spans: opaque with depth LESS or LEQUAL and writes, or no depth
+ * test; and in the full builds SRC_ALPHA blending with no depth test or D16 LESS with
+ * writes. */
 int fx_span_rows_take(const fx_raster *r, const fx_tri *t)
 {
     int usual = r->depth_write && (r->depth_func == FX_CMP_LESS || r->depth_func == FX_CMP_LEQUAL);
     if (r->span_kind != FX_SPAN_FAST || !t->in_range)
         return 0;
+    switch (r->fast_case) {
+    case FX_FAST_OPAQUE: return 1;
+    case FX_FAST_D16: return usual;
 #if FX_CFG_FAST_SPANS >= 2
-    if (r->fast_case == FX_FAST_D24)
-        return usual;
+    case FX_FAST_D24: return usual;
+    case FX_FAST_BLEND: return 1;
+    case FX_FAST_D16_BLEND: return r->depth_write && r->depth_func == FX_CMP_LESS;
 #endif
-    return r->fast_case == FX_FAST_OPAQUE || (r->fast_case == FX_FAST_D16 && usual);
+    default: return 0;
+    }
 }
 
 void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
