@@ -140,19 +140,19 @@ void fx_accum_clear(const fx_context *ctx, const fx_rect *box)
 void fx_clear_accum(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
 {
     (void)r; (void)g; (void)b; (void)a;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
 }
 
 void fx_accum_saturate(fx_context *ctx, int on)
 {
     (void)on;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
 }
 
 void fx_accum(fx_context *ctx, fx_enum op, fx_fixed value)
 {
     (void)op; (void)value;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
 }
 
 #endif

@@ -35,11 +35,6 @@ void fx_blend_func_separate(fx_context *ctx, fx_enum src_rgb, fx_enum dst_rgb,
     ctx->state.blend_dst_a = (uint8_t)da;
 }
 
-void fx_blend_func(fx_context *ctx, fx_enum src, fx_enum dst)
-{
-    fx_blend_func_separate(ctx, src, dst, src, dst);
-}
-
 void fx_blend_equation_separate(fx_context *ctx, fx_enum mode_rgb, fx_enum mode_alpha)
 {
     if (ctx == NULL)
@@ -51,11 +46,6 @@ void fx_blend_equation_separate(fx_context *ctx, fx_enum mode_rgb, fx_enum mode_
     }
     ctx->state.blend_eq_rgb = (uint8_t)((int32_t)mode_rgb - (int32_t)FX_FUNC_ADD);
     ctx->state.blend_eq_a = (uint8_t)((int32_t)mode_alpha - (int32_t)FX_FUNC_ADD);
-}
-
-void fx_blend_equation(fx_context *ctx, fx_enum mode)
-{
-    fx_blend_equation_separate(ctx, mode, mode);
 }
 
 void fx_blend_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
@@ -170,35 +160,36 @@ void fx_blend_func_separate(fx_context *ctx, fx_enum src_rgb, fx_enum dst_rgb,
                             fx_enum src_alpha, fx_enum dst_alpha)
 {
     (void)src_rgb; (void)dst_rgb; (void)src_alpha; (void)dst_alpha;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
-void fx_blend_func(fx_context *ctx, fx_enum src, fx_enum dst)
-{
-    fx_blend_func_separate(ctx, src, dst, src, dst);
+    fx_not_built(ctx);
 }
 
 void fx_blend_equation_separate(fx_context *ctx, fx_enum mode_rgb, fx_enum mode_alpha)
 {
     (void)mode_rgb; (void)mode_alpha;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
+}
+
+void fx_blend_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
+{
+    (void)r; (void)g; (void)b; (void)a;
+    fx_not_built(ctx);
+}
+
+void fx_logic_op(fx_context *ctx, fx_enum op)
+{
+    (void)op;
+    fx_not_built(ctx);
+}
+
+#endif
+
+/* The forms with one function or equation for colour and alpha, in every build. */
+void fx_blend_func(fx_context *ctx, fx_enum src, fx_enum dst)
+{
+    fx_blend_func_separate(ctx, src, dst, src, dst);
 }
 
 void fx_blend_equation(fx_context *ctx, fx_enum mode)
 {
     fx_blend_equation_separate(ctx, mode, mode);
 }
-
-void fx_blend_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
-{
-    (void)r; (void)g; (void)b; (void)a;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
-void fx_logic_op(fx_context *ctx, fx_enum op)
-{
-    (void)op;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
-#endif

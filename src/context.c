@@ -76,6 +76,11 @@ void fx_set_error(fx_context *ctx, fx_error err)
         ctx->error = err;
 }
 
+void fx_not_built(fx_context *ctx)
+{
+    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+}
+
 fx_error fx_get_error(fx_context *ctx)
 {
     fx_error e;

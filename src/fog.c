@@ -114,19 +114,19 @@ void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3])
 void fx_fog_mode(fx_context *ctx, fx_enum mode)
 {
     (void)mode;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
 }
 
 void fx_fog_params(fx_context *ctx, fx_fixed density, fx_fixed start, fx_fixed end)
 {
     (void)density; (void)start; (void)end;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
 }
 
 void fx_fog_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
 {
     (void)r; (void)g; (void)b; (void)a;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
 }
 
 #endif

@@ -29,6 +29,9 @@
 /* Records err if no error is pending (GL keeps the first). */
 void fx_set_error(fx_context *ctx, fx_error err);
 
+/* A call of a feature this build leaves out (FX_CFG_*): FX_INVALID_OPERATION. */
+void fx_not_built(fx_context *ctx);
+
 /* 1 if a colour buffer to draw into is attached, else sets FX_INVALID_OPERATION. */
 int fx_have_target(fx_context *ctx);
 

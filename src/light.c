@@ -842,58 +842,53 @@ void fx_light_triangle(const fx_context *ctx, fx_clip_vertex tri[3])
 
 #else /* FX_CFG_LIGHTING == 0: the calls report that the feature is not built */
 
-static void not_built(fx_context *ctx)
-{
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
 void fx_light(fx_context *ctx, fx_enum light, fx_enum pname, const fx_fixed *params)
 {
     (void)light; (void)pname; (void)params;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_get_light(fx_context *ctx, fx_enum light, fx_enum pname, fx_fixed *params)
 {
     (void)light; (void)pname; (void)params;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_material(fx_context *ctx, fx_enum face, fx_enum pname, const fx_fixed *params)
 {
     (void)face; (void)pname; (void)params;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_get_material(fx_context *ctx, fx_enum face, fx_enum pname, fx_fixed *params)
 {
     (void)face; (void)pname; (void)params;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_light_model(fx_context *ctx, fx_enum pname, const fx_fixed *params)
 {
     (void)pname; (void)params;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_color_material(fx_context *ctx, fx_enum face, fx_enum mode)
 {
     (void)face; (void)mode;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_normal(fx_context *ctx, fx_fixed nx, fx_fixed ny, fx_fixed nz)
 {
     (void)nx; (void)ny; (void)nz;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 void fx_normal_array(fx_context *ctx, fx_enum type, int32_t stride, uint32_t count,
                      fx_fixed scale, const void *pointer)
 {
     (void)type; (void)stride; (void)count; (void)scale; (void)pointer;
-    not_built(ctx);
+    fx_not_built(ctx);
 }
 
 #endif

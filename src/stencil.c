@@ -59,11 +59,6 @@ void fx_stencil_func_separate(fx_context *ctx, fx_enum face, fx_enum func, int32
     }
 }
 
-void fx_stencil_func(fx_context *ctx, fx_enum func, int32_t ref, uint32_t mask)
-{
-    fx_stencil_func_separate(ctx, FX_FRONT_AND_BACK, func, ref, mask);
-}
-
 void fx_stencil_op_separate(fx_context *ctx, fx_enum face, fx_enum sfail, fx_enum dpfail,
                             fx_enum dppass)
 {
@@ -83,11 +78,6 @@ void fx_stencil_op_separate(fx_context *ctx, fx_enum face, fx_enum sfail, fx_enu
     }
 }
 
-void fx_stencil_op(fx_context *ctx, fx_enum sfail, fx_enum dpfail, fx_enum dppass)
-{
-    fx_stencil_op_separate(ctx, FX_FRONT_AND_BACK, sfail, dpfail, dppass);
-}
-
 void fx_stencil_mask_separate(fx_context *ctx, fx_enum face, uint32_t mask)
 {
     uint8_t first, last, i;
@@ -99,11 +89,6 @@ void fx_stencil_mask_separate(fx_context *ctx, fx_enum face, uint32_t mask)
     }
     for (i = first; i <= last; i++)
         ctx->state.stencil[i].write_mask = (uint8_t)(mask & 0xFFu);
-}
-
-void fx_stencil_mask(fx_context *ctx, uint32_t mask)
-{
-    fx_stencil_mask_separate(ctx, FX_FRONT_AND_BACK, mask);
 }
 
 void fx_clear_stencil(fx_context *ctx, int32_t s)
@@ -218,19 +203,34 @@ void fx_stencil_func_separate(fx_context *ctx, fx_enum face, fx_enum func, int32
                               uint32_t mask)
 {
     (void)face; (void)func; (void)ref; (void)mask;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
-void fx_stencil_func(fx_context *ctx, fx_enum func, int32_t ref, uint32_t mask)
-{
-    fx_stencil_func_separate(ctx, FX_FRONT_AND_BACK, func, ref, mask);
+    fx_not_built(ctx);
 }
 
 void fx_stencil_op_separate(fx_context *ctx, fx_enum face, fx_enum sfail, fx_enum dpfail,
                             fx_enum dppass)
 {
     (void)face; (void)sfail; (void)dpfail; (void)dppass;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
+    fx_not_built(ctx);
+}
+
+void fx_stencil_mask_separate(fx_context *ctx, fx_enum face, uint32_t mask)
+{
+    (void)face; (void)mask;
+    fx_not_built(ctx);
+}
+
+void fx_clear_stencil(fx_context *ctx, int32_t s)
+{
+    (void)s;
+    fx_not_built(ctx);
+}
+
+#endif
+
+/* The forms for both faces, in every build (FX_CFG_STENCIL 0 reports the call). */
+void fx_stencil_func(fx_context *ctx, fx_enum func, int32_t ref, uint32_t mask)
+{
+    fx_stencil_func_separate(ctx, FX_FRONT_AND_BACK, func, ref, mask);
 }
 
 void fx_stencil_op(fx_context *ctx, fx_enum sfail, fx_enum dpfail, fx_enum dppass)
@@ -238,21 +238,7 @@ void fx_stencil_op(fx_context *ctx, fx_enum sfail, fx_enum dpfail, fx_enum dppas
     fx_stencil_op_separate(ctx, FX_FRONT_AND_BACK, sfail, dpfail, dppass);
 }
 
-void fx_stencil_mask_separate(fx_context *ctx, fx_enum face, uint32_t mask)
-{
-    (void)face; (void)mask;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
 void fx_stencil_mask(fx_context *ctx, uint32_t mask)
 {
     fx_stencil_mask_separate(ctx, FX_FRONT_AND_BACK, mask);
 }
-
-void fx_clear_stencil(fx_context *ctx, int32_t s)
-{
-    (void)s;
-    if (ctx) fx_set_error(ctx, FX_INVALID_OPERATION);
-}
-
-#endif
