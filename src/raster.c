@@ -1015,7 +1015,8 @@ static int fx_plane_within(const fx_tri *t, uint32_t k, const int32_t dx[3], con
     int64_t v, vmin, vmax;
     int32_t gx, gy;
     uint32_t i;
-    if (p->gx >= lim || p->gx <= -lim || p->gy >= lim || p->gy <= -lim)
+    if ((uint64_t)(p->gx + lim) >= (uint64_t)(2 * lim) ||
+        (uint64_t)(p->gy + lim) >= (uint64_t)(2 * lim))   /* g outside [-2^38, 2^38) */
         return 0;
     gx = (int32_t)fx_shr64(p->gx, FX_SUBPIXEL_BITS);   /* floor: gx - 2^8 gx' in [0, 2^8) */
     gy = (int32_t)fx_shr64(p->gy, FX_SUBPIXEL_BITS);
@@ -1027,8 +1028,9 @@ static int fx_plane_within(const fx_tri *t, uint32_t k, const int32_t dx[3], con
         if (v < vmin) vmin = v;
         if (v > vmax) vmax = v;
     }
-    return p->base + vmin - margin >= (int64_t)lo << FX_PLANE_FRAC &&
-           p->base + vmax + margin <= (int64_t)hi << FX_PLANE_FRAC;
+    /* both differences non-negative: their OR's sign bit clear */
+    return ((p->base + vmin - margin - ((int64_t)lo << FX_PLANE_FRAC)) |
+            (((int64_t)hi << FX_PLANE_FRAC) - p->base - vmax - margin)) >= 0;
 }
 
 /* A linear triangle (snapped vertices X, Y) whose colour planes stay in [0, 1] and
