@@ -85,6 +85,38 @@ static inline void fx_edges_up(fx_tri *t, int32_t x, int32_t q)
     }
 }
 
+/* Row y's part of the row walk before its span (rows row0 .. of a half, the short walk
+ * shortw set up anew at row rowm from t->upper): 0 when the upper short edge is
+ * horizontal (no rows above it: GL's top edge rule), else the planes' edge values moved
+ * to the row (with_planes) and the row's span [x0, x1) cut by the clip rectangle. */
+static FX_ALWAYS_INLINE int fx_row_enter(const fx_raster *r, fx_tri *t, fx_walk *shortw,
+                                         int32_t y, int32_t row0, int32_t rowm,
+                                         uint32_t with_planes, int32_t *x0, int32_t *x1)
+{
+    const int32_t *upper = t->upper;
+    if (y == rowm) {
+        if (upper[3] <= upper[1])
+            return 0;
+        fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
+    }
+    if (with_planes && t->planes != 0) {
+        if (y == row0)
+            fx_edges_start(t, t->left.value, y);
+        else
+            fx_edges_up(t, t->left.value, t->left.step_q);
+    }
+    *x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
+    *x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+    return 1;
+}
+
+/* Both walks one row up. */
+static FX_ALWAYS_INLINE void fx_row_leave(fx_tri *t)
+{
+    fx_walk_step(&t->left);
+    fx_walk_step(&t->right);
+}
+
 /* span.c: the rows [row0, row1) of triangle t as fx_scan_rows draws them (shortw the
  * short edge's walk, set up anew at row rowm), for the cases fx_span_rows_take says it
  * takes. */

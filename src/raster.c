@@ -903,27 +903,13 @@ static FX_ALWAYS_INLINE void fx_scan_rows(const fx_raster *r, fx_tri *t, fx_walk
                                           int32_t row0, int32_t rowm, int32_t row1,
                                           uint32_t mode)
 {
-    const int32_t *upper = t->upper;
-    int32_t y;
+    int32_t y, x0, x1;
     for (y = row0; y < row1; y++) {
-        int32_t x0, x1;
-        if (y == rowm) {
-            if (upper[3] <= upper[1])
-                return;
-            fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
-        }
-        if (mode != FX_ROWS_FILL && t->planes != 0) {
-            if (y == row0)
-                fx_edges_start(t, t->left.value, y);
-            else
-                fx_edges_up(t, t->left.value, t->left.step_q);
-        }
-        x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
-        x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+        if (!fx_row_enter(r, t, shortw, y, row0, rowm, mode != FX_ROWS_FILL, &x0, &x1))
+            return;
         if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1, mode);
-        fx_walk_step(&t->left);
-        fx_walk_step(&t->right);
+        fx_row_leave(t);
     }
 }
 

@@ -410,7 +410,6 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
                                           uint32_t depth_bits, uint32_t blend, uint32_t func)
 {
     const fx_frag_run *run = &r->work->run;   /* fx_run_start's constant colours */
-    const int32_t *upper = t->upper;
     uint32_t colours = t->colours, row = (uint32_t)(r->height - 1 - row0);
     uint8_t *crow = r->color + row * r->color_stride;
     uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
@@ -425,19 +424,8 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
     dc[3] = colours == 4 ? t->plane[FX_PL_C + 3].step : 0;
     for (y = row0; y < row1; y++, row--, crow -= r->color_stride) {
         int32_t x0, x1, z = 0;
-        if (y == rowm) {
-            if (upper[3] <= upper[1])
-                return;
-            fx_walk_init(shortw, upper[0], upper[1], upper[2], upper[3], rowm);
-        }
-        if (t->planes != 0) {
-            if (y == row0)
-                fx_edges_start(t, t->left.value, y);
-            else
-                fx_edges_up(t, t->left.value, t->left.step_q);
-        }
-        x0 = t->left.value > r->clip_x0 ? t->left.value : r->clip_x0;
-        x1 = t->right.value < r->clip_x1 ? t->right.value : r->clip_x1;
+        if (!fx_row_enter(r, t, shortw, y, row0, rowm, 1, &x0, &x1))
+            return;
         if (x0 < x1) {
             if (depth_bits)
                 z = (int32_t)fx_plane_at(t, FX_PL_Z, x0);
@@ -453,8 +441,7 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
         }
         if (depth_bits)
             drow -= r->depth_stride;
-        fx_walk_step(&t->left);
-        fx_walk_step(&t->right);
+        fx_row_leave(t);
     }
 }
 
