@@ -38,12 +38,12 @@
 
 /* ---- fixed-point helpers ------------------------------------------------------------ */
 
-static unsigned bits64(uint64_t v)
+static unsigned fx_bits64(uint64_t v)
 {
     return v >> 32 ? 32u + fx_bits32((uint32_t)(v >> 32)) : fx_bits32((uint32_t)v);
 }
 
-static uint64_t abs64(int64_t v)
+static uint64_t fx_abs64(int64_t v)
 {
     return v < 0 ? 0u - (uint64_t)v : (uint64_t)v;
 }
@@ -52,7 +52,7 @@ static uint64_t abs64(int64_t v)
  * FX_LV_FRAC bits.  Returns |v| in v's units, or 0 for the zero vector (out is then
  * zero too).  v is first brought to a largest component in [2^29, 2^30), so the length
  * keeps 29 significant bits however large or small v is. */
-static uint64_t unit_length(const int64_t v[3], int32_t out[3])
+static uint64_t fx_unit_length(const int64_t v[3], int32_t out[3])
 {
     int64_t w[3];
     uint64_t top = 0, sum = 0;
@@ -60,12 +60,12 @@ static uint64_t unit_length(const int64_t v[3], int32_t out[3])
     int shift;
     unsigned k;
     for (k = 0; k < 3; k++)
-        if (abs64(v[k]) > top) top = abs64(v[k]);
+        if (fx_abs64(v[k]) > top) top = fx_abs64(v[k]);
     if (top == 0) {
         out[0] = out[1] = out[2] = 0;
         return 0;
     }
-    shift = (int)bits64(top) - 30;
+    shift = (int)fx_bits64(top) - 30;
     for (k = 0; k < 3; k++) {
         w[k] = shift >= 0 ? fx_shr64(v[k], (unsigned)shift) : v[k] * ((int64_t)1 << -shift);
         sum += (uint64_t)(w[k] * w[k]);      /* each below 2^60 */
@@ -78,24 +78,24 @@ static uint64_t unit_length(const int64_t v[3], int32_t out[3])
 
 void fx_unit_vector(const int64_t v[3], int32_t out[3])
 {
-    (void)unit_length(v, out);
+    (void)fx_unit_length(v, out);
 }
 
 /* Dot product of FX_LV_FRAC vectors whose components stay below 2^31 and 2^25 (one of
  * them unit length), so the sum is below 2^57. */
-static int64_t dot(const int32_t a[3], const int32_t b[3])
+static int64_t fx_dot(const int32_t a[3], const int32_t b[3])
 {
     int64_t s = (int64_t)a[0] * b[0] + (int64_t)a[1] * b[1] + (int64_t)a[2] * b[2];
     return fx_shr64(s, FX_LV_FRAC);
 }
 
-static int32_t cap_factor(int64_t v)
+static int32_t fx_cap_factor(int64_t v)
 {
     return fx_clamp64(v, 0, INT32_MAX);
 }
 
 /* 2^(2^-i) for i = 1..24, 2^30 == 1: the factors of 2^f bit by bit. */
-static const uint32_t exp2_bits[24] = {
+static const uint32_t fx_exp2_bits[24] = {
     1518500250u, 1276901417u, 1170923762u, 1121280436u, 1097253708u, 1085434106u,
     1079572136u, 1076653033u, 1075196443u, 1074468888u, 1074105294u, 1073923544u,
     1073832680u, 1073787251u, 1073764537u, 1073753181u, 1073747502u, 1073744663u,
@@ -107,7 +107,7 @@ static const uint32_t exp2_bits[24] = {
  * (2^30 == 1): squaring m doubles its logarithm, whose next bit is 1 when m^2 reaches
  * 2.  Each squaring rounds down by under 2^-30, which moves the result by under 2^-29. */
 #define LOG_FRAC 30
-static int64_t log2_lv(uint32_t x)
+static int64_t fx_log2_lv(uint32_t x)
 {
     unsigned b = fx_bits32(x), i;            /* 1..31: x is a positive int32 */
     int64_t result = ((int64_t)b - 1 - FX_LV_FRAC) * ((int64_t)1 << LOG_FRAC);
@@ -125,7 +125,7 @@ static int64_t log2_lv(uint32_t x)
 /* 2^(y / 2^24) with FX_LV_FRAC bits: INT32_MAX from 128 up, 0 below 2^-26; the fraction
  * as the product of exp2_bits over its set bits (each product rounded: within 2^-25
  * relative in all). */
-static int32_t exp2_lv(int64_t y)
+static int32_t fx_exp2_lv(int64_t y)
 {
     int64_t n = fx_shr64(y, 24);
     uint32_t f = (uint32_t)(y - n * LV_ONE), i;
@@ -135,7 +135,7 @@ static int32_t exp2_lv(int64_t y)
     if (n < -26) return 0;
     for (i = 1; i <= 24; i++)
         if (f & ((uint32_t)1 << (24u - i)))
-            r = (r * exp2_bits[i - 1] + ((uint64_t)1 << 29)) >> 30;   /* r < 2^31 */
+            r = (r * fx_exp2_bits[i - 1] + ((uint64_t)1 << 29)) >> 30;   /* r < 2^31 */
     shift = (unsigned)(6 - n);               /* 0..32 */
     if (shift > 0) r = (r + ((uint64_t)1 << (shift - 1))) >> shift;
     return r > INT32_MAX ? INT32_MAX : (int32_t)r;
@@ -149,12 +149,12 @@ int32_t fx_light_pow(int32_t x, fx_fixed e)
     if (e == 0) return LV_ONE;
     if (x <= 0) return 0;
     /* e (S15.16, up to 2^23) times log2 x (below 2^35): below 2^58 */
-    return exp2_lv(fx_shr64((int64_t)e * log2_lv((uint32_t)x), 16 + LOG_FRAC - 24));
+    return fx_exp2_lv(fx_shr64((int64_t)e * fx_log2_lv((uint32_t)x), 16 + LOG_FRAC - 24));
 }
 
 /* ---- state -------------------------------------------------------------------------- */
 
-static void set4(fx_fixed d[4], fx_fixed a, fx_fixed b, fx_fixed c, fx_fixed e)
+static void fx_set4(fx_fixed d[4], fx_fixed a, fx_fixed b, fx_fixed c, fx_fixed e)
 {
     d[0] = a;
     d[1] = b;
@@ -170,10 +170,10 @@ void fx_light_init(fx_context *ctx)
     for (i = 0; i < FX_MAX_LIGHTS; i++) {
         fx_light_source *s = &l->light[i];
         fx_fixed c = i == 0 ? FX_ONE : 0;
-        set4(s->ambient, 0, 0, 0, FX_ONE);
-        set4(s->diffuse, c, c, c, FX_ONE);
-        set4(s->specular, c, c, c, FX_ONE);
-        set4(s->position, 0, 0, FX_ONE, 0);
+        fx_set4(s->ambient, 0, 0, 0, FX_ONE);
+        fx_set4(s->diffuse, c, c, c, FX_ONE);
+        fx_set4(s->specular, c, c, c, FX_ONE);
+        fx_set4(s->position, 0, 0, FX_ONE, 0);
         s->spot_direction[0] = s->spot_direction[1] = 0;
         s->spot_direction[2] = -FX_ONE;
         s->spot_exponent = 0;
@@ -184,13 +184,13 @@ void fx_light_init(fx_context *ctx)
     }
     for (i = 0; i < 2; i++) {
         fx_material_face *m = &l->material[i];
-        set4(m->ambient, grey2, grey2, grey2, FX_ONE);
-        set4(m->diffuse, grey8, grey8, grey8, FX_ONE);
-        set4(m->specular, 0, 0, 0, FX_ONE);
-        set4(m->emission, 0, 0, 0, FX_ONE);
+        fx_set4(m->ambient, grey2, grey2, grey2, FX_ONE);
+        fx_set4(m->diffuse, grey8, grey8, grey8, FX_ONE);
+        fx_set4(m->specular, 0, 0, 0, FX_ONE);
+        fx_set4(m->emission, 0, 0, 0, FX_ONE);
         m->shininess = 0;
     }
-    set4(l->model_ambient, grey2, grey2, grey2, FX_ONE);
+    fx_set4(l->model_ambient, grey2, grey2, grey2, FX_ONE);
     l->current_normal[0] = l->current_normal[1] = 0;
     l->current_normal[2] = FX_ONE;
     l->color_material_faces = 3;
@@ -215,7 +215,7 @@ int fx_light_enable(fx_context *ctx, fx_enum cap, int on)
     }
 }
 
-static fx_light_source *light_of(fx_context *ctx, fx_enum light)
+static fx_light_source *fx_light_of(fx_context *ctx, fx_enum light)
 {
     if (light < FX_LIGHT0 || light > FX_LIGHT7) return NULL;
     return &ctx->lighting.light[(uint32_t)light - (uint32_t)FX_LIGHT0];
@@ -223,13 +223,13 @@ static fx_light_source *light_of(fx_context *ctx, fx_enum light)
 
 /* The modelview at the call moves positions (w as given) and, as a direction (w 0),
  * the spot direction, as glLight does. */
-static void to_eye(const fx_context *ctx, const fx_fixed v[4], fx_fixed out[4])
+static void fx_to_eye(const fx_context *ctx, const fx_fixed v[4], fx_fixed out[4])
 {
     const fx_matrix_stack *mv = &ctx->modelview;
     fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], v, out, NULL);
 }
 
-static int scalar_valid(fx_enum pname, fx_fixed v)
+static int fx_scalar_valid(fx_enum pname, fx_fixed v)
 {
     switch (pname) {
     case FX_SPOT_EXPONENT: return v >= 0 && v <= MAX_EXPONENT;
@@ -242,12 +242,12 @@ void fx_light(fx_context *ctx, fx_enum light, fx_enum pname, const fx_fixed *par
 {
     fx_light_source *s;
     if (ctx == NULL) return;
-    s = light_of(ctx, light);
+    s = fx_light_of(ctx, light);
     if (s == NULL || pname < FX_AMBIENT || pname > FX_QUADRATIC_ATTENUATION) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
-    if (params == NULL || (pname >= FX_SPOT_EXPONENT && !scalar_valid(pname, params[0]))) {
+    if (params == NULL || (pname >= FX_SPOT_EXPONENT && !fx_scalar_valid(pname, params[0]))) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
@@ -255,12 +255,12 @@ void fx_light(fx_context *ctx, fx_enum light, fx_enum pname, const fx_fixed *par
     case FX_AMBIENT: memcpy(s->ambient, params, sizeof s->ambient); break;
     case FX_DIFFUSE: memcpy(s->diffuse, params, sizeof s->diffuse); break;
     case FX_SPECULAR: memcpy(s->specular, params, sizeof s->specular); break;
-    case FX_POSITION: to_eye(ctx, params, s->position); break;
+    case FX_POSITION: fx_to_eye(ctx, params, s->position); break;
     case FX_SPOT_DIRECTION: {
         fx_fixed d[4], e[4];
         memcpy(d, params, 3 * sizeof d[0]);
         d[3] = 0;
-        to_eye(ctx, d, e);
+        fx_to_eye(ctx, d, e);
         memcpy(s->spot_direction, e, sizeof s->spot_direction);
         break;
     }
@@ -280,7 +280,7 @@ void fx_get_light(fx_context *ctx, fx_enum light, fx_enum pname, fx_fixed *param
 {
     const fx_light_source *s;
     if (ctx == NULL) return;
-    s = light_of(ctx, light);
+    s = fx_light_of(ctx, light);
     if (s == NULL || pname < FX_AMBIENT || pname > FX_QUADRATIC_ATTENUATION) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
@@ -302,7 +302,7 @@ void fx_get_light(fx_context *ctx, fx_enum light, fx_enum pname, fx_fixed *param
 }
 
 /* Bit 0 front, bit 1 back; 0 for an invalid face. */
-static uint8_t face_bits(fx_enum face)
+static uint8_t fx_face_bits(fx_enum face)
 {
     switch (face) {
     case FX_FRONT: return 1;
@@ -312,13 +312,13 @@ static uint8_t face_bits(fx_enum face)
     }
 }
 
-static int material_pname(fx_enum pname)
+static int fx_material_pname(fx_enum pname)
 {
     return (pname >= FX_AMBIENT && pname <= FX_SPECULAR) || pname == FX_EMISSION ||
            pname == FX_SHININESS || pname == FX_AMBIENT_AND_DIFFUSE;
 }
 
-static void set_material(fx_material_face *m, fx_enum pname, const fx_fixed *params)
+static void fx_set_material(fx_material_face *m, fx_enum pname, const fx_fixed *params)
 {
     size_t colour = 4 * sizeof params[0];
     switch (pname) {
@@ -336,9 +336,9 @@ static void set_material(fx_material_face *m, fx_enum pname, const fx_fixed *par
 
 void fx_material(fx_context *ctx, fx_enum face, fx_enum pname, const fx_fixed *params)
 {
-    uint8_t faces = face_bits(face), f;
+    uint8_t faces = fx_face_bits(face), f;
     if (ctx == NULL) return;
-    if (faces == 0 || !material_pname(pname)) {
+    if (faces == 0 || !fx_material_pname(pname)) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
@@ -348,7 +348,7 @@ void fx_material(fx_context *ctx, fx_enum face, fx_enum pname, const fx_fixed *p
         return;
     }
     for (f = 0; f < 2; f++)
-        if (faces & (1u << f)) set_material(&ctx->lighting.material[f], pname, params);
+        if (faces & (1u << f)) fx_set_material(&ctx->lighting.material[f], pname, params);
 }
 
 void fx_get_material(fx_context *ctx, fx_enum face, fx_enum pname, fx_fixed *params)
@@ -356,7 +356,7 @@ void fx_get_material(fx_context *ctx, fx_enum face, fx_enum pname, fx_fixed *par
     const fx_material_face *m;
     size_t colour = 4 * sizeof params[0];
     if (ctx == NULL) return;
-    if ((face != FX_FRONT && face != FX_BACK) || !material_pname(pname) ||
+    if ((face != FX_FRONT && face != FX_BACK) || !fx_material_pname(pname) ||
         pname == FX_AMBIENT_AND_DIFFUSE) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
@@ -396,7 +396,7 @@ void fx_light_model(fx_context *ctx, fx_enum pname, const fx_fixed *params)
 
 void fx_color_material(fx_context *ctx, fx_enum face, fx_enum mode)
 {
-    uint8_t faces = face_bits(face), m;
+    uint8_t faces = fx_face_bits(face), m;
     if (ctx == NULL) return;
     switch (mode) {
     case FX_AMBIENT: m = CM_AMBIENT; break;
@@ -454,14 +454,14 @@ void fx_normal_array(fx_context *ctx, fx_enum type, int32_t stride, uint32_t cou
 
 /* The int64 values v[9] (all times 2^exp) as int32 mantissas below 2^30 with one shift:
  * v = normal_matrix * 2^-normal_shift. */
-static void set_normal_matrix(fx_light_work *w, const int64_t v[9], int exp)
+static void fx_set_normal_matrix(fx_light_work *w, const int64_t v[9], int exp)
 {
     uint64_t top = 0;
     int shift;
     unsigned k;
     for (k = 0; k < 9; k++)
-        if (abs64(v[k]) > top) top = abs64(v[k]);
-    shift = top == 0 ? 0 : (int)bits64(top) - 30;
+        if (fx_abs64(v[k]) > top) top = fx_abs64(v[k]);
+    shift = top == 0 ? 0 : (int)fx_bits64(top) - 30;
     for (k = 0; k < 9; k++)
         w->normal_matrix[k] = (int32_t)(shift >= 0 ? fx_shr64(v[k], (unsigned)shift)
                                                    : v[k] * ((int64_t)1 << -shift));
@@ -477,7 +477,7 @@ static void set_normal_matrix(fx_light_work *w, const int64_t v[9], int exp)
  * cofactors up to [2^60, 2^61) (up) before dividing: each quotient q keeps 30
  * significant bits and N_ij = q_ij 2^(e_j - cs - dshift - up).  A singular matrix
  * gives N = I. */
-static void normal_matrix(const fx_context *ctx, fx_light_work *w)
+static void fx_normal_matrix(const fx_context *ctx, fx_light_work *w)
 {
     const fx_matrix_stack *mv = &ctx->modelview;
     const fx_fixed *m = mv->m[mv->top];
@@ -490,8 +490,8 @@ static void normal_matrix(const fx_context *ctx, fx_light_work *w)
         uint64_t col_top = 0;
         int s;
         for (i = 0; i < 3; i++)
-            if (abs64(m[4 * j + i]) > col_top) col_top = abs64(m[4 * j + i]);
-        s = (int)bits64(col_top) - 30;
+            if (fx_abs64(m[4 * j + i]) > col_top) col_top = fx_abs64(m[4 * j + i]);
+        s = (int)fx_bits64(col_top) - 30;
         for (i = 0; i < 3; i++)
             a[i][j] = s >= 0 ? fx_shr32(m[4 * j + i], (unsigned)s)
                              : (int64_t)m[4 * j + i] * ((int64_t)1 << -s);
@@ -501,20 +501,20 @@ static void normal_matrix(const fx_context *ctx, fx_light_work *w)
         for (j = 0; j < 3; j++) {
             unsigned i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
             cof[3 * i + j] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
-            if (abs64(cof[3 * i + j]) > top) top = abs64(cof[3 * i + j]);
+            if (fx_abs64(cof[3 * i + j]) > top) top = fx_abs64(cof[3 * i + j]);
         }
-    cs = (int)bits64(top) > 31 ? (int)bits64(top) - 31 : 0;
+    cs = (int)fx_bits64(top) > 31 ? (int)fx_bits64(top) - 31 : 0;
     for (j = 0; j < 3; j++)
         det += a[0][j] * fx_shr64(cof[j], (unsigned)cs);   /* each below 2^61 */
     if (det == 0) {
         memset(v, 0, sizeof v);
         v[0] = v[4] = v[8] = 1;
-        set_normal_matrix(w, v, 0);
+        fx_set_normal_matrix(w, v, 0);
         return;
     }
-    dshift = (int)bits64(abs64(det)) - 31;
+    dshift = (int)fx_bits64(fx_abs64(det)) - 31;
     det = dshift >= 0 ? fx_shr64(det, (unsigned)dshift) : det * ((int64_t)1 << -dshift);
-    up = 61 - (int)bits64(top);
+    up = 61 - (int)fx_bits64(top);
     for (j = 0; j < 3; j++)
         col_exp[j] = e[j] - cs - dshift - up;
     exp = col_exp[0] > col_exp[1] ? col_exp[0] : col_exp[1];
@@ -524,12 +524,12 @@ static void normal_matrix(const fx_context *ctx, fx_light_work *w)
         int64_t q = fx_div_round64(cof[i] * ((int64_t)1 << up), det);   /* below 2^31 */
         v[i] = down >= 63 ? 0 : fx_shr64(q, (unsigned)down);
     }
-    set_normal_matrix(w, v, exp);
+    fx_set_normal_matrix(w, v, exp);
 }
 
 /* RESCALE_NORMAL: N divided by the length of its third column (the inverse's third
  * row, GL 1.5 2.11.3), a ratio of N's own entries. */
-static void rescale_normal_matrix(fx_light_work *w)
+static void fx_rescale_normal_matrix(fx_light_work *w)
 {
     int64_t v[9];
     uint64_t sum = 0;
@@ -541,10 +541,10 @@ static void rescale_normal_matrix(fx_light_work *w)
     if (len == 0) return;
     for (k = 0; k < 9; k++)
         v[k] = fx_div_round64((int64_t)w->normal_matrix[k] * ((int64_t)1 << 30), (int64_t)len);
-    set_normal_matrix(w, v, -30);
+    fx_set_normal_matrix(w, v, -30);
 }
 
-static int sphere_map_used(const fx_context *ctx)
+static int fx_sphere_map_used(const fx_context *ctx)
 {
     uint32_t u, k;
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
@@ -555,7 +555,7 @@ static int sphere_map_used(const fx_context *ctx)
 }
 
 /* The unit vectors of each enabled light that do not depend on the vertex. */
-static void light_vectors(const fx_context *ctx, fx_light_work *w)
+static void fx_light_vectors(const fx_context *ctx, fx_light_work *w)
 {
     const fx_lighting *l = &ctx->lighting;
     uint32_t i, k;
@@ -579,11 +579,11 @@ void fx_light_begin(fx_context *ctx)
     fx_light_work *w = &ctx->light_work;
     const fx_lighting *l = &ctx->lighting;
     w->lighting = l->enabled;
-    w->normals = (uint8_t)(l->enabled || sphere_map_used(ctx));
+    w->normals = (uint8_t)(l->enabled || fx_sphere_map_used(ctx));
     if (!w->normals) return;
-    normal_matrix(ctx, w);
-    if (l->rescale_normal && !l->normalize) rescale_normal_matrix(w);
-    if (w->lighting) light_vectors(ctx, w);
+    fx_normal_matrix(ctx, w);
+    if (l->rescale_normal && !l->normalize) fx_rescale_normal_matrix(w);
+    if (w->lighting) fx_light_vectors(ctx, w);
 }
 
 uint32_t fx_light_array_count(const fx_context *ctx)
@@ -593,7 +593,7 @@ uint32_t fx_light_array_count(const fx_context *ctx)
 
 /* ---- per vertex ---------------------------------------------------------------------- */
 
-static void fetch_normal(const fx_context *ctx, uint32_t element, fx_fixed n[3])
+static void fx_fetch_normal(const fx_context *ctx, uint32_t element, fx_fixed n[3])
 {
     const fx_array *a = &ctx->normal_array;
     const uint8_t *src;
@@ -627,11 +627,11 @@ void fx_eye_normal(const fx_context *ctx, uint32_t element, int32_t out[3])
     uint64_t top = 0;
     int shift;
     unsigned i;
-    fetch_normal(ctx, element, n);
+    fx_fetch_normal(ctx, element, n);
     for (i = 0; i < 3; i++) {
         const int32_t *row = &w->normal_matrix[3 * i];
         e[i] = (int64_t)row[0] * n[0] + (int64_t)row[1] * n[1] + (int64_t)row[2] * n[2];
-        if (abs64(e[i]) > top) top = abs64(e[i]);
+        if (fx_abs64(e[i]) > top) top = fx_abs64(e[i]);
     }
     if (ctx->lighting.normalize) {
         fx_unit_vector(e, out);
@@ -639,7 +639,7 @@ void fx_eye_normal(const fx_context *ctx, uint32_t element, int32_t out[3])
     }
     /* e carries 16 + normal_shift fraction bits */
     shift = 16 + w->normal_shift - FX_LV_FRAC;
-    if (top != 0 && (int)bits64(top) - shift > 31) shift = (int)bits64(top) - 31;
+    if (top != 0 && (int)fx_bits64(top) - shift > 31) shift = (int)fx_bits64(top) - 31;
     for (i = 0; i < 3; i++) {
         if (shift >= 63) out[i] = 0;
         else if (shift >= 0) out[i] = (int32_t)fx_shr64(e[i], (unsigned)shift);
@@ -648,13 +648,13 @@ void fx_eye_normal(const fx_context *ctx, uint32_t element, int32_t out[3])
 }
 
 /* A material colour, or the vertex colour where COLOR_MATERIAL stands for it. */
-typedef struct face_material {
+typedef struct fx_face_material {
     const fx_fixed *ambient, *diffuse, *specular, *emission;
     fx_fixed shininess;
-} face_material;
+} fx_face_material;
 
-static void material_of(const fx_lighting *l, uint32_t face, const fx_fixed *vertex_color,
-                        face_material *m)
+static void fx_material_of(const fx_lighting *l, uint32_t face, const fx_fixed *vertex_color,
+                        fx_face_material *m)
 {
     const fx_material_face *f = &l->material[face];
     m->ambient = f->ambient;
@@ -674,7 +674,7 @@ static void material_of(const fx_lighting *l, uint32_t face, const fx_fixed *ver
 
 /* Light colour times material colour (S15.16 each) with PRODUCT_FRAC bits, held to
  * +-PRODUCT_MAX. */
-static int64_t product(fx_fixed a, fx_fixed b)
+static int64_t fx_product(fx_fixed a, fx_fixed b)
 {
     const unsigned shift = 32 - PRODUCT_FRAC;
     int64_t p = fx_shr64((int64_t)a * b + ((int64_t)1 << (shift - 1)), shift);
@@ -683,42 +683,42 @@ static int64_t product(fx_fixed a, fx_fixed b)
 
 /* acc += light colour * material colour * factor (FX_LV_FRAC bits) on r, g, b, with
  * PRODUCT_FRAC bits. */
-static void add_term(int64_t acc[3], const fx_fixed *light, const fx_fixed *mat, int32_t factor)
+static void fx_add_term(int64_t acc[3], const fx_fixed *light, const fx_fixed *mat, int32_t factor)
 {
     unsigned c;
     if (factor == 0) return;
     for (c = 0; c < 3; c++)
-        acc[c] += fx_shr64(product(light[c], mat[c]) * factor, FX_LV_FRAC);
+        acc[c] += fx_shr64(fx_product(light[c], mat[c]) * factor, FX_LV_FRAC);
 }
 
 /* att = 1 / (k0 + k1 d + k2 d^2) with FX_LV_FRAC bits for distance d (S15.16, below
  * 2^33: eye coordinates are S15.16): the denominator in S15.16 in uint64, k1 d exactly (below 2^64), k2 d^2 where
  * it stays below 2^62; larger ones give att 0 (DENOM_MAX).  A zero denominator gives
  * the largest factor. */
-static int32_t attenuation(const fx_light_source *s, uint64_t d)
+static int32_t fx_attenuation(const fx_light_source *s, uint64_t d)
 {
     uint64_t d2, denom, t2 = DENOM_MAX;
     uint32_t k2 = (uint32_t)s->attenuation[2];
     d2 = d < ((uint64_t)1 << 32) ? (d * d) >> 16 : (d >> 8) * (d >> 8);
     if (k2 == 0) t2 = 0;
-    else if (fx_bits32(k2) + bits64(d2) <= 62) t2 = ((uint64_t)k2 * d2) >> 16;
+    else if (fx_bits32(k2) + fx_bits64(d2) <= 62) t2 = ((uint64_t)k2 * d2) >> 16;
     denom = (uint64_t)(uint32_t)s->attenuation[0] + (((uint64_t)(uint32_t)s->attenuation[1] * d) >> 16);
     denom = denom >= DENOM_MAX || t2 >= DENOM_MAX ? DENOM_MAX : denom + t2;
     if (denom >= DENOM_MAX) return 0;
     if (denom == 0) return INT32_MAX;
-    return cap_factor((int64_t)((((uint64_t)1 << (16 + FX_LV_FRAC)) + denom / 2) / denom));
+    return fx_cap_factor((int64_t)((((uint64_t)1 << (16 + FX_LV_FRAC)) + denom / 2) / denom));
 }
 
 /* What one vertex needs of the draw for the lit colour. */
-typedef struct vertex_in {
+typedef struct fx_vertex_in {
     const fx_fixed *eye;
     int32_t n[3];           /* the eye normal, negated for a back face */
     int32_t eye_dir[3];     /* local viewer: unit vector from the eye to the vertex */
-} vertex_in;
+} fx_vertex_in;
 
 /* Light i's ambient, diffuse and specular terms at the vertex, added to acc. */
-static void add_light(const fx_lighting *l, const fx_light_work *w, uint32_t i,
-                      const vertex_in *v, const face_material *m, int64_t acc[3])
+static void fx_add_light(const fx_lighting *l, const fx_light_work *w, uint32_t i,
+                      const fx_vertex_in *v, const fx_face_material *m, int64_t acc[3])
 {
     const fx_light_source *s = &l->light[i];
     int32_t to_light[3], half[3], att = LV_ONE, diffuse, specular = 0;
@@ -729,21 +729,21 @@ static void add_light(const fx_lighting *l, const fx_light_work *w, uint32_t i,
     } else {
         int64_t vp[3];
         for (k = 0; k < 3; k++) vp[k] = (int64_t)s->position[k] - v->eye[k];
-        att = attenuation(s, unit_length(vp, to_light));
+        att = fx_attenuation(s, fx_unit_length(vp, to_light));
     }
     if (s->spot_cutoff != SPOT_NONE) {
-        int64_t sd = -dot(to_light, w->spot[i]);
+        int64_t sd = -fx_dot(to_light, w->spot[i]);
         /* outside the cone (GL: -L.s below cos cutoff) the light gives nothing */
         int32_t spot = sd * (1 << (30 - FX_LV_FRAC)) > s->spot_cos
                            ? fx_light_pow((int32_t)sd, s->spot_exponent) : 0;
-        att = cap_factor(fx_shr64((int64_t)att * spot, FX_LV_FRAC));
+        att = fx_cap_factor(fx_shr64((int64_t)att * spot, FX_LV_FRAC));
     }
     if (att == 0) return;
-    add_term(acc, s->ambient, m->ambient, att);
-    nl = dot(v->n, to_light);
+    fx_add_term(acc, s->ambient, m->ambient, att);
+    nl = fx_dot(v->n, to_light);
     if (nl <= 0) return;
-    diffuse = cap_factor(fx_shr64((int64_t)att * cap_factor(nl), FX_LV_FRAC));
-    add_term(acc, s->diffuse, m->diffuse, diffuse);
+    diffuse = fx_cap_factor(fx_shr64((int64_t)att * fx_cap_factor(nl), FX_LV_FRAC));
+    fx_add_term(acc, s->diffuse, m->diffuse, diffuse);
     if (m->shininess == 0) {
         specular = att;   /* n.h ^ 0 is 1 while n.L > 0, as GL's LIT */
     } else {
@@ -753,18 +753,18 @@ static void add_light(const fx_lighting *l, const fx_light_work *w, uint32_t i,
                    : s->position[3] == 0 ? w->half[i][k] : to_light[k];
         if (!l->local_viewer && s->position[3] != 0) h[2] += LV_ONE;
         fx_unit_vector(h, half);
-        nh = dot(v->n, half);
+        nh = fx_dot(v->n, half);
         if (nh > 0)
-            specular = cap_factor(fx_shr64((int64_t)att *
-                                           fx_light_pow(cap_factor(nh), m->shininess),
+            specular = fx_cap_factor(fx_shr64((int64_t)att *
+                                           fx_light_pow(fx_cap_factor(nh), m->shininess),
                                            FX_LV_FRAC));
     }
-    add_term(acc, s->specular, m->specular, specular);
+    fx_add_term(acc, s->specular, m->specular, specular);
 }
 
 /* A colour channel with PRODUCT_FRAC bits clamped to [0, 1], in the pipeline's colour
  * units (1.0 is 255 << 16), rounded. */
-static int32_t to_pipeline(int64_t c)
+static int32_t fx_to_pipeline(int64_t c)
 {
     const int64_t one = (int64_t)1 << PRODUCT_FRAC;
     int64_t clamped = c < 0 ? 0 : (c > one ? one : c);
@@ -773,18 +773,18 @@ static int32_t to_pipeline(int64_t c)
 
 /* The lit colour of triangle corner k on `face`; rgba holds the vertex colour
  * (COLOR_MATERIAL's source) and receives the result. */
-static void light_corner(const fx_context *ctx, uint32_t k, uint32_t face, int32_t rgba[4])
+static void fx_light_corner(const fx_context *ctx, uint32_t k, uint32_t face, int32_t rgba[4])
 {
     const fx_lighting *l = &ctx->lighting;
     const fx_light_work *w = &ctx->light_work;
     fx_fixed vertex_color[4];
-    face_material m;
-    vertex_in v;
+    fx_face_material m;
+    fx_vertex_in v;
     int64_t acc[3];
     uint32_t c, i;
     for (c = 0; c < 4; c++)   /* [0, 255 << 16] to [0, 1] in S15.16 */
         vertex_color[c] = (fx_fixed)(((int64_t)rgba[c] + 127) / 255);
-    material_of(l, face, vertex_color, &m);
+    fx_material_of(l, face, vertex_color, &m);
     v.eye = w->eye[k];
     for (c = 0; c < 3; c++) v.n[c] = face ? -w->normal[k][c] : w->normal[k][c];
     if (l->local_viewer) {
@@ -794,18 +794,18 @@ static void light_corner(const fx_context *ctx, uint32_t k, uint32_t face, int32
     }
     for (c = 0; c < 3; c++)
         acc[c] = (int64_t)m.emission[c] * (1 << (PRODUCT_FRAC - 16)) +
-                 product(m.ambient[c], l->model_ambient[c]);
+                 fx_product(m.ambient[c], l->model_ambient[c]);
     for (i = 0; i < FX_MAX_LIGHTS; i++)
-        if (l->lights & (1u << i)) add_light(l, w, i, &v, &m, acc);
-    for (c = 0; c < 3; c++) rgba[c] = to_pipeline(acc[c]);
-    rgba[3] = to_pipeline((int64_t)m.diffuse[3] * (1 << (PRODUCT_FRAC - 16)));
+        if (l->lights & (1u << i)) fx_add_light(l, w, i, &v, &m, acc);
+    for (c = 0; c < 3; c++) rgba[c] = fx_to_pipeline(acc[c]);
+    rgba[3] = fx_to_pipeline((int64_t)m.diffuse[3] * (1 << (PRODUCT_FRAC - 16)));
 }
 
 /* 1 if the triangle faces back: the sign of det(x y w) of its clip positions is the
  * orientation of its visible part in window space (y up), w of any sign.  Each vertex's
  * row is scaled down (by a positive factor: the sign stays) to below 2^20, so the
  * six products stay below 2^61. */
-static int faces_back(const fx_clip_vertex tri[3], uint8_t front_ccw)
+static int fx_faces_back(const fx_clip_vertex tri[3], uint8_t front_ccw)
 {
     int64_t r[3][3], det;
     unsigned k, c;
@@ -834,10 +834,10 @@ static int faces_back(const fx_clip_vertex tri[3], uint8_t front_ccw)
 void fx_light_triangle(const fx_context *ctx, fx_clip_vertex tri[3])
 {
     uint32_t face = 0, k;
-    if (ctx->lighting.two_side) face = (uint32_t)faces_back(tri, ctx->state.front_ccw);
+    if (ctx->lighting.two_side) face = (uint32_t)fx_faces_back(tri, ctx->state.front_ccw);
     /* flat shading takes the last vertex's colour only */
     for (k = ctx->state.shade_smooth ? 0 : 2; k < 3; k++)
-        light_corner(ctx, k, face, &tri[k].a[FX_ATTR_RGBA]);
+        fx_light_corner(ctx, k, face, &tri[k].a[FX_ATTR_RGBA]);
 }
 
 #else /* FX_CFG_LIGHTING == 0: the calls report that the feature is not built */
