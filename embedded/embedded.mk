@@ -63,8 +63,8 @@ EMB_FLASH_BUDGET  ?= 43008
 # 102 KB at -O2: for hosts).  Both are gates on Cortex-M4: flash within
 # EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
 # The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
-# has no room for); the speed profile keeps it.
-EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0
+# has no room for) and points and lines (FX_CFG_LINES 0); the speed profile keeps both.
+EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0 -DFX_CFG_LINES=0
 EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1
 EMB_CORE_OPT_mcu   := $(EMB_PROFILE_size) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_speed := $(EMB_PROFILE_speed) -ffunction-sections -fdata-sections
@@ -144,10 +144,11 @@ $(EMB)/sizes.md: $(foreach t,$(EMB_CORE_TARGETS),$(EMB)/$(t)/libfixel.a) \
 # ---- scene tables: pass files recorded on the host --------------------------------------
 # Every pass file of the corpus plus the small MCU scenes of embedded/passes/.  The
 # player's dispatch and the recorder's wrappers are generated from fixel.h.
-# The lighting corpus (tests/passes/light_*.pass) is left out: the firmware images run
-# the size profile's core, which has no lighting (FX_CFG_LIGHTING 0); lit scenes run on
-# Cortex-M4 through the GL ES program (gl-es-m4, the speed profile's core).
-EMB_LIT_PASSES  := $(wildcard tests/passes/light_*.pass)
+# The lighting corpus (tests/passes/light_*.pass) and the points-and-lines corpus
+# (prim_*.pass) are left out: the firmware images run the size profile's core, which has
+# neither (FX_CFG_LIGHTING 0, FX_CFG_LINES 0); lit scenes run on Cortex-M4 through the GL
+# ES program (gl-es-m4, the speed profile's core).
+EMB_LIT_PASSES  := $(wildcard tests/passes/light_*.pass) $(wildcard tests/passes/prim_*.pass)
 EMB_PASSES      := $(filter-out $(EMB_LIT_PASSES),$(wildcard tests/passes/*.pass)) $(wildcard embedded/passes/*.pass)
 # The micro:bit set: its own small scenes first, then what else fits its RAM and flash.
 EMB_SMALL_PASSES := $(wildcard embedded/passes/*.pass) $(filter-out $(EMB_LIT_PASSES),$(wildcard tests/passes/*.pass))

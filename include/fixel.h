@@ -72,6 +72,14 @@
  *                       its layout does not depend on the option.  Flash of light.c on
  *                       Cortex-M4: 6.3 KB at -Os, 7.4 KB at -O2; the size profile of
  *                       `make embedded` builds with 0 (docs/lighting.md)
+ *   FX_CFG_LINES 1|0    points and lines (FX_POINTS, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP;
+ *                       fx_point_size, fx_line_width, fx_line_stipple, src/prim.c).  0:
+ *                       those modes are invalid enums for the draw calls, FX_LINE_STIPPLE
+ *                       is an invalid enum and the three calls set FX_INVALID_OPERATION;
+ *                       the context keeps their state either way.  Flash on Cortex-M4:
+ *                       3.8 KB at -Os (prim.c 2.3 KB, the line paths of vertex.c, clip.c
+ *                       and band.c); the size profile of `make embedded` builds with 0
+ *                       (docs/embedded.md)
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:
@@ -103,6 +111,9 @@
 #ifndef FX_CFG_LIGHTING
 #define FX_CFG_LIGHTING 1
 #endif
+#ifndef FX_CFG_LINES
+#define FX_CFG_LINES 1
+#endif
 #ifndef FX_CFG_FAST_SPANS
 #ifdef __OPTIMIZE_SIZE__
 #define FX_CFG_FAST_SPANS 1
@@ -132,6 +143,8 @@ typedef int32_t fx_fixed;            /* S15.16 */
 #define FX_TEXTURE_UNITS 2
 #define FX_USER_CLIP_PLANES 2        /* GL asks 6, OpenGL ES 1.1 one: mirrors need one */
 #define FX_MAX_LIGHTS 8              /* GL's minimum */
+#define FX_MAX_POINT_SIZE 64         /* points and lines: sizes and widths in pixels */
+#define FX_MAX_LINE_WIDTH 64
 
 /* ---- errors ---------------------------------------------------------------------- */
 typedef enum fx_error {
@@ -238,7 +251,7 @@ typedef enum fx_enum {
     /* capabilities for fx_enable / fx_disable */
     FX_DEPTH_TEST = 0x300, FX_SCISSOR_TEST, FX_CULL_FACE, FX_POLYGON_OFFSET_FILL,
     FX_ALPHA_TEST, FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP,
-    FX_CLIP_PLANE0, FX_CLIP_PLANE1,
+    FX_CLIP_PLANE0, FX_CLIP_PLANE1, FX_LINE_STIPPLE,
     /* comparison functions */
     FX_NEVER = 0x400, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER, FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS,
     /* shading */
@@ -247,6 +260,7 @@ typedef enum fx_enum {
     FX_MODELVIEW = 0x600, FX_PROJECTION, FX_TEXTURE,
     /* primitives */
     FX_TRIANGLES = 0x700, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN,
+    FX_POINTS = 0x710, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP,   /* FX_CFG_LINES */
     /* array and index types */
     FX_FIXED_TYPE = 0x800,  /* fx_fixed */
     FX_SHORT,               /* int16_t, multiplied by the array's scale */
@@ -402,6 +416,10 @@ typedef struct fx_state {
     /* accumulation buffer */
     int16_t clear_accum[4];             /* trunc(clamp(c, -1, 1) * 32767) */
     uint8_t accum_saturate;
+    /* points and lines: sizes in whole pixels (rounded as GL 1.5 3.3 and 3.4.2 say) */
+    uint8_t point_size, line_width;     /* 1..FX_MAX_POINT_SIZE, 1..FX_MAX_LINE_WIDTH */
+    uint16_t stipple_factor;            /* 1..256 */
+    uint16_t stipple_pattern;           /* bit k: stipple counter / factor = k (mod 16) draws */
 } fx_state;
 
 typedef struct fx_texgen {
@@ -704,12 +722,44 @@ void fx_color_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride,
                     uint32_t count, const void *pointer);
 void fx_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a);
 
-/* Draws `count` vertices from `first` as FX_TRIANGLES, FX_TRIANGLE_STRIP or FX_TRIANGLE_FAN. */
+/* Draws `count` vertices from `first` as FX_TRIANGLES, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN,
+ * or (FX_CFG_LINES) FX_POINTS, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP.
+ *
+ * Points and lines (GL 1.5 3.3, 3.4; not antialiased), through the same fragment stages
+ * as triangles (one run per row of a point, per pixel of a line):
+ * - A point is a square of fx_point_size pixels; its pixels are those whose centres lie
+ *   in the square centred on the window position (rounded to 1/256): an odd size centres
+ *   it on the pixel holding the position, an even one on the nearest pixel corner.
+ *   Every fragment takes the vertex's colour, depth, texture coordinates and fog.  A
+ *   point whose vertex lies outside the view volume or an enabled user plane is dropped.
+ * - A line is clipped against the same planes as a triangle.  Width 1 follows GL's
+ *   diamond-exit rule: in each column (x-major; rows for y-major) whose centre lies in
+ *   [a, b) along the major axis, the pixel whose centre is nearest the line (ties to
+ *   the lower or left one), plus the first pixel when a lies inside its diamond beyond
+ *   the centre, minus the last when b lies inside its diamond; so strips draw shared
+ *   vertices once.  A wide line of width w fills, in each of those columns, the w
+ *   pixels whose centres lie within w / 2 of the line along the minor axis.
+ * - Attributes are interpolated by the column centre's place between a and b along the
+ *   major axis (every pixel of a wide line's column alike, as llvmpipe), perspective-
+ *   correct (depth linear); flat colour from each segment's second vertex; a textured
+ *   line takes one level of detail per segment (texels per pixel along it).
+ * - FX_LINE_STIPPLE: a fragment of width-1 column k (counted from each FX_LINES
+ *   segment's start, and on through a strip or loop) is drawn when bit
+ *   (k / factor) mod 16 of the pattern is set; a wide line's column shares its bit. */
 void fx_draw_arrays(fx_context *ctx, fx_enum mode, uint32_t first, uint32_t count);
 /* The same through `count` indices of FX_UNSIGNED_BYTE or FX_UNSIGNED_SHORT.  An index
  * at or past an array's count is FX_INVALID_VALUE and nothing is drawn. */
 void fx_draw_elements(fx_context *ctx, fx_enum mode, uint32_t count, fx_enum type,
                       const void *indices);
+
+/* Point size and line width in pixels (S15.16 > 0, else FX_INVALID_VALUE), rounded to a
+ * whole pixel (at least 1) and held to FX_MAX_POINT_SIZE / FX_MAX_LINE_WIDTH as GL
+ * clamps to its range; default 1. */
+void fx_point_size(fx_context *ctx, fx_fixed size);
+void fx_line_width(fx_context *ctx, fx_fixed width);
+/* glLineStipple: factor held to 1..256, the 16-bit pattern read from bit 0 on; default
+ * 1, 0xFFFF.  Applies while FX_LINE_STIPPLE is enabled. */
+void fx_line_stipple(fx_context *ctx, int32_t factor, uint16_t pattern);
 
 /* Sorts `triangles` triangles of an FX_UNSIGNED_SHORT index list (3 per triangle) back
  * to front for transparency: by the eye-space depth of their centroids under the
@@ -782,8 +832,9 @@ typedef struct fx_window_vertex {
     fx_fixed fog;                       /* fog coordinate (eye distance) */
 } fx_window_vertex;
 
-/* Draws window-coordinate vertices: no transform and no clipping, but culling, polygon
- * offset and every fragment operation apply.  |x|, |y| beyond FX_MAX_WINDOW_COORD, z
+/* Draws window-coordinate vertices in any mode of fx_draw_arrays: no transform and no
+ * clipping (points are not dropped either), but culling, polygon offset and every
+ * fragment operation apply.  |x|, |y| beyond FX_MAX_WINDOW_COORD, z
  * outside [0, 1] or w <= 0 is FX_INVALID_VALUE and the call draws nothing. */
 void fx_draw_window(fx_context *ctx, fx_enum mode, const fx_window_vertex *vertices,
                     uint32_t count);

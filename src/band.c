@@ -7,6 +7,8 @@
  *   TRI       three vertices after the vertex stage: x, y, z, w and colour (32 bytes
  *             each), or the whole fx_vtx when texturing or fog need the rest, or for
  *             flat shading without them x, y, z (12 bytes each) and the provoking colour
+ *   PRIM      a point or a line (FX_REC_LINE): the stipple counter at its start and one
+ *             or two whole fx_vtx (no more than a textured TRI, as fx_band_memory counts)
  * The vertex stage runs once, at record time; a band replays the records in order,
  * skipping triangles whose rows miss it, so a band costs its own triangles.  Replay
  * calls the same rasterizer with the band's rows as its clip rectangle: every value it
@@ -18,10 +20,12 @@
 #define FX_REC_STATE 1
 /* FX_REC_CLEAR 2 and FX_REC_ACCUM 3 are in fx_internal.h */
 #define FX_REC_TRI 4
+#define FX_REC_PRIM 5
 
 #define FX_REC_FULL 1u          /* TRI: whole fx_vtx records */
 #define FX_REC_VIEWPORT 2u      /* TRI: clip to the viewport (transformed geometry) */
 #define FX_REC_FLAT 4u          /* TRI: flat, untextured, unfogged: positions and one colour */
+#define FX_REC_LINE 1u          /* PRIM: a line, else a point (FX_REC_VIEWPORT as for TRI) */
 
 /* A triangle's window rows: a band [y0, y1) can hold one of its pixel centres only if
  * y0 <= row_hi and row_lo <= y1 (the band test reads the header alone). */
@@ -42,6 +46,12 @@ typedef struct fx_rec_vtx {
     int32_t x, y, z, w;
     int32_t rgba[4];
 } fx_rec_vtx;
+
+/* A point or line. */
+typedef struct fx_rec_prim {
+    uint32_t stipple, unused;   /* the vertices 8-byte aligned */
+    fx_vtx v[2];
+} fx_rec_prim;
 
 /* ... and when it is flat shaded too: colour and w are unused but the provoking colour
  * (the rasterizer reads no w without texturing or smooth colour). */
@@ -130,19 +140,25 @@ int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value)
  * 2^22 keeps the divisions by 256 on non-negative numbers and the rows fit 16 bits. */
 #define FX_ROW_OFFSET ((int32_t)1 << 22)
 
-static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
+/* The rows of window y extent [lo, hi] (1/256 pixel) into a record's header. */
+static void fx_record_extent(uint8_t *payload, int32_t lo, int32_t hi)
 {
     fx_rec_header h;
+    memcpy(&h, payload - sizeof h, sizeof h);
+    h.row_hi = (int16_t)(((hi - 128 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));
+    h.row_lo = (int16_t)(((lo + 128 + 255 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));
+    memcpy(payload - sizeof h, &h, sizeof h);
+}
+
+static void fx_record_rows(uint8_t *payload, const fx_vtx *v[3])
+{
     int32_t lo = fx_vtx_snap(v[0]->y), hi = lo, k;
     for (k = 1; k < 3; k++) {
         int32_t y = fx_vtx_snap(v[k]->y);
         if (y < lo) lo = y;
         if (y > hi) hi = y;
     }
-    memcpy(&h, payload - sizeof h, sizeof h);
-    h.row_hi = (int16_t)(((hi - 128 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));
-    h.row_lo = (int16_t)(((lo + 128 + 255 + FX_ROW_OFFSET) >> 8) - (FX_ROW_OFFSET >> 8));
-    memcpy(payload - sizeof h, &h, sizeof h);
+    fx_record_extent(payload, lo, hi);
 }
 
 static void fx_record_flat(fx_context *ctx, uint8_t flags, const fx_vtx *v[3])
@@ -194,6 +210,34 @@ void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
         }
     }
 }
+
+#if FX_CFG_LINES
+void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple,
+                    int32_t half)
+{
+    fx_rec_prim p;
+    uint32_t n = b != NULL ? 2u : 1u;
+    uint32_t bytes = (uint32_t)(sizeof p - (2u - n) * sizeof p.v[0]);
+    uint8_t flags = (uint8_t)((b != NULL ? FX_REC_LINE : 0u) | (r->with_viewport ? FX_REC_VIEWPORT : 0u));
+    uint8_t *out = fx_rec_alloc(r->rec, FX_REC_PRIM, flags, bytes);
+    int32_t lo = fx_vtx_snap(a->y), hi = lo;
+    if (out == NULL)
+        return;
+    if (b != NULL) {
+        int32_t y = fx_vtx_snap(b->y);
+        lo = y < lo ? y : lo;
+        hi = y > hi ? y : hi;
+    }
+    p.stipple = stipple;
+    p.unused = 0;
+    p.v[0] = *a;
+    if (b != NULL)
+        p.v[1] = *b;
+    memcpy(out, &p, bytes);
+    /* a pixel beyond the width for the rounding of the rows */
+    fx_record_extent(out, lo - half - 256, hi + half + 256);
+}
+#endif
 
 fx_error fx_frame_begin(fx_context *ctx, void *arena, uint32_t arena_bytes,
                         uint16_t frame_height, uint16_t band_rows)
@@ -265,6 +309,31 @@ static FX_NOINLINE void fx_load_tri(const uint8_t *p, uint8_t flags, fx_vtx v[3]
     }
 }
 
+#if FX_CFG_LINES
+/* A point or line record: the raster prepared for its kind of geometry unless it is. */
+static FX_NOINLINE void fx_replay_prim(fx_context *ctx, const uint8_t *p, uint8_t flags,
+                                       int *ready, uint8_t *ready_vp)
+{
+    fx_raster *r = &ctx->work.raster;
+    fx_vtx *v = ctx->work.replay;
+    uint32_t stipple;
+    uint8_t vp = (uint8_t)((flags & FX_REC_VIEWPORT) != 0);
+    memcpy(&stipple, p, sizeof stipple);
+    memcpy(v, p + offsetof(fx_rec_prim, v), ((flags & FX_REC_LINE) ? 2u : 1u) * sizeof v[0]);
+    if (!*ready || vp != *ready_vp) {
+        *ready = fx_raster_begin(ctx, r, vp);
+        *ready_vp = vp;
+        r->dirty = &ctx->dirty;
+    }
+    if (!*ready)
+        return;
+    if (flags & FX_REC_LINE)
+        (void)fx_raster_line(r, &v[0], &v[1], stipple);
+    else
+        fx_raster_point(r, &v[0]);
+}
+#endif
+
 /* Replays every record into the band now set in ctx. */
 static void fx_replay_band(fx_context *ctx)
 {
@@ -297,6 +366,12 @@ static void fx_replay_band(fx_context *ctx)
             }
             if (ready)
                 fx_raster_triangle(r, &v[0], &v[1], &v[2]);
+#if FX_CFG_LINES
+        } else if (h.type == FX_REC_PRIM) {
+            if (h.row_hi < y0 || h.row_lo > y1)
+                continue;
+            fx_replay_prim(ctx, p, h.flags, &ready, &ready_vp);
+#endif
         } else {
             fx_rec_op op;
             memcpy(&op, p, sizeof op);
@@ -375,6 +450,14 @@ void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
 {
     (void)r; (void)v0; (void)v1; (void)v2;
 }
+
+#if FX_CFG_LINES
+void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple,
+                    int32_t half)
+{
+    (void)r; (void)a; (void)b; (void)stipple; (void)half;
+}
+#endif
 
 fx_error fx_frame_begin(fx_context *ctx, void *arena, uint32_t arena_bytes,
                         uint16_t frame_height, uint16_t band_rows)

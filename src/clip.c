@@ -154,6 +154,17 @@ static uint8_t clip_pass(const fx_clip_vertex tri[3], const clip_plane *pl, cons
     return m;
 }
 
+/* Plane k of the clipping order (the frustum's, then the user planes), NULL for a user
+ * plane not enabled. */
+static const clip_plane *plane_at(const fx_viewmap *map, uint8_t k)
+{
+    if (k < FX_CLIP_PLANES)
+        return &planes[k];
+    if (map->user_planes & (1u << (k - FX_CLIP_PLANES)))
+        return &user_plane_table[k - FX_CLIP_PLANES];
+    return NULL;
+}
+
 uint8_t fx_clip_polygon(const fx_clip_vertex tri[3], fx_bary poly[FX_CLIP_MAX_VERTS],
                         fx_bary scratch[FX_CLIP_MAX_VERTS], const fx_viewmap *map)
 {
@@ -164,12 +175,8 @@ uint8_t fx_clip_polygon(const fx_clip_vertex tri[3], fx_bary poly[FX_CLIP_MAX_VE
     scratch[1].b[1] = FX_BARY_ONE;
     scratch[2].b[2] = FX_BARY_ONE;
     for (k = 0; k < FX_CLIP_PLANES + FX_USER_CLIP_PLANES; k++) {
-        const clip_plane *pl;
-        if (k < FX_CLIP_PLANES)
-            pl = &planes[k];
-        else if (map->user_planes & (1u << (k - FX_CLIP_PLANES)))
-            pl = &user_plane_table[k - FX_CLIP_PLANES];
-        else
+        const clip_plane *pl = plane_at(map, k);
+        if (pl == NULL)
             continue;
         n = clip_pass(tri, pl, in, n, out, map);
         if (n < 3) return 0;
@@ -393,3 +400,61 @@ void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
 {
     fx_clip_triangle_at(r, map, tri, NULL);
 }
+
+#if FX_CFG_LINES
+/* The segment v[0] -> v[1] (v[2] a copy of v[1]: the triangle helpers take three, and
+ * flat colour comes from v[2]) cut at each plane it crosses, from the inside end as a
+ * triangle's edge is, so a strip's segments meet at bit-identical vertices. */
+uint32_t fx_clip_line_at(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex v[3],
+                         const fx_win_pos win[3], uint32_t stipple)
+{
+    fx_bary end[2], cut;
+    fx_vtx *window = r->work->clip_scratch.window;
+    unsigned ws = w_shift(win);
+    uint16_t c0 = outcode(&v[0], map), c1 = outcode(&v[1], map);
+    uint8_t k;
+    if ((c0 & c1) != 0)
+        return stipple;
+    memset(end, 0, sizeof end);
+    end[0].b[0] = FX_BARY_ONE;
+    end[1].b[1] = FX_BARY_ONE;
+    for (k = 0; (c0 | c1) != 0 && k < FX_CLIP_PLANES + FX_USER_CLIP_PLANES; k++) {
+        const clip_plane *pl = plane_at(map, k);
+        int64_t d0, d1;
+        if (pl == NULL)
+            continue;
+        d0 = bary_distance(v, pl, &end[0], map);
+        d1 = bary_distance(v, pl, &end[1], map);
+        if ((d0 < 0 && d1 <= 0) || (d1 < 0 && d0 <= 0))
+            return stipple;     /* outside, or touching the plane at one point */
+        if (d0 < 0) {
+            (void)emit_crossing(&cut, 0, &end[1], d1, &end[0], d0);
+            end[0] = cut;
+        } else if (d1 < 0) {
+            (void)emit_crossing(&cut, 0, &end[0], d0, &end[1], d1);
+            end[1] = cut;
+        }
+    }
+    clip_to_window(map, v, &end[0], !r->smooth, win, ws, &window[0]);
+    clip_to_window(map, v, &end[1], !r->smooth, win, ws, &window[1]);
+    return fx_raster_line(r, &window[0], &window[1], stipple);
+}
+
+/* A point is kept whole or dropped: its vertex inside the view volume (|x|, |y|, |z| <=
+ * w, w >= FX_CLIP_W_MIN) and every enabled user plane. */
+void fx_clip_point_at(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex v[3],
+                      const fx_win_pos win[3])
+{
+    const int32_t *p = &v[0].a[FX_ATTR_POS];
+    fx_vtx *window = r->work->clip_scratch.window;
+    uint8_t k;
+    if (outcode(&v[0], map) != 0)
+        return;
+    for (k = 0; k < 2; k++)
+        if (p[k] > p[3] || p[k] < -p[3])
+            return;
+    map_vertex(map, &v[0], &v[0], win[0].c, round_shift(win[0].c[3], (int)w_shift(win)),
+               &window[0]);
+    fx_raster_point(r, &window[0]);
+}
+#endif

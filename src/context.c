@@ -49,6 +49,10 @@ void fx_init(fx_context *ctx)
     ctx->state.depth_write = 1;
     ctx->state.color_mask = 0xF;
     ctx->state.shade_smooth = 1;
+    ctx->state.point_size = 1;
+    ctx->state.line_width = 1;
+    ctx->state.stipple_factor = 1;
+    ctx->state.stipple_pattern = 0xFFFFu;
     ctx->state.cull_face = 1; /* BACK */
     ctx->state.front_ccw = 1;
     ctx->state.draw_back = 1;
@@ -217,6 +221,7 @@ static uint16_t fx_enable_bit(fx_enum cap)
     case FX_BLEND: return FX_CFG_BLEND ? FX_EN_BLEND : 0;
     case FX_COLOR_LOGIC_OP: return FX_CFG_BLEND ? FX_EN_LOGIC_OP : 0;
     case FX_FOG: return FX_CFG_FOG ? FX_EN_FOG : 0;
+    case FX_LINE_STIPPLE: return FX_CFG_LINES ? FX_EN_LINE_STIPPLE : 0;
     default: return 0;
     }
 }

@@ -14,6 +14,7 @@
 #define FX_EN_BLEND 0x0040u
 #define FX_EN_LOGIC_OP 0x0080u
 #define FX_EN_FOG 0x0100u
+#define FX_EN_LINE_STIPPLE 0x0200u
 
 /* Depth is carried through the pipeline in units of the 24-bit depth LSB with
  * FX_Z_FRAC fraction bits: window z 1.0 is (2^24 - 1) << FX_Z_FRAC, below 2^30, so a
@@ -146,6 +147,27 @@ int fx_raster_begin(fx_context *ctx, fx_raster *r, int with_viewport);
 int fx_record_state(fx_context *ctx);
 /* Appends a triangle for replay. */
 void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2);
+
+/* Band mode: appends a point (b NULL) or the line a -> b with its stipple counter at a,
+ * `half` the pixels it reaches beyond its vertices along y (1/256 pixel). */
+void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple,
+                    int32_t half);
+
+/* Points and lines (prim.c, FX_CFG_LINES; the rules: fixel.h, fx_draw_arrays).  The line
+ * a -> b (flat colour from b) from stipple counter `stipple`: returns the counter after
+ * its width-1 fragments, counted whether or not the clip rectangle keeps them, so a
+ * strip's counter is the same in every band.  Both record instead while a frame is
+ * recorded. */
+uint32_t fx_raster_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple);
+void fx_raster_point(const fx_raster *r, const fx_vtx *v);
+
+/* raster.c's texel helpers, shared with prim.c: texel coordinate of unit u at a vertex
+ * (s / q times the size, FX_UV_FRAC bits); a run's starting texel coordinate reduced by
+ * the wrap; the level of detail from the texel coordinates at a point and one pixel
+ * right and up of it. */
+int64_t fx_vertex_texel(const fx_vtx *v, uint32_t u, uint32_t axis, uint16_t size);
+int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size);
+int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy);
 
 /* Culls, offsets, sets up and fills one triangle.  The vertices are in submission
  * order (the last one provokes flat colour). */

@@ -33,4 +33,12 @@ void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3]);
 void fx_clip_triangle_at(const fx_raster *r, const fx_viewmap *map,
                          const fx_clip_vertex tri[3], const fx_win_pos win[3]);
 
+/* Points and lines (FX_CFG_LINES): the segment v[0] -> v[1] clipped (v[2] a copy of
+ * v[1], win likewise) and drawn from stipple counter `stipple`, returning the counter
+ * after it; the point v[0] (v[1], v[2] copies of it) kept whole or dropped. */
+uint32_t fx_clip_line_at(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex v[3],
+                         const fx_win_pos win[3], uint32_t stipple);
+void fx_clip_point_at(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex v[3],
+                      const fx_win_pos win[3]);
+
 #endif

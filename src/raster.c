@@ -276,15 +276,13 @@ static void fx_edges_up(fx_tri *t, int32_t x, int32_t q)
 }
 
 /* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
-static int64_t fx_vertex_texel(const fx_vtx *v, uint32_t u, uint32_t axis, uint16_t size)
+int64_t fx_vertex_texel(const fx_vtx *v, uint32_t u, uint32_t axis, uint16_t size)
 {
     int64_t s = (int64_t)v->tex[u][axis] * size;
     int32_t q = v->tex[u][3];
     if (q == FX_ONE) return s;
     return q == 0 ? 0 : s * ((int64_t)1 << FX_UV_FRAC) / q;
 }
-
-static int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy);
 
 /* A linear triangle's level of detail is one value: its texel gradients. */
 static void fx_linear_lod(fx_tri *t)
@@ -537,7 +535,7 @@ static int32_t fx_log2_u64(uint64_t v)
 
 /* GL 3.8.8: lambda = log2(rho), rho = max(|d(u,v)/dx|, |d(u,v)/dy|), from the texel
  * coordinates one pixel right of and one pixel above the point. */
-static int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy)
+int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t vy)
 {
     const int64_t cap = (int64_t)1 << 30;   /* 2^14 texels per pixel is the top level */
     int64_t dux = ux - u, dvx = vx - v, duy = uy - u, dvy = vy - v;
@@ -658,7 +656,7 @@ static int32_t fx_step_of(int64_t from, int64_t to, int32_t n)
 /* Texel coordinate at a run's start, brought near 0 by whole periods of the wrap (the
  * texture size for REPEAT, twice it for MIRRORED_REPEAT) or held to +-2^29 for
  * CLAMP_TO_EDGE, so the run's steps stay in 32 bits. */
-static int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size)
+int32_t fx_run_texcoord(int64_t u, uint8_t wrap, uint16_t size)
 {
     int64_t period = ((int64_t)size << FX_UV_FRAC) * (wrap == FX_WRAP_MIRRORED_REPEAT ? 2 : 1);
     if (wrap == FX_WRAP_CLAMP_TO_EDGE)

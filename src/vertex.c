@@ -232,6 +232,79 @@ static void draw_triangle(const vertex_source *src, uint32_t i0, uint32_t i1, ui
     else draw_array_triangle(src, i0, i1, i2);
 }
 
+#if FX_CFG_LINES
+/* Corner `from` of the work triangle copied to `to` (clip vertex, precise position, and
+ * lighting's eye position and normal), so the triangle helpers take a line or a point
+ * (fx_light_triangle finds a degenerate triangle facing front). */
+static void copy_corner(const vertex_source *src, uint32_t from, uint32_t to)
+{
+    fx_work *w = src->raster->work;
+    w->clip[to] = w->clip[from];
+    w->clip_win[to] = w->clip_win[from];
+    if (src->light->normals) {
+        memcpy(src->light->eye[to], src->light->eye[from], sizeof src->light->eye[0]);
+        memcpy(src->light->normal[to], src->light->normal[from], sizeof src->light->normal[0]);
+    }
+}
+
+/* Vertex i of the draw into corner `corner` of the work triangle, lit when `lit`. */
+static void load_corner(const vertex_source *src, uint32_t i, uint32_t corner)
+{
+    fx_work *w = src->raster->work;
+    load_vertex(src, source_element(src, i), corner, &w->clip[corner], &w->clip_win[corner]);
+}
+
+/* The segment from draw position i0 to i1 from stipple counter `stipple`; returns the
+ * counter after it. */
+static uint32_t draw_line(const vertex_source *src, uint32_t i0, uint32_t i1, uint32_t stipple)
+{
+    fx_work *w = src->raster->work;
+    if (src->window != NULL) {
+        fx_vtx *v = w->clip_scratch.window;
+        int textured = src->raster->texturing != 0;
+        window_to_vtx(&src->window[i0], textured, &v[0]);
+        window_to_vtx(&src->window[i1], textured, &v[1]);
+        return fx_raster_line(src->raster, &v[0], &v[1], stipple);
+    }
+    load_corner(src, i0, 0);
+    load_corner(src, i1, 1);
+    copy_corner(src, 1, 2);
+    if (src->light->lighting) fx_light_triangle(src->ctx, w->clip);
+    return fx_clip_line_at(src->raster, &src->map, w->clip, w->clip_win, stipple);
+}
+
+static void draw_point(const vertex_source *src, uint32_t i)
+{
+    fx_work *w = src->raster->work;
+    if (src->window != NULL) {
+        fx_vtx *v = w->clip_scratch.window;
+        window_to_vtx(&src->window[i], src->raster->texturing != 0, &v[0]);
+        fx_raster_point(src->raster, &v[0]);
+        return;
+    }
+    load_corner(src, i, 0);
+    copy_corner(src, 0, 1);
+    copy_corner(src, 0, 2);
+    if (src->light->lighting) fx_light_triangle(src->ctx, w->clip);
+    fx_clip_point_at(src->raster, &src->map, w->clip, w->clip_win);
+}
+
+/* Points and lines in GL order: the stipple counter starts again at each FX_LINES
+ * segment and runs on through a strip or loop. */
+static void draw_points_lines(const vertex_source *src, fx_enum mode, uint32_t count)
+{
+    uint32_t i, stipple = 0;
+    if (mode == FX_POINTS) {
+        for (i = 0; i < count; i++) draw_point(src, i);
+    } else if (mode == FX_LINES) {
+        for (i = 0; count - i >= 2u; i += 2u) (void)draw_line(src, i, i + 1u, 0);
+    } else {
+        for (i = 0; i + 1u < count; i++) stipple = draw_line(src, i, i + 1u, stipple);
+        if (mode == FX_LINE_LOOP && count >= 2u) (void)draw_line(src, count - 1u, 0, stipple);
+    }
+}
+#endif
+
 /* Walks the triangles of `count` vertices in GL order.  Odd strip triangles swap their
  * first two vertices so all keep one winding while vertex i + 2 stays last (provoking). */
 static void draw_primitives(const vertex_source *src, fx_enum mode, uint32_t count)
@@ -244,8 +317,12 @@ static void draw_primitives(const vertex_source *src, fx_enum mode, uint32_t cou
             if (i & 1u) draw_triangle(src, i + 1u, i, i + 2u);
             else draw_triangle(src, i, i + 1u, i + 2u);
         }
-    } else {
+    } else if (mode == FX_TRIANGLE_FAN) {
         for (i = 0; i + 2u < count; i++) draw_triangle(src, 0, i + 1u, i + 2u);
+    } else {
+#if FX_CFG_LINES
+        draw_points_lines(src, mode, count);
+#endif
     }
 }
 
@@ -253,7 +330,8 @@ static void draw_primitives(const vertex_source *src, fx_enum mode, uint32_t cou
 
 static int valid_mode(fx_enum mode)
 {
-    return mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP || mode == FX_TRIANGLE_FAN;
+    return mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP || mode == FX_TRIANGLE_FAN ||
+           (FX_CFG_LINES && mode >= FX_POINTS && mode <= FX_LINE_LOOP);
 }
 
 /* Number of elements every enabled array can supply; 0 without a vertex array. */

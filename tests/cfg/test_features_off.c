@@ -1,5 +1,5 @@
 /* The core built with FX_CFG_STENCIL, FX_CFG_FOG, FX_CFG_ACCUM, FX_CFG_BAND,
- * FX_CFG_TEXTURE, FX_CFG_BLEND and FX_CFG_LIGHTING at 0:
+ * FX_CFG_TEXTURE, FX_CFG_BLEND, FX_CFG_LIGHTING and FX_CFG_LINES at 0:
  * the left-out calls report FX_INVALID_OPERATION (or an invalid enum for their
  * capabilities), change nothing, and the rest still draws. */
 #include <string.h>
@@ -76,6 +76,18 @@ int main(void)
         CHECK(memcmp(&before, &ctx.lighting, sizeof before) == 0);
         CHECK_EQ(ctx.normal_array.type, 0);
     }
+    {
+        const fx_state before = ctx.state;
+        fx_point_size(&ctx, FX_FIXED(3));
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        fx_line_width(&ctx, FX_FIXED(2));
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        fx_line_stipple(&ctx, 2, 0x0F0F);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        fx_enable(&ctx, FX_LINE_STIPPLE);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
+        CHECK(memcmp(&before, &ctx.state, sizeof before) == 0);
+    }
     /* the rest draws */
     memset(v, 0, sizeof v);
     for (k = 0; k < 3; k++) {
@@ -85,6 +97,8 @@ int main(void)
     }
     v[1].x = FX_FIXED(16);
     v[2].y = FX_FIXED(16);
+    fx_draw_window(&ctx, FX_LINES, v, 2);   /* not built: an invalid mode, nothing drawn */
+    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
     fx_draw_window(&ctx, FX_TRIANGLES, v, 3);
     CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
     CHECK_EQ(color_mem[(15 * 16 + 1) * 4], 200);

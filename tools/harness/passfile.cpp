@@ -34,7 +34,7 @@ const Sym kSetCap[] = {Sym::DepthTest, Sym::ScissorTest, Sym::CullFace, Sym::Pol
                        Sym::TextureGenR, Sym::TextureGenQ, Sym::ClipPlane0, Sym::ClipPlane1,
                        Sym::Lighting, Sym::Light0, Sym::Light1, Sym::Light2, Sym::Light3,
                        Sym::Light4, Sym::Light5, Sym::Light6, Sym::Light7, Sym::ColorMaterial,
-                       Sym::Normalize, Sym::RescaleNormal, Sym::None};
+                       Sym::Normalize, Sym::RescaleNormal, Sym::LineStipple, Sym::None};
 const Sym kSetFunc[] = {Sym::Never, Sym::Less, Sym::Equal, Sym::Lequal, Sym::Greater,
                         Sym::Notequal, Sym::Gequal, Sym::Always, Sym::None};
 const Sym kSetShade[] = {Sym::Flat, Sym::Smooth, Sym::None};
@@ -42,7 +42,7 @@ const Sym kSetFace[] = {Sym::Front, Sym::Back, Sym::FrontAndBack, Sym::None};
 const Sym kSetWinding[] = {Sym::Cw, Sym::Ccw, Sym::None};
 const Sym kSetMatrix[] = {Sym::Modelview, Sym::Projection, Sym::Texture, Sym::None};
 const Sym kSetMode[] = {Sym::Triangles, Sym::TriangleStrip, Sym::TriangleFan, Sym::Quads,
-                        Sym::None};
+                        Sym::Points, Sym::Lines, Sym::LineStrip, Sym::LineLoop, Sym::None};
 const Sym kSetBuffer[] = {Sym::Color, Sym::Depth, Sym::Stencil, Sym::Accum, Sym::None};
 const Sym kSetDriver[] = {Sym::Softpipe, Sym::Llvmpipe, Sym::Both, Sym::None};
 const Sym kSetFormat[] = {Sym::Rgb565, Sym::Rgb565be, Sym::Rgba8888, Sym::Xrgb8888, Sym::None};

@@ -295,7 +295,8 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
             for (fx_window_vertex &v : wv)
                 for (int k = 0; k < 4; k++) v.tex[u][k] = current_tc_[u][k];
         }
-        bool parts = max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN;
+        bool parts = max_seconds_ > 0 && c.count > 3 * kDrawChunk &&
+                     (mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP);
         if (c.op == pf::Op::DrawArrays) {
             if (parts) return draw_parts(c, mode, wv.data() + c.first, err);
             fx_draw_window(ctx, mode, wv.data() + c.first, c.count);
@@ -329,7 +330,8 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
                         a.has_normal ? a.fx_normal.data() : nullptr);
     normal_array_ = a.has_normal;
     if (!check(&c, "", err)) return false;
-    if (max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN)
+    if (max_seconds_ > 0 && c.count > 3 * kDrawChunk &&
+        (mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP))
         return draw_parts(c, mode, nullptr, err);
     if (c.op == pf::Op::DrawArrays) {
         fx_draw_arrays(ctx, mode, c.first, c.count);
