@@ -125,7 +125,8 @@ deps:
 # qemu against the host.  `make test` stays the full proof.
 CHECK_PASSES := tests/passes/basic.pass tests/passes/depth.pass tests/passes/fill_rule.pass \
                 tests/passes/tex_perspective.pass tests/passes/spans_rgb565be_d16.pass \
-                tests/passes/panel_320x240.pass tests/passes/mp_mirror.pass
+                tests/passes/panel_320x240.pass tests/passes/mp_mirror.pass \
+                tests/passes/prim_lines.pass
 check: check-core unit check-corpus check-qemu
 
 check-corpus: $(TOOLS_BIN)

@@ -121,7 +121,8 @@ static const fx_enum all_enums[] = {
     FX_POLYGON_OFFSET_FILL, FX_ALPHA_TEST, FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP,
     FX_CLIP_PLANE0, FX_CLIP_PLANE1, FX_NEVER, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER,
     FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS, FX_FLAT, FX_SMOOTH, FX_MODELVIEW, FX_PROJECTION,
-    FX_TEXTURE, FX_TRIANGLES, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN, FX_FIXED_TYPE, FX_SHORT,
+    FX_TEXTURE, FX_TRIANGLES, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN, FX_POINTS, FX_LINES,
+    FX_LINE_STRIP, FX_LINE_LOOP, FX_LINE_STIPPLE, FX_FIXED_TYPE, FX_SHORT,
     FX_UNSIGNED_BYTE, FX_UNSIGNED_SHORT, FX_KEEP, FX_ZERO, FX_REPLACE, FX_INCR, FX_DECR,
     FX_INCR_WRAP, FX_DECR_WRAP, FX_FACTOR_ONE, FX_SRC_COLOR, FX_ONE_MINUS_SRC_COLOR,
     FX_DST_COLOR, FX_ONE_MINUS_DST_COLOR, FX_SRC_ALPHA, FX_ONE_MINUS_SRC_ALPHA, FX_DST_ALPHA,
@@ -153,7 +154,7 @@ static const fx_enum set_caps[] = {
     FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP, FX_TEXTURE_2D, FX_FOG, FX_TEXTURE_GEN_S,
     FX_TEXTURE_GEN_T, FX_TEXTURE_GEN_R, FX_TEXTURE_GEN_Q, FX_CLIP_PLANE0, FX_CLIP_PLANE1,
     FX_LIGHTING, FX_LIGHT0, FX_LIGHT1, FX_LIGHT7, FX_COLOR_MATERIAL, FX_NORMALIZE,
-    FX_RESCALE_NORMAL,
+    FX_RESCALE_NORMAL, FX_LINE_STIPPLE,
 };
 static const fx_enum set_func[] = {FX_NEVER, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER,
                                    FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS};
@@ -182,7 +183,8 @@ static const fx_enum set_logic[] = {
     FX_NOR, FX_EQUIV, FX_INVERT, FX_OR_REVERSE, FX_COPY_INVERTED, FX_OR_INVERTED, FX_NAND,
     FX_SET};
 static const fx_enum set_matrix_mode[] = {FX_MODELVIEW, FX_PROJECTION, FX_TEXTURE};
-static const fx_enum set_mode[] = {FX_TRIANGLES, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN};
+static const fx_enum set_mode[] = {FX_TRIANGLES, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN,
+                                   FX_POINTS, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP};
 static const fx_enum set_pos_type[] = {FX_FIXED_TYPE, FX_SHORT};
 static const fx_enum set_color_type[] = {FX_UNSIGNED_BYTE, FX_FIXED_TYPE};
 static const fx_enum set_index_type[] = {FX_UNSIGNED_BYTE, FX_UNSIGNED_SHORT};
@@ -604,7 +606,7 @@ enum {
     OP_TRANSLATE, OP_SCALE, OP_ROTATE, OP_FRUSTUM, OP_ORTHO, OP_GET_MATRIX, OP_PIXEL_ORTHO,
     OP_CLIP_PLANE, OP_VERTEX_ARRAY, OP_COLOR_ARRAY, OP_COLOR, OP_DRAW_ARRAYS,
     OP_DRAW_ELEMENTS, OP_DRAW_WINDOW, OP_DRAW_WINDOW2, OP_NULL_CTX, OP_SIZE_HELPERS,
-    OP_DEPTH_SORT, OP_LIGHTING, OP_COUNT
+    OP_DEPTH_SORT, OP_LIGHTING, OP_PRIM_STATE, OP_COUNT
 };
 
 /* Ops a band-mode frame may hold (fuzz_equiv): no attachments, buffer swaps, frames,
@@ -906,6 +908,15 @@ static int do_op(rd *r, int op)
     case OP_POLYGON_OFFSET:
         fx_polygon_offset(ctx, rfix(r), rfix(r));
         break;
+    case OP_PRIM_STATE: {   /* sizes up to 8 pixels mostly, any value sometimes */
+        fx_fixed v = (r8(r) & 1) ? rfix(r) : (fx_fixed)(r16(r) & 0x7FFFF);
+        uint8_t which = r8(r) % 3;
+        if (which == 0) fx_point_size(ctx, v);
+        else if (which == 1) fx_line_width(ctx, v);
+        else fx_line_stipple(ctx, (int32_t)r32(r), r16(r));
+        expect(which < 2 && v <= 0 ? FX_INVALID_VALUE : FX_NO_ERROR, clear, "fx_point_size/line_width");
+        break;
+    }
     case OP_DIRTY: {
         uint8_t s = r8(r);
         if (s & 1) fx_dirty_reset(ctx);
@@ -1609,6 +1620,7 @@ static int do_op(rd *r, int op)
         fx_depth_func(NULL, FX_LESS); fx_depth_mask(NULL, 1); fx_color_mask(NULL, 1, 1, 1, 1);
         fx_shade_model(NULL, FX_FLAT); fx_cull_face(NULL, FX_BACK); fx_front_face(NULL, FX_CW);
         fx_polygon_offset(NULL, 0, 0); fx_dirty_rect(NULL, &rect); fx_dirty_reset(NULL);
+        fx_point_size(NULL, 0); fx_line_width(NULL, 0); fx_line_stipple(NULL, 0, 0);
         fx_force_general_spans(NULL, 1); fx_alpha_func(NULL, FX_LESS, 0);
         fx_stencil_func(NULL, FX_LESS, 0, 0); fx_stencil_func_separate(NULL, FX_BACK, FX_LESS, 0, 0);
         fx_stencil_op(NULL, FX_KEEP, FX_KEEP, FX_KEEP);
