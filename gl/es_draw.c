@@ -316,9 +316,10 @@ static void array_element(fxgl_context *gl, uint32_t i)
 }
 
 /* ---- primitive assembly ---------------------------------------------------------- */
+/* Points and lines need a core with FX_CFG_LINES. */
 int fxgl_prim_supported(GLenum mode)
 {
-    return mode >= GL_TRIANGLES && mode <= GL_POLYGON;
+    return mode <= GL_POLYGON && (FX_CFG_LINES || mode >= GL_TRIANGLES);
 }
 
 void fxgl_begin(fxgl_context *gl, GLenum mode)
@@ -333,7 +334,8 @@ void fxgl_begin(fxgl_context *gl, GLenum mode)
     }
     gl->prim = (uint16_t)mode;
     gl->batch_count = 0;
-    /* points and lines: fixel rasterises triangles only (docs/gl.md) */
+    gl->loop_split = 0;
+    /* points and lines without FX_CFG_LINES (docs/gl.md) */
     gl->prim_skipped = !fxgl_prim_supported(mode);
     if (gl->prim_skipped)
         fxgl_error(gl, GL_INVALID_OPERATION);
@@ -401,14 +403,28 @@ static void set_core_arrays(fxgl_context *gl, uint32_t n)
     fx_normal_array(&gl->fx, FX_FIXED_TYPE, stride, n, FX_ONE, gl->batch[0].normal);
 }
 
+/* The fewest vertices a piece of the primitive draws anything with. */
+static uint32_t min_vertices(GLenum prim)
+{
+    return prim == GL_POINTS ? 1u : (prim <= GL_LINE_STRIP ? 2u : 3u);
+}
+
 static void draw_batch(fxgl_context *gl, uint32_t n)
 {
     uint32_t count = 0;
-    if (n < 3)
+    if (n < min_vertices(gl->prim))
         return;
     fxgl_bind_units(gl);
     set_core_arrays(gl, n);
     switch (gl->prim) {
+#if FX_CFG_LINES
+    case GL_POINTS: fx_draw_arrays(&gl->fx, FX_POINTS, 0, n); return;
+    case GL_LINES: fx_draw_arrays(&gl->fx, FX_LINES, 0, n - n % 2); return;
+    case GL_LINE_STRIP: fx_draw_arrays(&gl->fx, FX_LINE_STRIP, 0, n); return;
+    case GL_LINE_LOOP:   /* in pieces, strips; fxgl_flush_batch closes it */
+        fx_draw_arrays(&gl->fx, gl->loop_split ? FX_LINE_STRIP : FX_LINE_LOOP, 0, n);
+        return;
+#endif
     case GL_TRIANGLES: fx_draw_arrays(&gl->fx, FX_TRIANGLES, 0, n - n % 3); return;
     case GL_TRIANGLE_STRIP: fx_draw_arrays(&gl->fx, FX_TRIANGLE_STRIP, 0, n); return;
     case GL_TRIANGLE_FAN: fx_draw_arrays(&gl->fx, FX_TRIANGLE_FAN, 0, n); return;
@@ -420,14 +436,35 @@ static void draw_batch(fxgl_context *gl, uint32_t n)
         fx_draw_elements(&gl->fx, FX_TRIANGLES, count, FX_UNSIGNED_SHORT, gl->batch_index);
 }
 
+/* A line loop longer than a batch: its pieces are strips, and the last piece ends with
+ * the segment back to the loop's first vertex.  (The stipple counter starts again at
+ * each piece: a limitation, docs/gl.md.) */
+static void close_loop(fxgl_context *gl, uint32_t n)
+{
+    gl->batch[0] = gl->batch[n - 1];
+    gl->batch[1] = gl->loop_first;
+    set_core_arrays(gl, 2);
+    fx_draw_arrays(&gl->fx, FX_LINES, 0, 2);
+}
+
 void fxgl_flush_batch(fxgl_context *gl, int at_end)
 {
     uint32_t n = gl->batch_count;
+    if (gl->prim == GL_LINE_LOOP && !at_end && !gl->loop_split && n > 0) {
+        gl->loop_first = gl->batch[0];
+        gl->loop_split = 1;
+    }
     draw_batch(gl, n);
     gl->batch_count = 0;
-    if (at_end || n < 3)
+    if (gl->prim == GL_LINE_LOOP && at_end && gl->loop_split && n > 0)
+        close_loop(gl, n);
+    if (at_end || n < min_vertices(gl->prim))
         return;
     switch (gl->prim) {
+    case GL_LINE_STRIP: case GL_LINE_LOOP:
+        gl->batch[0] = gl->batch[n - 1];
+        gl->batch_count = 1;
+        break;
     case GL_TRIANGLE_STRIP: case GL_QUAD_STRIP:
         /* the batch holds an even count, so the strip's winding carries on */
         gl->batch[0] = gl->batch[n - 2];

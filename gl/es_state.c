@@ -64,6 +64,9 @@ static void set_gl_defaults(fxgl_context *gl)
     gl->raster[3] = FX_ONE;
     gl->raster_valid = 1;
     gl->zoom[0] = gl->zoom[1] = FX_ONE;
+    gl->point_size = gl->line_width = FX_ONE;
+    gl->stipple_repeat = 1;
+    gl->stipple_pattern = 0xFFFFu;
 }
 
 void fxgl_init(fxgl_context *gl, void *pool, uint32_t pool_bytes)
@@ -255,6 +258,9 @@ static const cap_entry cap_table[] = {
     { GL_NORMALIZE, FX_NORMALIZE, FXGL_CAP_NORMALIZE },
     { GL_RESCALE_NORMAL, FX_RESCALE_NORMAL, FXGL_CAP_RESCALE_NORMAL },
     { GL_DITHER, 0, FXGL_CAP_DITHER },   /* accepted: OSMesa does not dither either */
+#if FX_CFG_LINES
+    { GL_LINE_STIPPLE, FX_LINE_STIPPLE, FXGL_CAP_LINE_STIPPLE },
+#endif
 };
 
 static const cap_entry *find_cap(GLenum cap)
@@ -309,7 +315,7 @@ static void set_cap(fxgl_context *gl, GLenum cap, int on)
     if (!e) {
         /* GL 1.3 capabilities fixel has no rasterisation for (docs/gl.md) */
         if (cap == GL_POLYGON_STIPPLE || cap == GL_TEXTURE_1D || cap == GL_POLYGON_SMOOTH ||
-            cap == GL_LINE_STIPPLE || cap == GL_POINT_SMOOTH || cap == GL_LINE_SMOOTH ||
+            cap == GL_POINT_SMOOTH || cap == GL_LINE_SMOOTH ||
             (cap >= GL_CLIP_PLANE2 && cap <= GL_CLIP_PLANE5))
             fxgl_error(gl, on ? GL_INVALID_OPERATION : GL_NO_ERROR);
         else
@@ -687,16 +693,28 @@ void glPolygonOffsetx(GLfixed factor, GLfixed units)
     fx_polygon_offset(&gl->fx, factor, units);
 }
 
+/* The core rounds sizes to whole pixels up to FX_MAX_POINT_SIZE / FX_MAX_LINE_WIDTH;
+ * glGet returns them as given, as GL does. */
 void glLineWidthx(GLfixed width)
 {
     FXGL_CTX(gl);
-    if (width <= 0)
+    if (width <= 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    fx_line_width(&gl->fx, width);
+    gl->line_width = width;
 }
 
 void glPointSizex(GLfixed size)
 {
-    glLineWidthx(size);
+    FXGL_CTX(gl);
+    if (size <= 0) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    fx_point_size(&gl->fx, size);
+    gl->point_size = size;
 }
 
 /* No multisample buffer: the coverage value is accepted and has no effect (GL 1.3
@@ -706,7 +724,7 @@ void glSampleCoveragex(GLclampx value, GLboolean invert)
     (void)value; (void)invert;
 }
 
-/* Point parameters: fixel draws no points (docs/gl.md section 7). */
+/* Point parameters: fixel has no point attenuation or fade (docs/gl.md section 7). */
 void glPointParameterx(GLenum pname, GLfixed param)
 {
     FXGL_CTX(gl);
@@ -851,6 +869,14 @@ static int get_value(fxgl_context *gl, GLenum pname, fxgl_value *out)
     case GL_ALPHA_TEST_FUNC: put_int(out, gl->alpha_func); return 1;
     case GL_ALPHA_TEST_REF: put_fixed(out, 1, &gl->alpha_ref, 1); return 1;
     case GL_LOGIC_OP_MODE: put_int(out, gl->logic_op); return 1;
+    case GL_POINT_SIZE: put_fixed(out, 1, &gl->point_size, 0); return 1;
+    case GL_LINE_WIDTH: put_fixed(out, 1, &gl->line_width, 0); return 1;
+    case GL_ALIASED_POINT_SIZE_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: {
+        int32_t r[2] = { 1, pname == GL_ALIASED_POINT_SIZE_RANGE ? FX_MAX_POINT_SIZE : FX_MAX_LINE_WIDTH };
+        put_ints(out, 2, r); return 1;
+    }
+    case GL_LINE_STIPPLE_PATTERN: put_int(out, gl->stipple_pattern); return 1;
+    case GL_LINE_STIPPLE_REPEAT: put_int(out, gl->stipple_repeat); return 1;
     case GL_FOG_MODE: put_int(out, gl->fog_mode); return 1;
     case GL_FOG_DENSITY: put_fixed(out, 1, &gl->fog_density, 0); return 1;
     case GL_FOG_START: put_fixed(out, 1, &gl->fog_start, 0); return 1;

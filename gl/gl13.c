@@ -560,6 +560,15 @@ void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type)
     fxgl_pool_release(gl, img, bytes);
 }
 
+/* The core holds the factor to 1..256, as GL clamps it. */
+void glLineStipple(GLint factor, GLushort pattern)
+{
+    FXGL_CTX(gl);
+    fx_line_stipple(&gl->fx, factor, pattern);
+    gl->stipple_repeat = factor < 1 ? 1 : (factor > 256 ? 256 : factor);
+    gl->stipple_pattern = pattern;
+}
+
 /* ---- GL 1.3 calls fixel does not implement: GL_INVALID_OPERATION (docs/gl.md) -------- */
 static void not_implemented(void)
 {
@@ -569,7 +578,6 @@ static void not_implemented(void)
 
 void glPushAttrib(GLbitfield mask) { (void)mask; not_implemented(); }
 void glPopAttrib(void) { not_implemented(); }
-void glLineStipple(GLint factor, GLushort pattern) { (void)factor; (void)pattern; not_implemented(); }
 void glPolygonStipple(const GLubyte *mask) { (void)mask; not_implemented(); }
 void glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym, const GLubyte *b)
 {

@@ -117,6 +117,9 @@ typedef struct fxgl_context {
     uint16_t blend_src_rgb, blend_dst_rgb, blend_src_a, blend_dst_a, blend_eq_rgb, blend_eq_a;
     uint16_t alpha_func, logic_op;
     fx_fixed alpha_ref;
+    fx_fixed point_size, line_width;    /* as given (the core rounds them) */
+    int32_t stipple_repeat;
+    uint16_t stipple_pattern;
     uint8_t depth_mask, color_mask[4];
     uint32_t enabled;                   /* FXGL_CAP_* bits (gl/fxgl_internal.h) */
     uint8_t tex2d_enabled[FX_TEXTURE_UNITS];
@@ -141,6 +144,8 @@ typedef struct fxgl_context {
     uint16_t prim;                      /* GL primitive mode, FXGL_NO_PRIM outside */
     uint16_t batch_count;
     uint8_t prim_skipped;               /* a mode fixel cannot draw: vertices dropped */
+    uint8_t loop_split;                 /* a line loop drawn in pieces: loop_first closes it */
+    fxgl_vertex loop_first;
     fxgl_vertex batch[FXGL_CFG_BATCH];
     uint16_t batch_index[3 * FXGL_CFG_BATCH];   /* a quad strip or polygon of n: 3n - 6 */
     /* display lists */

@@ -35,10 +35,35 @@ static void errors_and_get(void)
     CHECK(glGetError() == GL_INVALID_ENUM);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glIsEnabled(GL_DEPTH_TEST) == GL_TRUE);
-    glBegin(GL_LINES);                  /* fixel draws triangles only: docs/gl.md */
+    glBegin(GL_LINES);                  /* points and lines are the core's (FX_CFG_LINES) */
     glVertex2f(0, 0);
+    glVertex2f(0.5f, 0.25f);
     glEnd();
-    CHECK(glGetError() == GL_INVALID_OPERATION);
+    CHECK(glGetError() == GL_NO_ERROR);
+    {
+        GLfloat f[2];
+        glLineWidth(0.0f);
+        CHECK(glGetError() == GL_INVALID_VALUE);
+        glLineWidth(2.5f);              /* kept as given; the core rounds it to 3 */
+        glPointSize(4.0f);
+        glGetFloatv(GL_LINE_WIDTH, f);
+        CHECK(f[0] == 2.5f);
+        glGetFloatv(GL_POINT_SIZE, f);
+        CHECK(f[0] == 4.0f);
+        glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, f);
+        CHECK(f[0] == 1.0f && f[1] == 64.0f);
+        glLineStipple(300, 0x1234);     /* the factor is clamped to 256 */
+        glGetIntegerv(GL_LINE_STIPPLE_PATTERN, v);
+        CHECK(v[0] == 0x1234);
+        glGetIntegerv(GL_LINE_STIPPLE_REPEAT, v);
+        CHECK(v[0] == 256);
+        glEnable(GL_LINE_STIPPLE);
+        CHECK(glIsEnabled(GL_LINE_STIPPLE) == GL_TRUE);
+        glDisable(GL_LINE_STIPPLE);
+        glLineWidth(1.0f);
+        glPointSize(1.0f);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
     glEnd();
     CHECK(glGetError() == GL_INVALID_OPERATION);
     glPushAttrib(GL_ALL_ATTRIB_BITS);   /* listed as not implemented */
@@ -214,6 +239,50 @@ static void batches(void)
                 printf("FAIL batches: mode 0x%x shade %d differs from its triangles\n", modes[m], shade);
             failures += memcmp(px, px2, sizeof px) != 0;
         }
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
+/* Vertex e of an n-vertex ring, with a colour of its own. */
+static void ring_vertex(int e, int n)
+{
+    double a = 2.0 * 3.14159265358979 * e / n;
+    glColor3f((float)(e % 7) / 28.0f, (float)(e % 5) / 20.0f, 0.125f);
+    glVertex2d(0.9 * cos(a) * (0.6 + 0.4 * cos(a * 7)), 0.9 * sin(a));
+}
+
+/* A 301-vertex line strip and loop (several batches: the strip's carried vertex, the
+ * loop's closing segment) against the same segments as GL_LINES, added up: a segment
+ * drawn twice or missed changes the image. */
+static void long_lines(void)
+{
+    static const GLenum modes[2] = { GL_LINE_STRIP, GL_LINE_LOOP };
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 0, 0, 0, px2, GL_UNSIGNED_BYTE);
+    int m, k, i, n = 301;
+    for (m = 0; m < 2; m++) {
+        for (k = 0; k < 2; k++) {
+            OSMesaMakeCurrent(k ? c2 : c, k ? px2 : px, GL_UNSIGNED_BYTE, W, H);
+            glShadeModel(GL_FLAT);
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ONE);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glBegin(k ? GL_LINES : modes[m]);
+            if (!k)
+                for (i = 0; i < n; i++) ring_vertex(i, n);
+            else
+                for (i = 0; i < (m == 0 ? n - 1 : n); i++) {
+                    ring_vertex(i, n);
+                    ring_vertex((i + 1) % n, n);
+                }
+            glEnd();
+            glFinish();
+        }
+        CHECK(glGetError() == GL_NO_ERROR);
+        if (memcmp(px, px2, sizeof px) != 0)
+            printf("FAIL long_lines: mode 0x%x differs from its segments\n", modes[m]);
+        failures += memcmp(px, px2, sizeof px) != 0;
+    }
     OSMesaDestroyContext(c);
     OSMesaDestroyContext(c2);
 }
@@ -525,6 +594,7 @@ int main(void)
     textures();
     pool_limits();
     batches();
+    long_lines();
     lists();
     osmesa_formats();
     bad_input();
@@ -534,6 +604,6 @@ int main(void)
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
+    printf("test_gl_api: errors, glGet, textures, pool, batches, long lines, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
     return 0;
 }
