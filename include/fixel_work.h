@@ -224,6 +224,28 @@ typedef struct fx_knot {
     int32_t fog;
 } fx_knot;
 
+/* ---- line set-up (prim.c) ---- */
+
+/* ceil(n / den) with the remainder value den - n in [0, den), stepped by adding a fixed
+ * step to n: a line's first row, column by column, exactly. */
+typedef struct fx_line_walk {
+    int64_t value, rem, den, step_q, step_rem;
+} fx_line_walk;
+
+/* A line in its own frame: the major axis (x, or y for a y-major line), mirrored when
+ * it runs towards smaller coordinates, and the minor axis.  Coordinates in 1/256 pixel
+ * (the guard band: below 2^22), so products of two differences stay below 2^46. */
+typedef struct fx_line {
+    int32_t ax, ay, dx, dy;     /* window start and b - a */
+    int32_t ma, dm;             /* minor coordinate of a and its change to b */
+    int32_t major_a, major_d;   /* mirrored major coordinate of a, and b's minus it (> 0) */
+    int32_t first, count;       /* mirrored columns [first, first + count) */
+    int8_t dir;                 /* +1, or -1 when mirrored */
+    uint8_t ymajor;
+    fx_line_walk walk;          /* the first row of the current column */
+    int32_t box[4];             /* window pixels drawn: x0, y0, x1, y1 (end exclusive) */
+} fx_line;
+
 /* Scratch memory of the draw path, kept in the caller's context rather than on the
  * stack so the worst-case stack stays small and static (docs/embedded.md).  One draw
  * uses it at a time; nothing in it survives a call. */
@@ -240,6 +262,7 @@ typedef struct fx_work {
     fx_state band_saved;                        /* the state fx_frame_end restores */
     fx_tri tri;                                 /* triangle setup */
     fx_knot knot[3];                            /* a run's two ends and midpoint */
+    fx_line line;                               /* a line's set-up (prim.c) */
     fx_frag_run run;
 } fx_work;
 

@@ -17,22 +17,8 @@
 #define FX_SUB_ONE (1 << FX_SUBPIXEL_BITS)
 #define FX_SUB_HALF (FX_SUB_ONE / 2)
 
-/* ceil(n / d) with the remainder value d - n in [0, d), stepped by adding `step` to n:
- * the minor coordinate's first row, column by column, exactly. */
-typedef struct fx_line_walk {
-    int64_t value, rem, den, step_q, step_rem;
-} fx_line_walk;
-
-/* A line's set-up.  Coordinates in 1/256 pixel (guard band: below 2^22), so products of
- * two differences stay below 2^46. */
-typedef struct fx_line {
-    int32_t ax, ay, dx, dy;     /* window start and b - a */
-    int32_t ma, dm;             /* minor coordinate of a and its change to b */
-    int32_t major_a, major_d;   /* mirrored major coordinate of a, and b's minus it (> 0) */
-    int32_t first, count;       /* mirrored columns [first, first + count) */
-    int8_t dir;                 /* +1, or -1 when mirrored */
-    uint8_t ymajor;
-} fx_line;
+/* fx_line and its walk (include/fixel_work.h) live in the context's scratch, off the
+ * stack of the draw's deepest chain (docs/embedded.md). */
 
 static int32_t fx_abs32(int32_t v)
 {
@@ -80,7 +66,7 @@ static int32_t fx_diamond_distance(int32_t major, int32_t minor, int32_t column)
 }
 
 /* The columns of the line a -> b (snapped); 0 when a and b coincide. */
-static int fx_line_setup(fx_line *l, const fx_vtx *a, const fx_vtx *b)
+static FX_NOINLINE int fx_line_setup(fx_line *l, const fx_vtx *a, const fx_vtx *b)
 {
     int32_t bx = fx_vtx_snap(b->x), by = fx_vtx_snap(b->y), major_b, end;
     l->ax = fx_vtx_snap(a->x);
@@ -115,8 +101,8 @@ static int fx_line_setup(fx_line *l, const fx_vtx *a, const fx_vtx *b)
 
 /* The line's texel coordinates change per pixel along it, as a level of detail (GL 1.5
  * 3.8.8 for lines: rho = |d(u, v)| / length). */
-static int32_t fx_line_lod(const fx_raster *r, const fx_line *l, const fx_vtx *a,
-                           const fx_vtx *b, uint32_t u)
+static FX_NOINLINE int32_t fx_line_lod(const fx_raster *r, const fx_line *l, const fx_vtx *a,
+                                       const fx_vtx *b, uint32_t u)
 {
     const fx_texture *tex = &r->st->unit[u].tex;
     int64_t len = (int64_t)fx_isqrt64((uint64_t)((int64_t)l->dx * l->dx + (int64_t)l->dy * l->dy));
@@ -184,31 +170,28 @@ static fx_frag_run *fx_prim_run(const fx_raster *r, int32_t x, int32_t y, int32_
     return run;
 }
 
-/* The pixel bounds drawn, in window pixels, end exclusive: grown per fragment and added
- * to the dirty box once, so a frame in bands gets the whole frame's box. */
-typedef struct fx_prim_box {
-    int32_t x0, y0, x1, y1;
-} fx_prim_box;
-
-static void fx_box_add(fx_prim_box *b, int32_t x0, int32_t y0, int32_t x1, int32_t y1)
+/* The pixel bounds drawn (x0, y0, x1, y1 in window pixels, end exclusive): grown per
+ * fragment and added to the dirty box once, so a frame in bands gets the whole frame's
+ * box. */
+static void fx_box_add(int32_t b[4], int32_t x, int32_t y)
 {
-    if (b->x0 >= b->x1) {
-        b->x0 = x0;
-        b->y0 = y0;
-        b->x1 = x1;
-        b->y1 = y1;
+    if (b[0] >= b[2]) {
+        b[0] = x;
+        b[1] = y;
+        b[2] = x + 1;
+        b[3] = y + 1;
         return;
     }
-    if (x0 < b->x0) b->x0 = x0;
-    if (y0 < b->y0) b->y0 = y0;
-    if (x1 > b->x1) b->x1 = x1;
-    if (y1 > b->y1) b->y1 = y1;
+    if (x < b[0]) b[0] = x;
+    if (y < b[1]) b[1] = y;
+    if (x >= b[2]) b[2] = x + 1;
+    if (y >= b[3]) b[3] = y + 1;
 }
 
-static void fx_box_dirty(const fx_raster *r, const fx_prim_box *b)
+static void fx_box_dirty(const fx_raster *r, const int32_t b[4])
 {
-    if (r->color_mask != 0 && b->x0 < b->x1)
-        fx_dirty_add(r->dirty, b->x0, r->height - b->y1, b->x1, r->height - b->y0);
+    if (r->color_mask != 0 && b[0] < b[2])
+        fx_dirty_add(r->dirty, b[0], r->height - b[3], b[2], r->height - b[1]);
 }
 
 /* Whether stipple counter s draws. */
@@ -223,7 +206,7 @@ static int fx_stipple_on(const fx_state *st, uint32_t s)
  * clip keeps it. */
 static void fx_line_fragment(const fx_raster *r, const fx_vtx *a, const fx_vtx *b,
                              const int32_t lod[FX_TEXTURE_UNITS], int64_t t, int32_t x,
-                             int32_t y, fx_prim_box *box)
+                             int32_t y)
 {
     fx_frag_run *run;
     if (x < r->clip_x0 || x >= r->clip_x1 || y < r->clip_y0 || y >= r->clip_y1)
@@ -231,58 +214,57 @@ static void fx_line_fragment(const fx_raster *r, const fx_vtx *a, const fx_vtx *
     run = fx_prim_run(r, x, y, 1);
     fx_prim_values(r, a, b, t, lod, run);
     fx_span(r, run);
-    fx_box_add(box, x, y, x + 1, y + 1);
+    fx_box_add(r->work->line.box, x, y);
 }
 
 uint32_t fx_raster_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple)
 {
     const fx_state *st = r->st;
-    fx_line l;
-    fx_line_walk walk;
-    fx_prim_box box = { 0, 0, 0, 0 };
+    fx_line *l = &r->work->line;
     int32_t lod[FX_TEXTURE_UNITS], k, width = st->line_width;
     int32_t half = width * FX_SUB_HALF;
     int64_t t;
     uint32_t u;
-    if (!fx_line_setup(&l, a, b))
+    if (!fx_line_setup(l, a, b))
         return stipple;
     if (r->rec) {
         fx_record_prim(r, a, b, stipple, half);
-        return stipple + (uint32_t)l.count;
+        return stipple + (uint32_t)l->count;
     }
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        lod[u] = (r->tex_lod & (1u << u)) ? fx_line_lod(r, &l, a, b, u) : 0;
+        lod[u] = (r->tex_lod & (1u << u)) ? fx_line_lod(r, l, a, b, u) : 0;
+    memset(l->box, 0, sizeof l->box);
     /* the first row of column `first`: ceil((m - half - 128) / 256), the rows whose
      * centres lie in [m - half, m + half) about m, the minor coordinate at its centre
      * (ma + (c - major_a) dm / major_d); a centre exactly on the edge counts below (or
      * left).  (llvmpipe breaks that tie by the rounding of its shifted ends, either way:
      * the passes' budgets, docs/raster.md.) */
     {
-        int64_t c = (int64_t)l.first * FX_SUB_ONE + FX_SUB_HALF - l.major_a;
-        int64_t den = (int64_t)l.major_d * FX_SUB_ONE;
-        fx_line_walk_init(&walk, ((int64_t)l.ma - half - FX_SUB_HALF) * l.major_d + c * l.dm ,
-                          den, (int64_t)l.dm * FX_SUB_ONE);
+        int64_t c = (int64_t)l->first * FX_SUB_ONE + FX_SUB_HALF - l->major_a;
+        int64_t den = (int64_t)l->major_d * FX_SUB_ONE;
+        fx_line_walk_init(&l->walk, ((int64_t)l->ma - half - FX_SUB_HALF) * l->major_d + c * l->dm,
+                          den, (int64_t)l->dm * FX_SUB_ONE);
     }
-    for (k = 0; k < l.count; k++, fx_line_walk_step(&walk)) {
-        int32_t column = l.dir > 0 ? l.first + k : -(l.first + k) - 1, row, j;
+    for (k = 0; k < l->count; k++, fx_line_walk_step(&l->walk)) {
+        int32_t column = l->dir > 0 ? l->first + k : -(l->first + k) - 1, row, j;
         if (!fx_stipple_on(st, stipple + (uint32_t)k))
             continue;
         /* the column centre's place from a to b along the major axis, held to [0, 1]
          * (the first column's may lie before a): every pixel of the column takes it, as
          * llvmpipe interpolates lines (softpipe projects each centre onto the line) */
-        t = ((int64_t)(l.first + k) * FX_SUB_ONE + FX_SUB_HALF - l.major_a) * FX_BARY_ONE /
-            l.major_d;
+        t = ((int64_t)(l->first + k) * FX_SUB_ONE + FX_SUB_HALF - l->major_a) * FX_BARY_ONE /
+            l->major_d;
         t = t < 0 ? 0 : (t > FX_BARY_ONE ? FX_BARY_ONE : t);
-        row = (int32_t)walk.value;
+        row = (int32_t)l->walk.value;
         for (j = row; j < row + width; j++) {
-            if (l.ymajor)
-                fx_line_fragment(r, a, b, lod, t, j, column, &box);
+            if (l->ymajor)
+                fx_line_fragment(r, a, b, lod, t, j, column);
             else
-                fx_line_fragment(r, a, b, lod, t, column, j, &box);
+                fx_line_fragment(r, a, b, lod, t, column, j);
         }
     }
-    fx_box_dirty(r, &box);
-    return stipple + (uint32_t)l.count;
+    fx_box_dirty(r, l->box);
+    return stipple + (uint32_t)l->count;
 }
 
 void fx_raster_point(const fx_raster *r, const fx_vtx *v)
@@ -291,8 +273,7 @@ void fx_raster_point(const fx_raster *r, const fx_vtx *v)
     /* the first column and row: floor(p - (size - 1) / 2) */
     int32_t x0 = fx_shr32(fx_vtx_snap(v->x) - (size - 1) * FX_SUB_HALF, FX_SUBPIXEL_BITS);
     int32_t y0 = fx_shr32(fx_vtx_snap(v->y) - (size - 1) * FX_SUB_HALF, FX_SUBPIXEL_BITS);
-    int32_t x1 = x0 + size, y1 = y0 + size;
-    fx_prim_box box;
+    int32_t x1 = x0 + size, y1 = y0 + size, box[4];
     uint32_t u;
     if (r->rec) {
         fx_record_prim(r, v, NULL, 0, size * FX_SUB_HALF);
@@ -312,11 +293,11 @@ void fx_raster_point(const fx_raster *r, const fx_vtx *v)
         fx_prim_values(r, v, v, 0, lod, run);
         fx_span(r, run);
     }
-    box.x0 = x0;
-    box.y0 = y0;
-    box.x1 = x1;
-    box.y1 = y1;
-    fx_box_dirty(r, &box);
+    box[0] = x0;
+    box[1] = y0;
+    box[2] = x1;
+    box[3] = y1;
+    fx_box_dirty(r, box);
 }
 
 /* GL rounds sizes to whole pixels; held to [1, limit]. */
