@@ -176,11 +176,16 @@ void glColorMaterial(GLenum face, GLenum mode)
 /* ---- fog ------------------------------------------------------------------------- */
 void glFogxv(GLenum pname, const GLfixed *params)
 {
+    int32_t args[5];
     FXGL_CTX(gl);
     if (!params) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
+    args[0] = (int32_t)pname;
+    memcpy(args + 1, params, (pname == GL_FOG_COLOR ? 4u : 1u) * sizeof args[0]);
+    if (fxgl_record(gl, FXGL_OP_FOG, pname == GL_FOG_COLOR ? 5 : 2, args))
+        return;
     switch (pname) {
     case GL_FOG_MODE:
         /* ES passes the mode as its integer value */

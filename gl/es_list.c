@@ -179,6 +179,14 @@ static void play(fxgl_context *gl, fxgl_op op, const int32_t *a)
     case FXGL_OP_ACTIVE_TEXTURE: glActiveTexture((GLenum)a[0]); break;
     case FXGL_OP_FRUSTUM: glFrustumx(a[0], a[1], a[2], a[3], a[4], a[5]); break;
     case FXGL_OP_ORTHO: glOrthox(a[0], a[1], a[2], a[3], a[4], a[5]); break;
+    case FXGL_OP_CLEAR: glClear((GLbitfield)a[0]); break;
+    case FXGL_OP_VIEWPORT: glViewport(a[0], a[1], a[2], a[3]); break;
+    case FXGL_OP_SCISSOR: glScissor(a[0], a[1], a[2], a[3]); break;
+    case FXGL_OP_CLEAR_COLOR: glClearColorx(a[0], a[1], a[2], a[3]); break;
+    case FXGL_OP_FOG: glFogxv((GLenum)a[0], a + 1); break;
+    case FXGL_OP_LINE_WIDTH: glLineWidthx(a[0]); break;
+    case FXGL_OP_POINT_SIZE: glPointSizex(a[0]); break;
+    case FXGL_OP_LINE_STIPPLE: fxgl_line_stipple(gl, a[0], (GLushort)a[1]); break;
     }
 }
 

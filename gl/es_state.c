@@ -59,6 +59,7 @@ static void set_gl_defaults(fxgl_context *gl)
         gl->env_mode[u] = GL_MODULATE;
         gl->texcoord[u][3] = FX_ONE;
     }
+    fxgl_env_defaults(gl);
     gl->color[0] = gl->color[1] = gl->color[2] = gl->color[3] = FX_ONE;
     gl->normal[2] = FX_ONE;
     gl->raster[3] = FX_ONE;
@@ -154,6 +155,22 @@ static GLenum gl_error_of(fx_error e)
     case FX_OUT_OF_MEMORY: return GL_OUT_OF_MEMORY;
     default: return GL_INVALID_OPERATION;
     }
+}
+
+void fxgl_hold_core_error(fxgl_context *gl)
+{
+    fx_error e = fx_get_error(&gl->fx);
+    if (e != FX_NO_ERROR)
+        fxgl_error(gl, gl_error_of(e));
+}
+
+int fxgl_core_accepted(fxgl_context *gl)
+{
+    fx_error e = fx_get_error(&gl->fx);
+    if (e == FX_NO_ERROR)
+        return 1;
+    fxgl_error(gl, gl_error_of(e));
+    return 0;
 }
 
 GLenum glGetError(void)
@@ -406,7 +423,11 @@ void glDisableClientState(GLenum array)
 /* ---- framebuffer state --------------------------------------------------------- */
 void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 {
+    int32_t a[4];
     FXGL_CTX(gl);
+    a[0] = x; a[1] = y; a[2] = width; a[3] = height;
+    if (fxgl_record(gl, FXGL_OP_VIEWPORT, 4, a))
+        return;
     if (width < 0 || height < 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
@@ -418,7 +439,11 @@ void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 
 void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 {
+    int32_t a[4];
     FXGL_CTX(gl);
+    a[0] = x; a[1] = y; a[2] = width; a[3] = height;
+    if (fxgl_record(gl, FXGL_OP_SCISSOR, 4, a))
+        return;
     if (width < 0 || height < 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
@@ -443,7 +468,11 @@ void glDepthRangex(GLclampx near_val, GLclampx far_val)
 
 void glClearColorx(GLclampx r, GLclampx g, GLclampx b, GLclampx a)
 {
+    int32_t c[4];
     FXGL_CTX(gl);
+    c[0] = r; c[1] = g; c[2] = b; c[3] = a;
+    if (fxgl_record(gl, FXGL_OP_CLEAR_COLOR, 4, c))
+        return;
     gl->clear_color[0] = clamp_unit(r); gl->clear_color[1] = clamp_unit(g);
     gl->clear_color[2] = clamp_unit(b); gl->clear_color[3] = clamp_unit(a);
     fx_clear_color(&gl->fx, r, g, b, a);
@@ -468,6 +497,8 @@ void glClearStencil(GLint s)
 void glClear(GLbitfield mask)
 {
     FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_CLEAR, 1, (const int32_t *)&mask))
+        return;
     if (gl->prim != FXGL_NO_PRIM) {
         fxgl_error(gl, GL_INVALID_OPERATION);
         return;
@@ -698,23 +729,46 @@ void glPolygonOffsetx(GLfixed factor, GLfixed units)
 void glLineWidthx(GLfixed width)
 {
     FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_LINE_WIDTH, 1, &width))
+        return;
     if (width <= 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
+    fxgl_hold_core_error(gl);
     fx_line_width(&gl->fx, width);
-    gl->line_width = width;
+    if (fxgl_core_accepted(gl))   /* not without FX_CFG_LINES */
+        gl->line_width = width;
 }
 
 void glPointSizex(GLfixed size)
 {
     FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_POINT_SIZE, 1, &size))
+        return;
     if (size <= 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
+    fxgl_hold_core_error(gl);
     fx_point_size(&gl->fx, size);
-    gl->point_size = size;
+    if (fxgl_core_accepted(gl))
+        gl->point_size = size;
+}
+
+/* The core holds the factor to 1..256, as GL clamps it. */
+void fxgl_line_stipple(fxgl_context *gl, GLint factor, GLushort pattern)
+{
+    int32_t a[2];
+    a[0] = factor; a[1] = pattern;
+    if (fxgl_record(gl, FXGL_OP_LINE_STIPPLE, 2, a))
+        return;
+    fxgl_hold_core_error(gl);
+    fx_line_stipple(&gl->fx, factor, pattern);
+    if (!fxgl_core_accepted(gl))
+        return;
+    gl->stipple_repeat = factor < 1 ? 1 : (factor > 256 ? 256 : factor);
+    gl->stipple_pattern = pattern;
 }
 
 /* No multisample buffer: the coverage value is accepted and has no effect (GL 1.3

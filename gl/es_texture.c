@@ -67,7 +67,7 @@ void fxgl_read_texel(GLenum format, GLenum type, const uint8_t *row, int32_t x, 
 
 /* The fixel format a texture of this internal format and source type is stored in:
  * the packed types keep their bits, everything else is 8 bits per channel.
- * FX_FORMAT_NONE when fixel has no such format (GL_INTENSITY: docs/gl.md). */
+ * FX_FORMAT_NONE when fixel has no such format. */
 static fx_format storage_format(GLint internal_format, GLenum type)
 {
     switch (internal_format) {
@@ -80,6 +80,7 @@ static fx_format storage_format(GLint internal_format, GLenum type)
     case 1: case GL_LUMINANCE: case GL_LUMINANCE8: return FX_L8;
     case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: return FX_LA88;
     case GL_ALPHA: case GL_ALPHA8: return FX_A8;
+    case GL_INTENSITY: case GL_INTENSITY8: return FX_I8;
     default: return FX_FORMAT_NONE;
     }
 }
@@ -128,7 +129,7 @@ static void write_texel(fx_format format, int alpha, uint8_t *dst, uint32_t i,
                                     pack_channel(rgba[2], 31u) << 1 | (rgba[3] >= 128u ? 1u : 0u));
         }
         break;
-    case FX_L8: dst[i] = rgba[0]; break;
+    case FX_L8: case FX_I8: dst[i] = rgba[0]; break;   /* I takes R (GL 1.3 3.6.5) */
     case FX_A8: dst[i] = rgba[3]; break;
     default: /* FX_LA88 */ dst[2 * i] = rgba[0]; dst[2 * i + 1] = rgba[3]; break;
     }
@@ -328,8 +329,7 @@ void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei wid
     }
     fmt = storage_format(internal_format, type);
     if (fmt == FX_FORMAT_NONE) {
-        fxgl_error(gl, internal_format == GL_INTENSITY || internal_format == GL_INTENSITY8
-                       ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
+        fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
     t = bound_object(gl);
@@ -509,6 +509,40 @@ void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *p
 }
 
 /* ---- texture environment ---------------------------------------------------------- */
+/* The parameters glGetTexEnv returns besides the mode, in env_param's order, with GL
+ * 1.3's initial values (table 6.17). */
+static const struct {
+    uint16_t pname;
+    uint16_t initial;
+} env_params[16] = {
+    { GL_COMBINE_RGB, GL_MODULATE }, { GL_COMBINE_ALPHA, GL_MODULATE },
+    { GL_SRC0_RGB, GL_TEXTURE }, { GL_SRC1_RGB, GL_PREVIOUS }, { GL_SRC2_RGB, GL_CONSTANT },
+    { GL_SRC0_ALPHA, GL_TEXTURE }, { GL_SRC1_ALPHA, GL_PREVIOUS }, { GL_SRC2_ALPHA, GL_CONSTANT },
+    { GL_OPERAND0_RGB, GL_SRC_COLOR }, { GL_OPERAND1_RGB, GL_SRC_COLOR },
+    { GL_OPERAND2_RGB, GL_SRC_ALPHA }, { GL_OPERAND0_ALPHA, GL_SRC_ALPHA },
+    { GL_OPERAND1_ALPHA, GL_SRC_ALPHA }, { GL_OPERAND2_ALPHA, GL_SRC_ALPHA },
+    { GL_RGB_SCALE, 1 }, { GL_ALPHA_SCALE, 1 },
+};
+
+/* pname's slot in env_param, -1 if none. */
+static int env_slot(GLenum pname)
+{
+    int i;
+    for (i = 0; i < 16; i++)
+        if (env_params[i].pname == pname)
+            return i;
+    return -1;
+}
+
+void fxgl_env_defaults(fxgl_context *gl)
+{
+    int u, i;
+    for (u = 0; u < FX_TEXTURE_UNITS; u++)
+        for (i = 0; i < 16; i++)
+            gl->env_param[u][i] = env_params[i].initial;
+    memset(gl->env_color, 0, sizeof gl->env_color);
+}
+
 static fx_enum map_env_pname(GLenum pname)
 {
     switch (pname) {
@@ -573,18 +607,20 @@ void fxgl_tex_env(fxgl_context *gl, GLenum target, GLenum pname, GLint param)
         fxgl_error(gl, GL_INVALID_ENUM);
         return;
     }
-    if (p == FX_RGB_SCALE || p == FX_ALPHA_SCALE) {
-        fx_tex_env(&gl->fx, p, param);
-        return;
-    }
-    v = map_env_value(param);
-    if (!v) {
+    /* the scales are numbers the core checks (1, 2 or 4), the rest enums */
+    v = p == FX_RGB_SCALE || p == FX_ALPHA_SCALE ? (fx_enum)param : map_env_value(param);
+    if (!v && p != FX_RGB_SCALE && p != FX_ALPHA_SCALE) {
         fxgl_error(gl, GL_INVALID_ENUM);
         return;
     }
+    fxgl_hold_core_error(gl);
+    fx_tex_env(&gl->fx, p, v);
+    if (!fxgl_core_accepted(gl))
+        return;
     if (p == FX_TEXTURE_ENV_MODE)
         gl->env_mode[gl->active_texture] = (uint16_t)param;
-    fx_tex_env(&gl->fx, p, v);
+    else
+        gl->env_param[gl->active_texture][env_slot(pname)] = param;
 }
 
 void glTexEnvi(GLenum target, GLenum pname, GLint param)
@@ -615,6 +651,7 @@ void glTexEnvxv(GLenum target, GLenum pname, const GLfixed *params)
             return;
         }
         fx_tex_env_color(&gl->fx, params[0], params[1], params[2], params[3]);
+        memcpy(gl->env_color[gl->active_texture], params, sizeof gl->env_color[0]);
         return;
     }
     glTexEnvx(target, pname, params[0]);
@@ -805,16 +842,48 @@ void glTexEnviv(GLenum target, GLenum pname, const GLint *params)
     fxgl_tex_env(gl, target, pname, params[0]);
 }
 
-/* GL_TEXTURE_ENV_MODE only: the combiner state is the core's (not kept for glGet). */
+/* The environment of the active unit as set: values[0] (or the colour's four, fixed set)
+ * for pname; 0 after GL_INVALID_ENUM. */
+int fxgl_get_tex_env(fxgl_context *gl, GLenum target, GLenum pname, int32_t values[4])
+{
+    int slot = env_slot(pname);
+    if (target != GL_TEXTURE_ENV ||
+        (pname != GL_TEXTURE_ENV_MODE && pname != GL_TEXTURE_ENV_COLOR && slot < 0)) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return 0;
+    }
+    if (pname == GL_TEXTURE_ENV_COLOR)
+        memcpy(values, gl->env_color[gl->active_texture], 4 * sizeof values[0]);
+    else
+        values[0] = pname == GL_TEXTURE_ENV_MODE ? gl->env_mode[gl->active_texture]
+                                                 : gl->env_param[gl->active_texture][slot];
+    return 1;
+}
+
 void glGetTexEnviv(GLenum target, GLenum pname, GLint *params)
 {
+    int32_t v[4];
+    int i;
     FXGL_CTX(gl);
-    if (target != GL_TEXTURE_ENV) {
-        fxgl_error(gl, GL_INVALID_ENUM);
+    if (!fxgl_get_tex_env(gl, target, pname, v))
+        return;
+    if (pname != GL_TEXTURE_ENV_COLOR) {
+        params[0] = v[0];
         return;
     }
-    if (pname == GL_TEXTURE_ENV_MODE)
-        params[0] = gl->env_mode[gl->active_texture];
-    else
-        fxgl_error(gl, GL_INVALID_OPERATION);
+    /* integer colours: [0, 1] is [0, 2^31 - 1] (GL 1.3 6.1.2) */
+    for (i = 0; i < 4; i++)
+        params[i] = (GLint)(((int64_t)v[i] * INT32_MAX + FX_ONE / 2) / FX_ONE);
+}
+
+void glGetTexEnvxv(GLenum target, GLenum pname, GLfixed *params)
+{
+    int32_t v[4];
+    FXGL_CTX(gl);
+    if (!fxgl_get_tex_env(gl, target, pname, v))
+        return;
+    if (pname == GL_TEXTURE_ENV_COLOR)
+        memcpy(params, v, sizeof v);
+    else   /* the scales are numbers, the rest enums as integers */
+        params[0] = pname == GL_RGB_SCALE || pname == GL_ALPHA_SCALE ? v[0] * FX_ONE : v[0];
 }

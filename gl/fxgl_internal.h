@@ -33,6 +33,18 @@ extern fxgl_context *fxgl_current_context;
 
 /* Keeps the first error, as GL's error flag. */
 void fxgl_error(fxgl_context *gl, GLenum error);
+/* Around a core call whose acceptance decides what the GL layer mirrors: the first
+ * moves a pending core error to the GL flag, the second says whether the core accepted
+ * the call since (and moves its error there too when it did not). */
+void fxgl_hold_core_error(fxgl_context *gl);
+int fxgl_core_accepted(fxgl_context *gl);
+/* glLineStipple (GL 1.x; here so display lists of the ES build play it back). */
+void fxgl_line_stipple(fxgl_context *gl, GLint factor, GLushort pattern);
+/* GL's initial texture environment of every unit into the mirror. */
+void fxgl_env_defaults(fxgl_context *gl);
+/* glGetTexEnv's values for pname (GL_TEXTURE_ENV_COLOR: four, S15.16); 0 after
+ * GL_INVALID_ENUM. */
+int fxgl_get_tex_env(fxgl_context *gl, GLenum target, GLenum pname, int32_t values[4]);
 /* GL enum -> fixel enum; 0 when outside the set (the caller reports GL_INVALID_ENUM). */
 fx_enum fxgl_map_func(GLenum func);
 fx_enum fxgl_map_stencil_op(GLenum op);
@@ -75,7 +87,9 @@ typedef enum fxgl_op {
     FXGL_OP_LIGHT_MODEL, FXGL_OP_BIND_TEXTURE, FXGL_OP_SHADE_MODEL, FXGL_OP_CALL_LIST,
     FXGL_OP_BLEND_FUNC, FXGL_OP_DEPTH_FUNC, FXGL_OP_DEPTH_MASK, FXGL_OP_COLOR_MATERIAL,
     FXGL_OP_TEX_ENV, FXGL_OP_FRONT_FACE, FXGL_OP_CULL_FACE, FXGL_OP_ALPHA_FUNC,
-    FXGL_OP_ACTIVE_TEXTURE, FXGL_OP_FRUSTUM, FXGL_OP_ORTHO
+    FXGL_OP_ACTIVE_TEXTURE, FXGL_OP_FRUSTUM, FXGL_OP_ORTHO, FXGL_OP_CLEAR, FXGL_OP_VIEWPORT,
+    FXGL_OP_SCISSOR, FXGL_OP_CLEAR_COLOR, FXGL_OP_FOG, FXGL_OP_LINE_WIDTH, FXGL_OP_POINT_SIZE,
+    FXGL_OP_LINE_STIPPLE
 } fxgl_op;
 int fxgl_record(fxgl_context *gl, fxgl_op op, int n, const int32_t *args);
 /* The recorded forms of glBegin, glEnd and glVertex (es_list.c). */

@@ -301,6 +301,20 @@ void glTexEnvf(GLenum target, GLenum pname, GLfloat param)
     fxgl_tex_env(gl, target, pname, (GLint)param);
 }
 
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params)
+{
+    int32_t v[4];
+    int i;
+    FXGL_CTX(gl);
+    if (!fxgl_get_tex_env(gl, target, pname, v))
+        return;
+    if (pname == GL_TEXTURE_ENV_COLOR)
+        for (i = 0; i < 4; i++)
+            params[i] = (GLfloat)float_of_fixed(v[i]);
+    else
+        params[0] = (GLfloat)v[0];
+}
+
 void glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params)
 {
     GLfixed v[4];
@@ -560,13 +574,10 @@ void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type)
     fxgl_pool_release(gl, img, bytes);
 }
 
-/* The core holds the factor to 1..256, as GL clamps it. */
 void glLineStipple(GLint factor, GLushort pattern)
 {
     FXGL_CTX(gl);
-    fx_line_stipple(&gl->fx, factor, pattern);
-    gl->stipple_repeat = factor < 1 ? 1 : (factor > 256 ? 256 : factor);
-    gl->stipple_pattern = pattern;
+    fxgl_line_stipple(gl, factor, pattern);
 }
 
 /* ---- GL 1.3 calls fixel does not implement: GL_INVALID_OPERATION (docs/gl.md) -------- */

@@ -179,7 +179,8 @@ typedef enum fx_format {
     FX_A8 = 67,         /* alpha byte: (0, 0, 0, A) */
     FX_LA88 = 68,       /* bytes L, A */
     FX_P4 = 69,         /* 4-bit palette indices, two per byte, first texel in the high nibble */
-    FX_P8 = 70          /* 8-bit palette indices */
+    FX_P8 = 70,         /* 8-bit palette indices */
+    FX_I8 = 71          /* intensity byte: (I, I, I, I), GL's INTENSITY base format */
 } fx_format;
 
 /* A caller-owned image: rows of `stride` bytes, top row first.  Stencil planes are stored

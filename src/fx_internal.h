@@ -87,6 +87,7 @@ void fx_blend(const fx_state *st, const uint8_t s[4], const uint8_t d[4], uint8_
 #define FX_BASE_LUMINANCE_ALPHA 2
 #define FX_BASE_RGB 3
 #define FX_BASE_RGBA 4
+#define FX_BASE_INTENSITY 5
 
 /* Colours inside the texture environment are 8.8: 1.0 is 255 << 8. */
 #define FX_C88_ONE ((uint32_t)255 << 8)

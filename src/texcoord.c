@@ -61,7 +61,7 @@ static int fx_texture_fields_ok(const fx_texture *tex)
     uint32_t k;
     switch (tex->format) {
     case FX_RGBA8888: case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551: case FX_LA88:
-    case FX_L8: case FX_A8:
+    case FX_L8: case FX_A8: case FX_I8:
         break;
     case FX_P4:
     case FX_P8:

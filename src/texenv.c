@@ -148,14 +148,16 @@ void fx_tex_env_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fi
 
 /* ---- applying an environment ------------------------------------------------------ */
 
-/* GL 1.5 table 3.22: the fixed environments by the texture's base format. */
+/* GL 1.5 table 3.22: the fixed environments by the texture's base format.  INTENSITY
+ * treats its alpha as a fourth colour channel: BLEND and ADD act on it as on RGB. */
 static void fx_env_fixed(const struct fx_texunit *u, uint8_t base, const uint32_t cs[4],
                          uint32_t cp[4])
 {
     uint32_t k, cc[4];
     int has_rgb = base != FX_BASE_ALPHA;
     int has_alpha = base == FX_BASE_ALPHA || base == FX_BASE_LUMINANCE_ALPHA ||
-                    base == FX_BASE_RGBA;
+                    base == FX_BASE_RGBA || base == FX_BASE_INTENSITY;
+    uint32_t channels = base == FX_BASE_INTENSITY ? 4u : 3u;
     for (k = 0; k < 4; k++)
         cc[k] = (uint32_t)u->env_color[k] << 8;
     switch (u->mode) {
@@ -176,13 +178,13 @@ static void fx_env_fixed(const struct fx_texunit *u, uint8_t base, const uint32_
         break;
     case 3: /* BLEND */
         if (has_rgb)
-            for (k = 0; k < 3; k++)
+            for (k = 0; k < channels; k++)
                 cp[k] = fx_mul88(cp[k], ONE - cs[k]) + fx_mul88(cc[k], cs[k]);
-        if (has_alpha) cp[3] = fx_mul88(cp[3], cs[3]);
+        if (has_alpha && channels == 3) cp[3] = fx_mul88(cp[3], cs[3]);
         break;
     default: /* ADD */
-        if (has_rgb) for (k = 0; k < 3; k++) cp[k] = fx_min_one(cp[k] + cs[k]);
-        if (has_alpha) cp[3] = fx_mul88(cp[3], cs[3]);
+        if (has_rgb) for (k = 0; k < channels; k++) cp[k] = fx_min_one(cp[k] + cs[k]);
+        if (has_alpha && channels == 3) cp[3] = fx_mul88(cp[3], cs[3]);
         break;
     }
 }

@@ -20,6 +20,7 @@ static uint32_t fx_texel_bits(fx_format f)
     case FX_LA88: return 16;
     case FX_L8:
     case FX_A8:
+    case FX_I8:
     case FX_P8: return 8;
     case FX_P4: return 4;
     default: return 0;
@@ -160,6 +161,7 @@ uint8_t fx_texture_base(const fx_texture *t)
     case FX_A8: return FX_BASE_ALPHA;
     case FX_L8: return FX_BASE_LUMINANCE;
     case FX_LA88: return FX_BASE_LUMINANCE_ALPHA;
+    case FX_I8: return FX_BASE_INTENSITY;
     case FX_RGB565: return FX_BASE_RGB;
     case FX_P4:
     case FX_P8: return t->palette_format == FX_RGB565 ? FX_BASE_RGB : FX_BASE_RGBA;
@@ -178,7 +180,8 @@ static void fx_palette_entry(const fx_texture *t, uint32_t index, uint8_t out[4]
 }
 
 /* Texel (i, j) of a level as 8-bit RGBA, with GL's expansion of each base format
- * (table 3.20: L -> (L, L, L, 1), A -> (0, 0, 0, A), RGB -> (R, G, B, 1)). */
+ * (table 3.20: L -> (L, L, L, 1), A -> (0, 0, 0, A), I -> (I, I, I, I), RGB -> (R, G,
+ * B, 1)). */
 static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_bytes, uint32_t i,
                      uint32_t j, uint8_t out[4])
 {
@@ -216,6 +219,9 @@ static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_byte
     case FX_LA88:
         out[0] = out[1] = out[2] = row[2 * i];
         out[3] = row[2 * i + 1];
+        break;
+    case FX_I8:
+        out[0] = out[1] = out[2] = out[3] = row[i];
         break;
     case FX_P8:
         fx_palette_entry(t, row[i], out);

@@ -125,6 +125,10 @@ typedef struct fxgl_context {
     uint8_t tex2d_enabled[FX_TEXTURE_UNITS];
     uint8_t texgen_enabled[FX_TEXTURE_UNITS];
     uint16_t env_mode[FX_TEXTURE_UNITS];
+    /* the other environment parameters as given (GL enums, scales 1, 2, 4), in the order
+     * of GL_COMBINE_RGB .. GL_ALPHA_SCALE in gl/es_texture.c's table, and the colour */
+    int32_t env_param[FX_TEXTURE_UNITS][16];
+    fx_fixed env_color[FX_TEXTURE_UNITS][4];
     uint16_t fog_mode;
     fx_fixed fog_density, fog_start, fog_end, fog_color[4];
     uint8_t active_texture, client_texture;

@@ -763,6 +763,7 @@ GLAPI void APIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param);
 GLAPI void APIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param);
 GLAPI void APIENTRY glTexEnvx(GLenum target, GLenum pname, GLfixed param);
 GLAPI void APIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
 GLAPI void APIENTRY glTexEnvxv(GLenum target, GLenum pname, const GLfixed *params);
 GLAPI void APIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param);
 GLAPI void APIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
@@ -787,6 +788,7 @@ GLAPI void APIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat 
 GLAPI void APIENTRY glTexParameterxv(GLenum target, GLenum pname, const GLfixed *params);
 GLAPI void APIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params);
 GLAPI void APIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetTexEnvxv(GLenum target, GLenum pname, GLfixed *params);
 GLAPI void APIENTRY glGetTexParameterxv(GLenum target, GLenum pname, GLfixed *params);
 GLAPI void APIENTRY glGetPointerv(GLenum pname, GLvoid **params);
 GLAPI void APIENTRY glSampleCoverage(GLclampf value, GLboolean invert);

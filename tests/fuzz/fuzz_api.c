@@ -246,10 +246,10 @@ static const fx_format all_formats[] = {
     FX_STENCIL1, (fx_format)(FX_STENCIL1 + 1), (fx_format)(FX_STENCIL1 + 2),
     (fx_format)(FX_STENCIL1 + 3), (fx_format)(FX_STENCIL1 + 4), (fx_format)(FX_STENCIL1 + 5),
     (fx_format)(FX_STENCIL1 + 6), FX_STENCIL8, FX_ACCUM16, FX_RGBA4444, FX_RGBA5551, FX_L8,
-    FX_A8, FX_LA88, FX_P4, FX_P8, (fx_format)31, (fx_format)40, (fx_format)47, (fx_format)49,
-    (fx_format)71, (fx_format)0x7FFFFFFF};
+    FX_A8, FX_LA88, FX_P4, FX_P8, FX_I8, (fx_format)31, (fx_format)40, (fx_format)47, (fx_format)49,
+    (fx_format)72, (fx_format)0x7FFFFFFF};
 static const fx_format tex_formats[] = {FX_RGBA8888, FX_RGB565, FX_RGBA4444, FX_RGBA5551,
-                                        FX_L8, FX_A8, FX_LA88, FX_P4, FX_P8};
+                                        FX_L8, FX_A8, FX_LA88, FX_P4, FX_P8, FX_I8};
 
 static fx_format rformat(rd *r, const fx_format *set, size_t n)
 {
@@ -555,7 +555,7 @@ static uint32_t model_texel_bits(fx_format f)
     switch (f) {
     case FX_RGBA8888: return 32;
     case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551: case FX_LA88: return 16;
-    case FX_L8: case FX_A8: case FX_P8: return 8;
+    case FX_L8: case FX_A8: case FX_P8: case FX_I8: return 8;
     case FX_P4: return 4;
     default: return 0;
     }

@@ -64,6 +64,47 @@ static void errors_and_get(void)
         glPointSize(1.0f);
         CHECK(glGetError() == GL_NO_ERROR);
     }
+    {   /* every texture environment parameter reads back as set, per unit */
+        GLfloat col[4] = { 0.5f, 0.25f, 1.0f, 0.0f }, got[4];
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_SRC1_RGB, v);
+        CHECK(v[0] == GL_PREVIOUS);                 /* GL's initial value */
+        glActiveTexture(GL_TEXTURE1);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_ALPHA, GL_PRIMARY_COLOR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_ONE_MINUS_SRC_ALPHA);
+        glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 4.0f);
+        glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, col);
+        CHECK(glGetError() == GL_NO_ERROR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_RGB_SCALE, 3);     /* refused: kept at 4 */
+        CHECK(glGetError() == GL_INVALID_VALUE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR);   /* refused for alpha */
+        CHECK(glGetError() != GL_NO_ERROR);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB, v);
+        CHECK(v[0] == GL_INTERPOLATE);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_SRC2_ALPHA, v);
+        CHECK(v[0] == GL_PRIMARY_COLOR);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_OPERAND1_RGB, v);
+        CHECK(v[0] == GL_ONE_MINUS_SRC_ALPHA);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, v);
+        CHECK(v[0] == GL_SRC_ALPHA);
+        glGetTexEnvfv(GL_TEXTURE_ENV, GL_RGB_SCALE, got);
+        CHECK(got[0] == 4.0f);
+        glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, got);
+        CHECK(got[0] == 0.5f && got[1] == 0.25f && got[2] == 1.0f && got[3] == 0.0f);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, v);
+        CHECK(v[0] == GL_COMBINE);
+        glActiveTexture(GL_TEXTURE0);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB, v);
+        CHECK(v[0] == GL_MODULATE);                 /* unit 0 untouched */
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_FOG_COLOR, v);
+        CHECK(glGetError() == GL_INVALID_ENUM);
+        glActiveTexture(GL_TEXTURE1);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+        glActiveTexture(GL_TEXTURE0);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
     glEnd();
     CHECK(glGetError() == GL_INVALID_OPERATION);
     glPushAttrib(GL_ALL_ATTRIB_BITS);   /* listed as not implemented */
@@ -124,8 +165,22 @@ static void textures(void)
     CHECK(bound == (GLint)t[1]);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
     CHECK(glGetError() == GL_INVALID_VALUE);  /* borders: none */
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-    CHECK(glGetError() == GL_INVALID_OPERATION);
+    {   /* INTENSITY: the core's FX_I8, (I, I, I, I) from the source's red */
+        static const unsigned char grey[4] = { 128, 7, 9, 11 };
+        glBindTexture(GL_TEXTURE_2D, t[2]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glEnable(GL_TEXTURE_2D);
+        glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+        glDisable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glFinish();
+        CHECK(px[0] == 128 && px[1] == 128 && px[2] == 128 && px[3] == 128);
+        glTexImage2D(GL_TEXTURE_2D, 1, GL_LUMINANCE, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+        CHECK(glGetError() == GL_INVALID_OPERATION);   /* a level of another format */
+        glBindTexture(GL_TEXTURE_2D, t[1]);
+    }
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_FLOAT, texels);
     CHECK(glGetError() == GL_INVALID_ENUM);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
@@ -321,6 +376,32 @@ static void lists(void)
     glDisableClientState(GL_VERTEX_ARRAY);
     glCallLists(2, GL_UNSIGNED_BYTE, NULL);
     CHECK(glGetError() == GL_INVALID_VALUE);
+    {   /* glClearColor, glClear, glViewport, glFog, glLineWidth recorded, not executed */
+        GLint vp[4];
+        GLfloat f;
+        l = glGenLists(1);
+        glNewList(l, GL_COMPILE);
+        glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glViewport(1, 2, 3, 4);
+        glFogf(GL_FOG_DENSITY, 0.5f);
+        glLineWidth(3.0f);
+        glEndList();
+        glFinish();
+        glGetIntegerv(GL_VIEWPORT, vp);
+        glGetFloatv(GL_FOG_DENSITY, &f);
+        CHECK(px[1] == 0 && vp[2] == W && f == 1.0f);   /* nothing ran at compile time */
+        glCallList(l);
+        glFinish();
+        glGetIntegerv(GL_VIEWPORT, vp);
+        glGetFloatv(GL_FOG_DENSITY, &f);
+        CHECK(px[1] == 255 && px[4 * (W * H - 1) + 1] == 255);
+        CHECK(vp[0] == 1 && vp[1] == 2 && vp[2] == 3 && vp[3] == 4 && f == 0.5f);
+        glGetFloatv(GL_LINE_WIDTH, &f);
+        CHECK(f == 3.0f);
+        CHECK(glGetError() == GL_NO_ERROR);
+        glDeleteLists(l, 1);
+    }
     OSMesaDestroyContext(c);
 }
 

@@ -72,7 +72,7 @@ const Sym kSetMinFilter[] = {Sym::Nearest, Sym::Linear, Sym::NearestMipmapNeares
 const Sym kSetMagFilter[] = {Sym::Nearest, Sym::Linear, Sym::None};
 const Sym kSetWrap[] = {Sym::Repeat, Sym::ClampToEdge, Sym::MirroredRepeat, Sym::None};
 const Sym kSetTexFormat[] = {Sym::Rgba8888, Sym::Rgb565, Sym::Rgba4444, Sym::Rgba5551, Sym::L8,
-                             Sym::A8, Sym::La88, Sym::P4, Sym::P8, Sym::None};
+                             Sym::A8, Sym::La88, Sym::I8, Sym::P4, Sym::P8, Sym::None};
 const Sym kSetPaletteFormat[] = {Sym::Rgb565, Sym::Rgba8888, Sym::None};
 const Sym kSetEnvPname[] = {Sym::TextureEnvMode, Sym::CombineRgb, Sym::CombineAlpha,
                             Sym::Src0Rgb, Sym::Src1Rgb, Sym::Src2Rgb, Sym::Src0Alpha,
@@ -1390,7 +1390,7 @@ int texel_bits(Sym format) {
     switch (format) {
     case Sym::Rgba8888: return 32;
     case Sym::Rgb565: case Sym::Rgba4444: case Sym::Rgba5551: case Sym::La88: return 16;
-    case Sym::L8: case Sym::A8: case Sym::P8: return 8;
+    case Sym::L8: case Sym::A8: case Sym::I8: case Sym::P8: return 8;
     case Sym::P4: return 4;
     default: return 0;
     }

@@ -46,6 +46,7 @@ fx_format texture_format(pf::Sym s) {
     case pf::Sym::L8: return FX_L8;
     case pf::Sym::A8: return FX_A8;
     case pf::Sym::La88: return FX_LA88;
+    case pf::Sym::I8: return FX_I8;
     case pf::Sym::P4: return FX_P4;
     case pf::Sym::P8: return FX_P8;
     default: return FX_RGBA8888;

@@ -74,6 +74,11 @@ void upload_level(const pf::Texture &t, int l) {
         internal = format = GL_ALPHA;
         for (uint32_t x : v) b.push_back(static_cast<uint8_t>(x));
         break;
+    case Sym::I8:   // luminance source, intensity storage: I = L
+        internal = GL_INTENSITY8;
+        format = GL_LUMINANCE;
+        for (uint32_t x : v) b.push_back(static_cast<uint8_t>(x));
+        break;
     case Sym::La88:
         internal = format = GL_LUMINANCE_ALPHA;
         for (uint32_t x : v) {

@@ -36,7 +36,7 @@ SAFE6 = [v for v in range(64) if ((v << 2) | (v >> 4)) == round(v * 255 / 63)]
 
 FORMATS = ["rgba8888", "rgb565", "rgba4444", "rgba5551", "l8", "a8", "la88", "p4", "p8"]
 BITS = {"rgba8888": 32, "rgb565": 16, "rgba4444": 16, "rgba5551": 16, "la88": 16,
-        "l8": 8, "a8": 8, "p8": 8, "p4": 4}
+        "l8": 8, "a8": 8, "i8": 8, "p8": 8, "p4": 4}
 
 
 # Colours written as numbers become k/255 (the nearest), so that fixel's 8-bit colours and
@@ -661,7 +661,7 @@ def gen_tex_mipmap():
 # ---- tex_env -----------------------------------------------------------------------------
 ENV_MODES = ["replace", "modulate", "decal", "blend", "add"]
 BASE_TEXTURES = [("A", "a8", None), ("L", "l8", None), ("LA", "la88", None),
-                 ("RGB", "rgb565", None), ("RGBA", "rgba8888", None)]
+                 ("RGB", "rgb565", None), ("RGBA", "rgba8888", None), ("I", "i8", None)]
 
 
 def gen_tex_env():
@@ -670,11 +670,11 @@ def gen_tex_env():
     w, h = grid_size(cols, rows, cell, cell)
     pf = PassFile("tex_env", [
         "tex_env.pass: the fixed texture environments REPLACE MODULATE DECAL BLEND ADD (rows)",
-        "with each base format ALPHA LUMINANCE LUMINANCE_ALPHA RGB RGBA (columns: a8 l8 la88",
-        "rgb565 rgba8888 textures of random texels, 8x8 magnified 4x, NEAREST), on smooth",
-        "primary colours with alpha; env colour (0.2 0.6 0.9 0.4) for BLEND.  GL 1.5 table",
-        "3.22.  DECAL is undefined for A, L and LA in GL 1.5: Mesa (both drivers) and fixel",
-        "pass the fragment colour through, and those cells check that they keep doing so."], w, h)
+        "with each base format ALPHA LUMINANCE LUMINANCE_ALPHA RGB RGBA INTENSITY (columns: a8",
+        "l8 la88 rgb565 rgba8888 i8 textures of random texels, 8x8 magnified 4x, NEAREST), on",
+        "smooth primary colours with alpha; env colour (0.2 0.6 0.9 0.4) for BLEND.  GL 1.5",
+        "table 3.22.  DECAL is undefined for A, L, LA and I in GL 1.5: Mesa (both drivers) and",
+        "fixel pass the fragment colour through, and those cells check that they keep doing so."], w, h)
     texs = []
     for k, (base, fmt, pal) in enumerate(BASE_TEXTURES):
         t = noise_texture("t" + base, fmt, 8, 8, 300 + k, safe=True, palette_fmt=pal)
