@@ -930,6 +930,8 @@ static int get_value(fxgl_context *gl, GLenum pname, fxgl_value *out)
         put_ints(out, 2, r); return 1;
     }
     case GL_LINE_STIPPLE_PATTERN: put_int(out, gl->stipple_pattern); return 1;
+    case GL_ATTRIB_STACK_DEPTH: put_int(out, gl->attrib_depth); return 1;
+    case GL_MAX_ATTRIB_STACK_DEPTH: put_int(out, FXGL_ATTRIB_STACK_DEPTH); return 1;
     case GL_LINE_STIPPLE_REPEAT: put_int(out, gl->stipple_repeat); return 1;
     case GL_FOG_MODE: put_int(out, gl->fog_mode); return 1;
     case GL_FOG_DENSITY: put_fixed(out, 1, &gl->fog_density, 0); return 1;

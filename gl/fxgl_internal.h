@@ -38,6 +38,9 @@ void fxgl_error(fxgl_context *gl, GLenum error);
  * the call since (and moves its error there too when it did not). */
 void fxgl_hold_core_error(fxgl_context *gl);
 int fxgl_core_accepted(fxgl_context *gl);
+/* glPushAttrib's stack depth: GL's minimum (entries on the pool, gl/gl13.c). */
+#define FXGL_ATTRIB_STACK_DEPTH 16
+
 /* glLineStipple (GL 1.x; here so display lists of the ES build play it back). */
 void fxgl_line_stipple(fxgl_context *gl, GLint factor, GLushort pattern);
 /* GL's initial texture environment of every unit into the mirror. */

@@ -580,6 +580,150 @@ void glLineStipple(GLint factor, GLushort pattern)
     fxgl_line_stipple(gl, factor, pattern);
 }
 
+/* ---- the attribute stack (glPushAttrib, glPopAttrib) -------------------------------
+ * An entry, on the pool: the mask, the entry below, the core's groups (fx_save_state)
+ * and the GL layer's mirror of them (attrib_fields, in order). */
+typedef struct attrib_entry {
+    uint32_t mask;
+    uint32_t below;                 /* pool offset + 1 of the entry below, 0 none */
+    uint32_t enabled;               /* the glIsEnabled bits (FXGL_CAP_*) */
+    fx_saved_state core;
+} attrib_entry;
+
+#define MIRROR(groups, f) { (groups), (uint32_t)offsetof(fxgl_context, f), \
+                            (uint32_t)sizeof(((fxgl_context *)0)->f) }
+
+static const struct {
+    uint32_t groups, offset, size;
+} attrib_fields[] = {
+    MIRROR(GL_CURRENT_BIT, color), MIRROR(GL_CURRENT_BIT, normal),
+    MIRROR(GL_CURRENT_BIT, texcoord), MIRROR(GL_CURRENT_BIT, raster),
+    MIRROR(GL_CURRENT_BIT, raster_valid),
+    MIRROR(GL_POINT_BIT, point_size),
+    MIRROR(GL_LINE_BIT, line_width), MIRROR(GL_LINE_BIT, stipple_repeat),
+    MIRROR(GL_LINE_BIT, stipple_pattern),
+    MIRROR(GL_POLYGON_BIT, cull_mode), MIRROR(GL_POLYGON_BIT, front_face),
+    MIRROR(GL_LIGHTING_BIT, shade_model),
+    MIRROR(GL_FOG_BIT, fog_mode), MIRROR(GL_FOG_BIT, fog_density), MIRROR(GL_FOG_BIT, fog_start),
+    MIRROR(GL_FOG_BIT, fog_end), MIRROR(GL_FOG_BIT, fog_color),
+    MIRROR(GL_DEPTH_BUFFER_BIT, depth_func), MIRROR(GL_DEPTH_BUFFER_BIT, depth_mask),
+    MIRROR(GL_DEPTH_BUFFER_BIT, clear_depth),
+    MIRROR(GL_STENCIL_BUFFER_BIT, clear_stencil),
+    MIRROR(GL_VIEWPORT_BIT, viewport), MIRROR(GL_VIEWPORT_BIT, depth_range),
+    MIRROR(GL_TRANSFORM_BIT, matrix_mode),
+    MIRROR(GL_COLOR_BUFFER_BIT, blend_src_rgb), MIRROR(GL_COLOR_BUFFER_BIT, blend_dst_rgb),
+    MIRROR(GL_COLOR_BUFFER_BIT, blend_src_a), MIRROR(GL_COLOR_BUFFER_BIT, blend_dst_a),
+    MIRROR(GL_COLOR_BUFFER_BIT, blend_eq_rgb), MIRROR(GL_COLOR_BUFFER_BIT, blend_eq_a),
+    MIRROR(GL_COLOR_BUFFER_BIT, alpha_func), MIRROR(GL_COLOR_BUFFER_BIT, alpha_ref),
+    MIRROR(GL_COLOR_BUFFER_BIT, logic_op), MIRROR(GL_COLOR_BUFFER_BIT, color_mask),
+    MIRROR(GL_COLOR_BUFFER_BIT, clear_color),
+    MIRROR(GL_TEXTURE_BIT, env_mode), MIRROR(GL_TEXTURE_BIT, env_param),
+    MIRROR(GL_TEXTURE_BIT, env_color), MIRROR(GL_TEXTURE_BIT, bound),
+    MIRROR(GL_TEXTURE_BIT, active_texture),
+    MIRROR(GL_TEXTURE_BIT | GL_ENABLE_BIT, tex2d_enabled),
+    MIRROR(GL_TEXTURE_BIT | GL_ENABLE_BIT, texgen_enabled),
+    MIRROR(GL_SCISSOR_BIT, scissor),
+    MIRROR(GL_LIST_BIT, list_base),
+    MIRROR(GL_PIXEL_MODE_BIT, zoom),
+};
+
+#define CAP(c) (1u << (c))
+/* The glIsEnabled bits each group restores (GL_ENABLE_BIT: all of them). */
+static const struct {
+    uint32_t group, caps;
+} attrib_caps[] = {
+    { GL_DEPTH_BUFFER_BIT, CAP(FXGL_CAP_DEPTH_TEST) },
+    { GL_SCISSOR_BIT, CAP(FXGL_CAP_SCISSOR_TEST) },
+    { GL_POLYGON_BIT, CAP(FXGL_CAP_CULL_FACE) | CAP(FXGL_CAP_POLYGON_OFFSET) },
+    { GL_COLOR_BUFFER_BIT, CAP(FXGL_CAP_ALPHA_TEST) | CAP(FXGL_CAP_BLEND) |
+                           CAP(FXGL_CAP_LOGIC_OP) | CAP(FXGL_CAP_DITHER) },
+    { GL_STENCIL_BUFFER_BIT, CAP(FXGL_CAP_STENCIL_TEST) },
+    { GL_FOG_BIT, CAP(FXGL_CAP_FOG) },
+    { GL_LIGHTING_BIT, CAP(FXGL_CAP_LIGHTING) | CAP(FXGL_CAP_COLOR_MATERIAL) |
+                       (((1u << 8) - 1u) << FXGL_CAP_LIGHT0) },
+    { GL_TRANSFORM_BIT, CAP(FXGL_CAP_CLIP0) | CAP(FXGL_CAP_CLIP1) | CAP(FXGL_CAP_NORMALIZE) |
+                        CAP(FXGL_CAP_RESCALE_NORMAL) },
+    { GL_LINE_BIT, CAP(FXGL_CAP_LINE_STIPPLE) },
+    { GL_ENABLE_BIT, 0xFFFFFFFFu },
+};
+
+static uint32_t mirror_bytes(void)
+{
+    uint32_t k, n = 0;
+    for (k = 0; k < sizeof attrib_fields / sizeof attrib_fields[0]; k++)
+        n += attrib_fields[k].size;
+    return n;
+}
+
+void glPushAttrib(GLbitfield mask)
+{
+    uint32_t bytes = (uint32_t)sizeof(attrib_entry) + mirror_bytes(), k;
+    attrib_entry *e;
+    uint8_t *m;
+    FXGL_CTX(gl);
+    if (gl->prim != FXGL_NO_PRIM) {
+        fxgl_error(gl, GL_INVALID_OPERATION);
+        return;
+    }
+    if (gl->attrib_depth >= FXGL_ATTRIB_STACK_DEPTH) {
+        fxgl_error(gl, GL_STACK_OVERFLOW);
+        return;
+    }
+    /* on the pool: none while a list is being compiled (its top is the list's) */
+    e = (attrib_entry *)fxgl_pool_alloc(gl, bytes);
+    if (!e) {
+        fxgl_error(gl, GL_OUT_OF_MEMORY);
+        return;
+    }
+    fxgl_hold_core_error(gl);
+    fx_save_state(&gl->fx, &e->core);
+    if (!fxgl_core_accepted(gl)) {     /* a core without FX_CFG_ATTRIB */
+        fxgl_pool_release(gl, e, bytes);
+        return;
+    }
+    e->mask = mask;
+    e->below = gl->attrib_top;
+    e->enabled = gl->enabled;
+    m = (uint8_t *)(e + 1);
+    for (k = 0; k < sizeof attrib_fields / sizeof attrib_fields[0]; k++) {
+        memcpy(m, (const uint8_t *)gl + attrib_fields[k].offset, attrib_fields[k].size);
+        m += attrib_fields[k].size;
+    }
+    gl->attrib_top = (uint32_t)((uint8_t *)e - gl->pool) + 1u;
+    gl->attrib_depth++;
+}
+
+void glPopAttrib(void)
+{
+    uint32_t k, caps = 0;
+    attrib_entry *e;
+    const uint8_t *m;
+    FXGL_CTX(gl);
+    if (gl->prim != FXGL_NO_PRIM) {
+        fxgl_error(gl, GL_INVALID_OPERATION);
+        return;
+    }
+    if (gl->attrib_depth == 0) {
+        fxgl_error(gl, GL_STACK_UNDERFLOW);
+        return;
+    }
+    e = (attrib_entry *)(gl->pool + gl->attrib_top - 1u);
+    fx_restore_state(&gl->fx, &e->core, e->mask);
+    m = (const uint8_t *)(e + 1);
+    for (k = 0; k < sizeof attrib_fields / sizeof attrib_fields[0]; k++) {
+        if (attrib_fields[k].groups & e->mask)
+            memcpy((uint8_t *)gl + attrib_fields[k].offset, m, attrib_fields[k].size);
+        m += attrib_fields[k].size;
+    }
+    for (k = 0; k < sizeof attrib_caps / sizeof attrib_caps[0]; k++)
+        if (attrib_caps[k].group & e->mask)
+            caps |= attrib_caps[k].caps;
+    gl->enabled = (gl->enabled & ~caps) | (e->enabled & caps);
+    gl->attrib_top = e->below;
+    gl->attrib_depth--;
+    fxgl_pool_release(gl, e, (uint32_t)sizeof(attrib_entry) + mirror_bytes());
+}
+
 /* ---- GL 1.3 calls fixel does not implement: GL_INVALID_OPERATION (docs/gl.md) -------- */
 static void not_implemented(void)
 {
@@ -587,8 +731,6 @@ static void not_implemented(void)
     fxgl_error(gl, GL_INVALID_OPERATION);
 }
 
-void glPushAttrib(GLbitfield mask) { (void)mask; not_implemented(); }
-void glPopAttrib(void) { not_implemented(); }
 void glPolygonStipple(const GLubyte *mask) { (void)mask; not_implemented(); }
 void glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym, const GLubyte *b)
 {

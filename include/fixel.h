@@ -80,6 +80,10 @@
  *                       3.8 KB at -Os (prim.c 2.3 KB, the line paths of vertex.c, clip.c
  *                       and band.c); the size profile of `make embedded` builds with 0
  *                       (docs/embedded.md)
+ *   FX_CFG_ATTRIB 1|0   attribute groups saved and restored (fx_save_state,
+ *                       fx_restore_state: glPushAttrib, glPopAttrib).  0: both set
+ *                       FX_INVALID_OPERATION.  Flash on Cortex-M4: 1.2 KB at -Os (attrib.c);
+ *                       the size profile of `make embedded` builds with 0
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:
@@ -113,6 +117,9 @@
 #endif
 #ifndef FX_CFG_LINES
 #define FX_CFG_LINES 1
+#endif
+#ifndef FX_CFG_ATTRIB
+#define FX_CFG_ATTRIB 1
 #endif
 #ifndef FX_CFG_FAST_SPANS
 #ifdef __OPTIMIZE_SIZE__
@@ -761,6 +768,53 @@ void fx_line_width(fx_context *ctx, fx_fixed width);
 /* glLineStipple: factor held to 1..256, the 16-bit pattern read from bit 0 on; default
  * 1, 0xFFFF.  Applies while FX_LINE_STIPPLE is enabled. */
 void fx_line_stipple(fx_context *ctx, int32_t factor, uint16_t pattern);
+
+/* ---- attribute groups (glPushAttrib, glPopAttrib) -------------------------------
+ * The state of each group (GL 1.5 table 6.x's attribute column), saved into caller
+ * memory and restored from it: the group bits are GL's GL_*_BIT values, and
+ * FX_COLOR_BUFFER_BIT, FX_DEPTH_BUFFER_BIT, FX_STENCIL_BUFFER_BIT, FX_ACCUM_BUFFER_BIT
+ * (above) are groups too.  What fixel keeps of each: CURRENT the current colour,
+ * texture coordinates and normal; POINT the point size; LINE width, stipple and its
+ * enable; POLYGON culling, front face, polygon offset and their enables; LIGHTING shade
+ * model, lights, materials, light model, COLOR_MATERIAL and the lighting enables; FOG
+ * the fog state and enable; DEPTH_BUFFER function, mask, clear value and test enable;
+ * ACCUM_BUFFER the clear value; STENCIL_BUFFER both faces' state, clear value and
+ * enable; VIEWPORT viewport and depth range; TRANSFORM matrix mode, user clip planes
+ * and their enables, NORMALIZE, RESCALE_NORMAL; ENABLE every enable; COLOR_BUFFER
+ * alpha test, blending, logic op, colour mask, clear colour, draw buffer and their
+ * enables; TEXTURE every unit's texture, environment, texgen and enables, and the
+ * active unit; SCISSOR the box and its enable.  Matrices, buffers and arrays are in
+ * no group. */
+#define FX_CURRENT_BIT 0x00001u
+#define FX_POINT_BIT 0x00002u
+#define FX_LINE_BIT 0x00004u
+#define FX_POLYGON_BIT 0x00008u
+#define FX_LIGHTING_BIT 0x00040u
+#define FX_FOG_BIT 0x00080u
+#define FX_VIEWPORT_BIT 0x00800u
+#define FX_TRANSFORM_BIT 0x01000u
+#define FX_ENABLE_BIT 0x02000u
+#define FX_TEXTURE_BIT 0x40000u
+#define FX_SCISSOR_BIT 0x80000u
+
+/* The saved state: plain data, private like fx_context's (pass fx_restore_state only
+ * what fx_save_state wrote, from a context of the same build). */
+typedef struct fx_saved_state {
+    fx_state state;
+    fx_lighting lighting;
+    fx_texgen texgen[FX_TEXTURE_UNITS];
+    fx_fixed clip_plane[FX_USER_CLIP_PLANES][4];
+    fx_fixed current_texcoord[FX_TEXTURE_UNITS][4];
+    uint8_t current_rgba[4];
+    uint8_t clip_enables, active_texture, matrix_mode;
+} fx_saved_state;
+
+/* Copies every group's state into *out (NULL: FX_INVALID_VALUE; FX_CFG_ATTRIB). */
+void fx_save_state(fx_context *ctx, fx_saved_state *out);
+/* Restores the groups of `groups` from *saved, the others untouched (NULL:
+ * FX_INVALID_VALUE).  A bit that names no group is ignored, as glPopAttrib ignores
+ * groups fixel has no state for. */
+void fx_restore_state(fx_context *ctx, const fx_saved_state *saved, uint32_t groups);
 
 /* Sorts `triangles` triangles of an FX_UNSIGNED_SHORT index list (3 per triangle) back
  * to front for transparency: by the eye-space depth of their centroids under the

@@ -31,6 +31,8 @@ FEATURES = [
     ("band (tiled) rendering", ["band.c"], "FX_CFG_BAND"),
     ("lighting, normals, sphere maps (FX_CFG_LIGHTING: 0 in the size profile, on in -speed)",
      ["light.c"], None),
+    ("points and lines (FX_CFG_LINES: 0 in the size profile, on in -speed)", ["prim.c"], None),
+    ("attribute groups saved and restored (glPushAttrib)", ["attrib.c"], None),
 ]
 PREFIX = {"rv32imc": "riscv64-unknown-elf-", "armhf": "arm-linux-gnueabihf-",
           "aarch64": "aarch64-linux-gnu-"}

@@ -162,6 +162,9 @@ typedef struct fxgl_context {
     fx_fixed raster[4];
     uint8_t raster_valid;
     fx_fixed zoom[2];
+    /* the attribute stack (glPushAttrib): entries on the pool, the top's offset + 1 */
+    uint32_t attrib_top;
+    uint8_t attrib_depth;
     fxgl_flush_fn flush;
     void *flush_user;
 } fxgl_context;

@@ -1,5 +1,5 @@
 /* The core built with FX_CFG_STENCIL, FX_CFG_FOG, FX_CFG_ACCUM, FX_CFG_BAND,
- * FX_CFG_TEXTURE, FX_CFG_BLEND, FX_CFG_LIGHTING and FX_CFG_LINES at 0:
+ * FX_CFG_TEXTURE, FX_CFG_BLEND, FX_CFG_LIGHTING, FX_CFG_LINES and FX_CFG_ATTRIB at 0:
  * the left-out calls report FX_INVALID_OPERATION (or an invalid enum for their
  * capabilities), change nothing, and the rest still draws. */
 #include <string.h>
@@ -87,6 +87,15 @@ int main(void)
         fx_enable(&ctx, FX_LINE_STIPPLE);
         CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
         CHECK(memcmp(&before, &ctx.state, sizeof before) == 0);
+    }
+    {
+        static fx_saved_state saved;
+        memset(&saved, 0x5A, sizeof saved);
+        fx_save_state(&ctx, &saved);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+        CHECK_EQ(saved.current_rgba[0], 0x5A);
+        fx_restore_state(&ctx, &saved, FX_ENABLE_BIT);
+        CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
     }
     /* the rest draws */
     memset(v, 0, sizeof v);

@@ -107,8 +107,6 @@ static void errors_and_get(void)
     }
     glEnd();
     CHECK(glGetError() == GL_INVALID_OPERATION);
-    glPushAttrib(GL_ALL_ATTRIB_BITS);   /* listed as not implemented */
-    CHECK(glGetError() == GL_INVALID_OPERATION);
     glInitNames();
     CHECK(glGetError() == GL_INVALID_OPERATION);
     {
@@ -338,6 +336,103 @@ static void long_lines(void)
             printf("FAIL long_lines: mode 0x%x differs from its segments\n", modes[m]);
         failures += memcmp(px, px2, sizeof px) != 0;
     }
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
+/* glPushAttrib / glPopAttrib: the groups in the mask come back, the others keep their
+ * changes; the same scene drawn before and after a push, changes and a pop is the same
+ * image; the stack's limits. */
+static void scene_for_attrib(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(-0.9f, -0.9f, 0.5f);
+    glVertex3f(0.9f, -0.5f, -0.5f);
+    glVertex3f(0.0f, 0.9f, 0.0f);
+    glEnd();
+    glFinish();
+}
+
+static void attrib_stack(void)
+{
+    GLint v[4];
+    GLfloat f[4];
+    int i;
+    OSMesaContext c = make(OSMESA_RGBA, 16, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 16, 0, 0, px2, GL_UNSIGNED_BYTE);
+    OSMesaMakeCurrent(c, px, GL_UNSIGNED_BYTE, W, H);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(1.0f, 0.5f, 0.25f, 0.5f);
+    glClearColor(0.0f, 0.0f, 0.25f, 1.0f);
+    scene_for_attrib();
+    OSMesaMakeCurrent(c2, px2, GL_UNSIGNED_BYTE, W, H);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(1.0f, 0.5f, 0.25f, 0.5f);
+    glClearColor(0.0f, 0.0f, 0.25f, 1.0f);
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glGetIntegerv(GL_ATTRIB_STACK_DEPTH, v);
+    CHECK(v[0] == 1);
+    glDisable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_NEVER);
+    glColor4f(0.0f, 1.0f, 0.0f, 1.0f);
+    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    glViewport(0, 0, 4, 4);
+    glShadeModel(GL_FLAT);
+    glLineWidth(5.0f);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glPopAttrib();
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK(glIsEnabled(GL_BLEND) == GL_TRUE && glIsEnabled(GL_DEPTH_TEST) == GL_FALSE);
+    glGetIntegerv(GL_BLEND_DST, v);
+    CHECK(v[0] == GL_ONE_MINUS_SRC_ALPHA);
+    glGetIntegerv(GL_DEPTH_FUNC, v);
+    CHECK(v[0] == GL_LESS);
+    glGetIntegerv(GL_VIEWPORT, v);
+    CHECK(v[2] == W && v[3] == H);
+    glGetFloatv(GL_CURRENT_COLOR, f);
+    CHECK(f[0] == 1.0f && f[1] == 0.5f && f[3] == 0.5f);
+    glGetFloatv(GL_LINE_WIDTH, f);
+    CHECK(f[0] == 1.0f);
+    glGetIntegerv(GL_SHADE_MODEL, v);
+    CHECK(v[0] == GL_SMOOTH);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, v);
+    CHECK(v[0] == GL_MODULATE);
+    scene_for_attrib();
+    if (memcmp(px, px2, sizeof px) != 0)
+        printf("FAIL attrib_stack: the scene after glPopAttrib differs\n");
+    failures += memcmp(px, px2, sizeof px) != 0;
+    /* only the groups pushed come back */
+    glPushAttrib(GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(GL_GREATER);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glPopAttrib();
+    glGetIntegerv(GL_DEPTH_FUNC, v);
+    CHECK(v[0] == GL_LESS && glIsEnabled(GL_DEPTH_TEST) == GL_FALSE);
+    CHECK(glIsEnabled(GL_CULL_FACE) == GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    /* limits */
+    glPopAttrib();
+    CHECK(glGetError() == GL_STACK_UNDERFLOW);
+    for (i = 0; i < 16; i++)
+        glPushAttrib(GL_CURRENT_BIT);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glPushAttrib(GL_CURRENT_BIT);
+    CHECK(glGetError() == GL_STACK_OVERFLOW);
+    glGetIntegerv(GL_MAX_ATTRIB_STACK_DEPTH, v);
+    CHECK(v[0] == 16);
+    for (i = 0; i < 16; i++)
+        glPopAttrib();
+    CHECK(glGetError() == GL_NO_ERROR);
+    glBegin(GL_TRIANGLES);
+    glPushAttrib(GL_CURRENT_BIT);
+    glEnd();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
     OSMesaDestroyContext(c);
     OSMesaDestroyContext(c2);
 }
@@ -676,6 +771,7 @@ int main(void)
     pool_limits();
     batches();
     long_lines();
+    attrib_stack();
     lists();
     osmesa_formats();
     bad_input();
@@ -685,6 +781,6 @@ int main(void)
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, long lines, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
+    printf("test_gl_api: errors, glGet, textures, pool, batches, long lines, attribute stack, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
     return 0;
 }
