@@ -682,8 +682,9 @@ typedef struct fx_memory_plan {
 
 /* Fills *plan for a width x band_rows band (depth 0, 16 or 24 bits; 0..8 stencil planes;
  * accum 0 or 1) and an arena for `flat` flat-shaded, `smooth` smooth-shaded and
- * `textured` textured or fogged triangles (after clipping), `states` state changes and
- * `ops` clears and accumulation operations.  FX_INVALID_VALUE for sizes out of range. */
+ * `textured` textured or fogged triangles (after clipping; count each point and line
+ * as a textured triangle: its record is no larger), `states` state changes and `ops`
+ * clears and accumulation operations.  FX_INVALID_VALUE for sizes out of range. */
 fx_error fx_band_memory(fx_memory_plan *plan, fx_format color, uint16_t width, uint16_t band_rows,
                         uint8_t depth_bits, uint8_t stencil_planes, uint8_t accum,
                         uint32_t flat, uint32_t smooth, uint32_t textured, uint32_t states,

@@ -19,8 +19,8 @@
  *   FXGL_CFG_FLOAT 1|0        the GL_FLOAT and GL_DOUBLE array types in es_draw.c
  *                             (default 1; 0 for integer-only targets, where gl13.c is
  *                             left out and those types are GL_INVALID_ENUM)
- * The defaults make a 39592 B context on x86-64; the Cortex-M4 program of gl-test
- * (8 textures, 4 lists, 48-vertex batches) has a 12568 B one.
+ * The defaults make a 39968 B context on x86-64; the Cortex-M4 program of gl-test
+ * (8 textures, 4 lists, 48-vertex batches) has a 12944 B one.
  */
 #ifndef FIXEL_GL_FXGL_H
 #define FIXEL_GL_FXGL_H

@@ -361,6 +361,19 @@ static void test_state(void)
     EXPECT("S9", fx_front_face(&ctx, FX_FRONT), FX_INVALID_ENUM);
     OK("S10", fx_dirty_rect(&ctx, NULL));
     OK("S10", fx_dirty_rect(&ctx, &r));
+    EXPECT("S11", fx_point_size(&ctx, 0), FX_INVALID_VALUE);
+    EXPECT("S11", fx_line_width(&ctx, -FX_ONE), FX_INVALID_VALUE);
+    OK("S11", fx_point_size(&ctx, FX_FIXED(1000)));                  /* held to 64 */
+    CHECK_EQ(ctx.state.point_size, FX_MAX_POINT_SIZE);
+    OK("S12", fx_line_stipple(&ctx, -5, 0x00FF));                    /* factor held to 1 */
+    CHECK_EQ(ctx.state.stipple_factor, 1);
+    EXPECT("S13", fx_save_state(&ctx, NULL), FX_INVALID_VALUE);
+    EXPECT("S13", fx_restore_state(&ctx, NULL, FX_ENABLE_BIT), FX_INVALID_VALUE);
+    {
+        static fx_saved_state saved;
+        OK("S13", fx_save_state(&ctx, &saved));
+        OK("S13", fx_restore_state(&ctx, &saved, 0x00100000u));   /* no group: ignored */
+    }
 }
 
 /* ---- fragment operations ----------------------------------------------------------------- */
@@ -705,6 +718,7 @@ static void test_geometry(void)
     EXPECT("G6", fx_draw_arrays(&ctx, FX_TRIANGLES, 0, 3), FX_INVALID_VALUE);   /* no array */
     fx_vertex_array(&ctx, 2, FX_FIXED_TYPE, 0, 4, FX_ONE, pos);
     EXPECT("G5", fx_draw_arrays(&ctx, FX_LINEAR, 0, 3), FX_INVALID_ENUM);
+    EXPECT("G5", fx_draw_arrays(&ctx, (fx_enum)(FX_LINE_LOOP + 1), 0, 3), FX_INVALID_ENUM);
     EXPECT("G6", fx_draw_arrays(&ctx, FX_TRIANGLES, 2, 3), FX_INVALID_VALUE);
     EXPECT("G6", fx_draw_arrays(&ctx, FX_TRIANGLES, 0xFFFFFFFFu, 2), FX_INVALID_VALUE);
     fx_color_array(&ctx, 4, FX_UNSIGNED_BYTE, 0, 2, rgba);           /* limit: 2 elements */
