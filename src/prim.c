@@ -300,11 +300,12 @@ void fx_raster_point(const fx_raster *r, const fx_vtx *v)
     fx_box_dirty(r, box);
 }
 
-/* GL rounds sizes to whole pixels; held to [1, limit]. */
+/* GL rounds sizes to whole pixels; held to [1, limit] (v > 0; in 64 bits, as v + 1/2
+ * overflows int32 near its top). */
 static uint8_t fx_whole_pixels(fx_fixed v, int32_t limit)
 {
-    int32_t n = (int32_t)((v + FX_ONE / 2) >> 16);
-    return (uint8_t)(n < 1 ? 1 : (n > limit ? limit : n));
+    int64_t n = ((int64_t)v + FX_ONE / 2) >> 16;
+    return (uint8_t)(n > limit ? limit : (n < 1 ? 1 : n));
 }
 
 void fx_point_size(fx_context *ctx, fx_fixed size)

@@ -318,6 +318,8 @@ static void test_errors(fx_context *ctx)
     CHECK_EQ(ctx->state.point_size, 3);
     fx_line_width(ctx, FX_FIXED(1000));
     CHECK_EQ(ctx->state.line_width, FX_MAX_LINE_WIDTH);
+    fx_point_size(ctx, INT32_MAX);           /* rounding must not overflow (fuzz finding) */
+    CHECK_EQ(ctx->state.point_size, FX_MAX_POINT_SIZE);
     fx_line_stipple(ctx, 0, 0x1234);
     CHECK_EQ(ctx->state.stipple_factor, 1);
     fx_line_stipple(ctx, 9999, 0x1234);
