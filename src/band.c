@@ -216,10 +216,9 @@ void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32
                     int32_t half)
 {
     fx_rec_prim p;
-    uint32_t n = b != NULL ? 2u : 1u;
-    uint32_t bytes = (uint32_t)(sizeof p - (2u - n) * sizeof p.v[0]);
+    size_t bytes = sizeof p - (b != NULL ? 0u : sizeof p.v[0]);   /* a point: one vertex */
     uint8_t flags = (uint8_t)((b != NULL ? FX_REC_LINE : 0u) | (r->with_viewport ? FX_REC_VIEWPORT : 0u));
-    uint8_t *out = fx_rec_alloc(r->rec, FX_REC_PRIM, flags, bytes);
+    uint8_t *out = fx_rec_alloc(r->rec, FX_REC_PRIM, flags, (uint32_t)bytes);
     int32_t lo = fx_vtx_snap(a->y), hi = lo;
     if (out == NULL)
         return;
