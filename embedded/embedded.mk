@@ -64,9 +64,10 @@ EMB_FLASH_BUDGET  ?= 43008
 # EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
 # The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
 # has no room for), points and lines (FX_CFG_LINES 0) and the attribute groups
-# (FX_CFG_ATTRIB 0); the speed profile keeps them.
+# (FX_CFG_ATTRIB 0); the speed profile keeps lighting, points and lines, and leaves the
+# attribute groups out too (glPushAttrib is GL 1.x, which no firmware builds: gl13.c).
 EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0 -DFX_CFG_LINES=0 -DFX_CFG_ATTRIB=0
-EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1
+EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1 -DFX_CFG_ATTRIB=0
 EMB_CORE_OPT_mcu   := $(EMB_PROFILE_size) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_speed := $(EMB_PROFILE_speed) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_linux := -O2 -ffunction-sections -fdata-sections

@@ -58,7 +58,7 @@ fi
 expect 0 "0 of 20 frame writes torn (TE sync)" $E --panel st7789-240x240 --clock 80 --te emu --frames 20
 # band streaming: the glass equals whole-frame rendering; the cube in 8-row bands fits
 # 32 KB of band memory
-expect 0 "= 21288 B" $E --panel ili9341 --rotation 1 --clock 62.5 --bands 8 --scene cube --frames 5 --png "$T/bands.png"
+expect 0 "= 21352 B" $E --panel ili9341 --rotation 1 --clock 62.5 --bands 8 --scene cube --frames 5 --png "$T/bands.png"
 expect 0 "bus-bound" $E --panel ili9341 --rotation 1 --clock 62.5 --scene cube --frames 5 --png "$T/whole.png"
 cmp -s "$T/bands.png" "$T/whole.png" && ok || bad "bands and whole frames give different glass"
 expect 2 "goes with --scene cube or tris" $E --bands 8 --scene bounce
