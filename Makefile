@@ -105,7 +105,8 @@ $(DEP_FILES):
 
 # The core with the optional features left out (FX_CFG_* = 0, include/fixel.h).
 CFG_OFF = -DFX_CFG_STENCIL=0 -DFX_CFG_FOG=0 -DFX_CFG_ACCUM=0 -DFX_CFG_BAND=0 \
-          -DFX_CFG_TEXTURE=0 -DFX_CFG_BLEND=0 -DFX_CFG_LIGHTING=0
+          -DFX_CFG_TEXTURE=0 -DFX_CFG_BLEND=0 -DFX_CFG_LIGHTING=0 -DFX_CFG_LINES=0 \
+          -DFX_CFG_ATTRIB=0
 $(OUT)/unit-cfg/test_features_off: tests/cfg/test_features_off.c $(CORE_SRC) $(wildcard src/*.h) $(wildcard include/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CORE_WARN) $(CFG_OFF) -O1 -g -Iinclude -Isrc $(SAN) tests/cfg/test_features_off.c $(CORE_SRC) -o $@
@@ -125,7 +126,8 @@ deps:
 # qemu against the host.  `make test` stays the full proof.
 CHECK_PASSES := tests/passes/basic.pass tests/passes/depth.pass tests/passes/fill_rule.pass \
                 tests/passes/tex_perspective.pass tests/passes/spans_rgb565be_d16.pass \
-                tests/passes/panel_320x240.pass tests/passes/mp_mirror.pass
+                tests/passes/panel_320x240.pass tests/passes/mp_mirror.pass \
+                tests/passes/prim_lines.pass
 check: check-core unit check-corpus check-qemu
 
 check-corpus: $(TOOLS_BIN)

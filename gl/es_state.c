@@ -59,11 +59,15 @@ static void set_gl_defaults(fxgl_context *gl)
         gl->env_mode[u] = GL_MODULATE;
         gl->texcoord[u][3] = FX_ONE;
     }
+    fxgl_env_defaults(gl);
     gl->color[0] = gl->color[1] = gl->color[2] = gl->color[3] = FX_ONE;
     gl->normal[2] = FX_ONE;
     gl->raster[3] = FX_ONE;
     gl->raster_valid = 1;
     gl->zoom[0] = gl->zoom[1] = FX_ONE;
+    gl->point_size = gl->line_width = FX_ONE;
+    gl->stipple_repeat = 1;
+    gl->stipple_pattern = 0xFFFFu;
 }
 
 void fxgl_init(fxgl_context *gl, void *pool, uint32_t pool_bytes)
@@ -151,6 +155,22 @@ static GLenum gl_error_of(fx_error e)
     case FX_OUT_OF_MEMORY: return GL_OUT_OF_MEMORY;
     default: return GL_INVALID_OPERATION;
     }
+}
+
+void fxgl_hold_core_error(fxgl_context *gl)
+{
+    fx_error e = fx_get_error(&gl->fx);
+    if (e != FX_NO_ERROR)
+        fxgl_error(gl, gl_error_of(e));
+}
+
+int fxgl_core_accepted(fxgl_context *gl)
+{
+    fx_error e = fx_get_error(&gl->fx);
+    if (e == FX_NO_ERROR)
+        return 1;
+    fxgl_error(gl, gl_error_of(e));
+    return 0;
 }
 
 GLenum glGetError(void)
@@ -255,6 +275,9 @@ static const cap_entry cap_table[] = {
     { GL_NORMALIZE, FX_NORMALIZE, FXGL_CAP_NORMALIZE },
     { GL_RESCALE_NORMAL, FX_RESCALE_NORMAL, FXGL_CAP_RESCALE_NORMAL },
     { GL_DITHER, 0, FXGL_CAP_DITHER },   /* accepted: OSMesa does not dither either */
+#if FX_CFG_LINES
+    { GL_LINE_STIPPLE, FX_LINE_STIPPLE, FXGL_CAP_LINE_STIPPLE },
+#endif
 };
 
 static const cap_entry *find_cap(GLenum cap)
@@ -309,7 +332,7 @@ static void set_cap(fxgl_context *gl, GLenum cap, int on)
     if (!e) {
         /* GL 1.3 capabilities fixel has no rasterisation for (docs/gl.md) */
         if (cap == GL_POLYGON_STIPPLE || cap == GL_TEXTURE_1D || cap == GL_POLYGON_SMOOTH ||
-            cap == GL_LINE_STIPPLE || cap == GL_POINT_SMOOTH || cap == GL_LINE_SMOOTH ||
+            cap == GL_POINT_SMOOTH || cap == GL_LINE_SMOOTH ||
             (cap >= GL_CLIP_PLANE2 && cap <= GL_CLIP_PLANE5))
             fxgl_error(gl, on ? GL_INVALID_OPERATION : GL_NO_ERROR);
         else
@@ -400,7 +423,11 @@ void glDisableClientState(GLenum array)
 /* ---- framebuffer state --------------------------------------------------------- */
 void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 {
+    int32_t a[4];
     FXGL_CTX(gl);
+    a[0] = x; a[1] = y; a[2] = width; a[3] = height;
+    if (fxgl_record(gl, FXGL_OP_VIEWPORT, 4, a))
+        return;
     if (width < 0 || height < 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
@@ -412,7 +439,11 @@ void glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 
 void glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 {
+    int32_t a[4];
     FXGL_CTX(gl);
+    a[0] = x; a[1] = y; a[2] = width; a[3] = height;
+    if (fxgl_record(gl, FXGL_OP_SCISSOR, 4, a))
+        return;
     if (width < 0 || height < 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
@@ -437,7 +468,11 @@ void glDepthRangex(GLclampx near_val, GLclampx far_val)
 
 void glClearColorx(GLclampx r, GLclampx g, GLclampx b, GLclampx a)
 {
+    int32_t c[4];
     FXGL_CTX(gl);
+    c[0] = r; c[1] = g; c[2] = b; c[3] = a;
+    if (fxgl_record(gl, FXGL_OP_CLEAR_COLOR, 4, c))
+        return;
     gl->clear_color[0] = clamp_unit(r); gl->clear_color[1] = clamp_unit(g);
     gl->clear_color[2] = clamp_unit(b); gl->clear_color[3] = clamp_unit(a);
     fx_clear_color(&gl->fx, r, g, b, a);
@@ -462,6 +497,8 @@ void glClearStencil(GLint s)
 void glClear(GLbitfield mask)
 {
     FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_CLEAR, 1, (const int32_t *)&mask))
+        return;
     if (gl->prim != FXGL_NO_PRIM) {
         fxgl_error(gl, GL_INVALID_OPERATION);
         return;
@@ -687,16 +724,51 @@ void glPolygonOffsetx(GLfixed factor, GLfixed units)
     fx_polygon_offset(&gl->fx, factor, units);
 }
 
+/* The core rounds sizes to whole pixels up to FX_MAX_POINT_SIZE / FX_MAX_LINE_WIDTH;
+ * glGet returns them as given, as GL does. */
 void glLineWidthx(GLfixed width)
 {
     FXGL_CTX(gl);
-    if (width <= 0)
+    if (fxgl_record(gl, FXGL_OP_LINE_WIDTH, 1, &width))
+        return;
+    if (width <= 0) {
         fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    fxgl_hold_core_error(gl);
+    fx_line_width(&gl->fx, width);
+    if (fxgl_core_accepted(gl))   /* not without FX_CFG_LINES */
+        gl->line_width = width;
 }
 
 void glPointSizex(GLfixed size)
 {
-    glLineWidthx(size);
+    FXGL_CTX(gl);
+    if (fxgl_record(gl, FXGL_OP_POINT_SIZE, 1, &size))
+        return;
+    if (size <= 0) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    fxgl_hold_core_error(gl);
+    fx_point_size(&gl->fx, size);
+    if (fxgl_core_accepted(gl))
+        gl->point_size = size;
+}
+
+/* The core holds the factor to 1..256, as GL clamps it. */
+void fxgl_line_stipple(fxgl_context *gl, GLint factor, GLushort pattern)
+{
+    int32_t a[2];
+    a[0] = factor; a[1] = pattern;
+    if (fxgl_record(gl, FXGL_OP_LINE_STIPPLE, 2, a))
+        return;
+    fxgl_hold_core_error(gl);
+    fx_line_stipple(&gl->fx, factor, pattern);
+    if (!fxgl_core_accepted(gl))
+        return;
+    gl->stipple_repeat = factor < 1 ? 1 : (factor > 256 ? 256 : factor);
+    gl->stipple_pattern = pattern;
 }
 
 /* No multisample buffer: the coverage value is accepted and has no effect (GL 1.3
@@ -706,7 +778,7 @@ void glSampleCoveragex(GLclampx value, GLboolean invert)
     (void)value; (void)invert;
 }
 
-/* Point parameters: fixel draws no points (docs/gl.md section 7). */
+/* Point parameters: fixel has no point attenuation or fade (docs/gl.md section 7). */
 void glPointParameterx(GLenum pname, GLfixed param)
 {
     FXGL_CTX(gl);
@@ -851,6 +923,16 @@ static int get_value(fxgl_context *gl, GLenum pname, fxgl_value *out)
     case GL_ALPHA_TEST_FUNC: put_int(out, gl->alpha_func); return 1;
     case GL_ALPHA_TEST_REF: put_fixed(out, 1, &gl->alpha_ref, 1); return 1;
     case GL_LOGIC_OP_MODE: put_int(out, gl->logic_op); return 1;
+    case GL_POINT_SIZE: put_fixed(out, 1, &gl->point_size, 0); return 1;
+    case GL_LINE_WIDTH: put_fixed(out, 1, &gl->line_width, 0); return 1;
+    case GL_ALIASED_POINT_SIZE_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: {
+        int32_t r[2] = { 1, pname == GL_ALIASED_POINT_SIZE_RANGE ? FX_MAX_POINT_SIZE : FX_MAX_LINE_WIDTH };
+        put_ints(out, 2, r); return 1;
+    }
+    case GL_LINE_STIPPLE_PATTERN: put_int(out, gl->stipple_pattern); return 1;
+    case GL_ATTRIB_STACK_DEPTH: put_int(out, gl->attrib_depth); return 1;
+    case GL_MAX_ATTRIB_STACK_DEPTH: put_int(out, FXGL_ATTRIB_STACK_DEPTH); return 1;
+    case GL_LINE_STIPPLE_REPEAT: put_int(out, gl->stipple_repeat); return 1;
     case GL_FOG_MODE: put_int(out, gl->fog_mode); return 1;
     case GL_FOG_DENSITY: put_fixed(out, 1, &gl->fog_density, 0); return 1;
     case GL_FOG_START: put_fixed(out, 1, &gl->fog_start, 0); return 1;

@@ -72,6 +72,18 @@
  *                       its layout does not depend on the option.  Flash of light.c on
  *                       Cortex-M4: 6.3 KB at -Os, 7.4 KB at -O2; the size profile of
  *                       `make embedded` builds with 0 (docs/lighting.md)
+ *   FX_CFG_LINES 1|0    points and lines (FX_POINTS, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP;
+ *                       fx_point_size, fx_line_width, fx_line_stipple, src/prim.c).  0:
+ *                       those modes are invalid enums for the draw calls, FX_LINE_STIPPLE
+ *                       is an invalid enum and the three calls set FX_INVALID_OPERATION;
+ *                       the context keeps their state either way.  Flash on Cortex-M4:
+ *                       3.8 KB at -Os (prim.c 2.3 KB, the line paths of vertex.c, clip.c
+ *                       and band.c); the size profile of `make embedded` builds with 0
+ *                       (docs/embedded.md)
+ *   FX_CFG_ATTRIB 1|0   attribute groups saved and restored (fx_save_state,
+ *                       fx_restore_state: glPushAttrib, glPopAttrib).  0: both set
+ *                       FX_INVALID_OPERATION.  Flash on Cortex-M4: 1.2 KB at -Os (attrib.c);
+ *                       the size profile of `make embedded` builds with 0
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:
@@ -105,6 +117,12 @@
 #ifndef FX_CFG_LIGHTING
 #define FX_CFG_LIGHTING 1
 #endif
+#ifndef FX_CFG_LINES
+#define FX_CFG_LINES 1
+#endif
+#ifndef FX_CFG_ATTRIB
+#define FX_CFG_ATTRIB 1
+#endif
 #ifndef FX_CFG_FAST_SPANS
 #ifdef __OPTIMIZE_SIZE__
 #define FX_CFG_FAST_SPANS 1
@@ -134,6 +152,8 @@ typedef int32_t fx_fixed;            /* S15.16 */
 #define FX_TEXTURE_UNITS 2
 #define FX_USER_CLIP_PLANES 2        /* GL asks 6, OpenGL ES 1.1 one: mirrors need one */
 #define FX_MAX_LIGHTS 8              /* GL's minimum */
+#define FX_MAX_POINT_SIZE 64         /* points and lines: sizes and widths in pixels */
+#define FX_MAX_LINE_WIDTH 64
 
 /* ---- errors ---------------------------------------------------------------------- */
 typedef enum fx_error {
@@ -168,7 +188,8 @@ typedef enum fx_format {
     FX_A8 = 67,         /* alpha byte: (0, 0, 0, A) */
     FX_LA88 = 68,       /* bytes L, A */
     FX_P4 = 69,         /* 4-bit palette indices, two per byte, first texel in the high nibble */
-    FX_P8 = 70          /* 8-bit palette indices */
+    FX_P8 = 70,         /* 8-bit palette indices */
+    FX_I8 = 71          /* intensity byte: (I, I, I, I), GL's INTENSITY base format */
 } fx_format;
 
 /* A caller-owned image: rows of `stride` bytes, top row first.  Stencil planes are stored
@@ -240,7 +261,7 @@ typedef enum fx_enum {
     /* capabilities for fx_enable / fx_disable */
     FX_DEPTH_TEST = 0x300, FX_SCISSOR_TEST, FX_CULL_FACE, FX_POLYGON_OFFSET_FILL,
     FX_ALPHA_TEST, FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP,
-    FX_CLIP_PLANE0, FX_CLIP_PLANE1,
+    FX_CLIP_PLANE0, FX_CLIP_PLANE1, FX_LINE_STIPPLE,
     /* comparison functions */
     FX_NEVER = 0x400, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER, FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS,
     /* shading */
@@ -249,6 +270,7 @@ typedef enum fx_enum {
     FX_MODELVIEW = 0x600, FX_PROJECTION, FX_TEXTURE,
     /* primitives */
     FX_TRIANGLES = 0x700, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN,
+    FX_POINTS = 0x710, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP,   /* FX_CFG_LINES */
     /* array and index types */
     FX_FIXED_TYPE = 0x800,  /* fx_fixed */
     FX_SHORT,               /* int16_t, multiplied by the array's scale */
@@ -404,6 +426,10 @@ typedef struct fx_state {
     /* accumulation buffer */
     int16_t clear_accum[4];             /* trunc(clamp(c, -1, 1) * 32767) */
     uint8_t accum_saturate;
+    /* points and lines: sizes in whole pixels (rounded as GL 1.5 3.3 and 3.4.2 say) */
+    uint8_t point_size, line_width;     /* 1..FX_MAX_POINT_SIZE, 1..FX_MAX_LINE_WIDTH */
+    uint16_t stipple_factor;            /* 1..256 */
+    uint16_t stipple_pattern;           /* bit k: stipple counter / factor = k (mod 16) draws */
 } fx_state;
 
 typedef struct fx_texgen {
@@ -658,8 +684,9 @@ typedef struct fx_memory_plan {
 
 /* Fills *plan for a width x band_rows band (depth 0, 16 or 24 bits; 0..8 stencil planes;
  * accum 0 or 1) and an arena for `flat` flat-shaded, `smooth` smooth-shaded and
- * `textured` textured or fogged triangles (after clipping), `states` state changes and
- * `ops` clears and accumulation operations.  FX_INVALID_VALUE for sizes out of range. */
+ * `textured` textured or fogged triangles (after clipping; count each point and line
+ * as a textured triangle: its record is no larger), `states` state changes and `ops`
+ * clears and accumulation operations.  FX_INVALID_VALUE for sizes out of range. */
 fx_error fx_band_memory(fx_memory_plan *plan, fx_format color, uint16_t width, uint16_t band_rows,
                         uint8_t depth_bits, uint8_t stencil_planes, uint8_t accum,
                         uint32_t flat, uint32_t smooth, uint32_t textured, uint32_t states,
@@ -706,12 +733,91 @@ void fx_color_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride,
                     uint32_t count, const void *pointer);
 void fx_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a);
 
-/* Draws `count` vertices from `first` as FX_TRIANGLES, FX_TRIANGLE_STRIP or FX_TRIANGLE_FAN. */
+/* Draws `count` vertices from `first` as FX_TRIANGLES, FX_TRIANGLE_STRIP, FX_TRIANGLE_FAN,
+ * or (FX_CFG_LINES) FX_POINTS, FX_LINES, FX_LINE_STRIP, FX_LINE_LOOP.
+ *
+ * Points and lines (GL 1.5 3.3, 3.4; not antialiased), through the same fragment stages
+ * as triangles (one run per row of a point, per pixel of a line):
+ * - A point is a square of fx_point_size pixels; its pixels are those whose centres lie
+ *   in the square centred on the window position (rounded to 1/256): an odd size centres
+ *   it on the pixel holding the position, an even one on the nearest pixel corner.
+ *   Every fragment takes the vertex's colour, depth, texture coordinates and fog.  A
+ *   point whose vertex lies outside the view volume or an enabled user plane is dropped.
+ * - A line is clipped against the same planes as a triangle.  Width 1 follows GL's
+ *   diamond-exit rule: in each column (x-major; rows for y-major) whose centre lies in
+ *   [a, b) along the major axis, the pixel whose centre is nearest the line (ties to
+ *   the lower or left one), plus the first pixel when a lies inside its diamond beyond
+ *   the centre, minus the last when b lies inside its diamond; so strips draw shared
+ *   vertices once.  A wide line of width w fills, in each of those columns, the w
+ *   pixels whose centres lie within w / 2 of the line along the minor axis.
+ * - Attributes are interpolated by the column centre's place between a and b along the
+ *   major axis (every pixel of a wide line's column alike, as llvmpipe), perspective-
+ *   correct (depth linear); flat colour from each segment's second vertex; a textured
+ *   line takes one level of detail per segment (texels per pixel along it).
+ * - FX_LINE_STIPPLE: a fragment of width-1 column k (counted from each FX_LINES
+ *   segment's start, and on through a strip or loop) is drawn when bit
+ *   (k / factor) mod 16 of the pattern is set; a wide line's column shares its bit. */
 void fx_draw_arrays(fx_context *ctx, fx_enum mode, uint32_t first, uint32_t count);
 /* The same through `count` indices of FX_UNSIGNED_BYTE or FX_UNSIGNED_SHORT.  An index
  * at or past an array's count is FX_INVALID_VALUE and nothing is drawn. */
 void fx_draw_elements(fx_context *ctx, fx_enum mode, uint32_t count, fx_enum type,
                       const void *indices);
+
+/* Point size and line width in pixels (S15.16 > 0, else FX_INVALID_VALUE), rounded to a
+ * whole pixel (at least 1) and held to FX_MAX_POINT_SIZE / FX_MAX_LINE_WIDTH as GL
+ * clamps to its range; default 1. */
+void fx_point_size(fx_context *ctx, fx_fixed size);
+void fx_line_width(fx_context *ctx, fx_fixed width);
+/* glLineStipple: factor held to 1..256, the 16-bit pattern read from bit 0 on; default
+ * 1, 0xFFFF.  Applies while FX_LINE_STIPPLE is enabled. */
+void fx_line_stipple(fx_context *ctx, int32_t factor, uint16_t pattern);
+
+/* ---- attribute groups (glPushAttrib, glPopAttrib) -------------------------------
+ * The state of each group (GL 1.5 table 6.x's attribute column), saved into caller
+ * memory and restored from it: the group bits are GL's GL_*_BIT values, and
+ * FX_COLOR_BUFFER_BIT, FX_DEPTH_BUFFER_BIT, FX_STENCIL_BUFFER_BIT, FX_ACCUM_BUFFER_BIT
+ * (above) are groups too.  What fixel keeps of each: CURRENT the current colour,
+ * texture coordinates and normal; POINT the point size; LINE width, stipple and its
+ * enable; POLYGON culling, front face, polygon offset and their enables; LIGHTING shade
+ * model, lights, materials, light model, COLOR_MATERIAL and the lighting enables; FOG
+ * the fog state and enable; DEPTH_BUFFER function, mask, clear value and test enable;
+ * ACCUM_BUFFER the clear value; STENCIL_BUFFER both faces' state, clear value and
+ * enable; VIEWPORT viewport and depth range; TRANSFORM matrix mode, user clip planes
+ * and their enables, NORMALIZE, RESCALE_NORMAL; ENABLE every enable; COLOR_BUFFER
+ * alpha test, blending, logic op, colour mask, clear colour, draw buffer and their
+ * enables; TEXTURE every unit's texture, environment, texgen and enables, and the
+ * active unit; SCISSOR the box and its enable.  Matrices, buffers and arrays are in
+ * no group. */
+#define FX_CURRENT_BIT 0x00001u
+#define FX_POINT_BIT 0x00002u
+#define FX_LINE_BIT 0x00004u
+#define FX_POLYGON_BIT 0x00008u
+#define FX_LIGHTING_BIT 0x00040u
+#define FX_FOG_BIT 0x00080u
+#define FX_VIEWPORT_BIT 0x00800u
+#define FX_TRANSFORM_BIT 0x01000u
+#define FX_ENABLE_BIT 0x02000u
+#define FX_TEXTURE_BIT 0x40000u
+#define FX_SCISSOR_BIT 0x80000u
+
+/* The saved state: plain data, private like fx_context's (pass fx_restore_state only
+ * what fx_save_state wrote, from a context of the same build). */
+typedef struct fx_saved_state {
+    fx_state state;
+    fx_lighting lighting;
+    fx_texgen texgen[FX_TEXTURE_UNITS];
+    fx_fixed clip_plane[FX_USER_CLIP_PLANES][4];
+    fx_fixed current_texcoord[FX_TEXTURE_UNITS][4];
+    uint8_t current_rgba[4];
+    uint8_t clip_enables, active_texture, matrix_mode;
+} fx_saved_state;
+
+/* Copies every group's state into *out (NULL: FX_INVALID_VALUE; FX_CFG_ATTRIB). */
+void fx_save_state(fx_context *ctx, fx_saved_state *out);
+/* Restores the groups of `groups` from *saved, the others untouched (NULL:
+ * FX_INVALID_VALUE).  A bit that names no group is ignored, as glPopAttrib ignores
+ * groups fixel has no state for. */
+void fx_restore_state(fx_context *ctx, const fx_saved_state *saved, uint32_t groups);
 
 /* Sorts `triangles` triangles of an FX_UNSIGNED_SHORT index list (3 per triangle) back
  * to front for transparency: by the eye-space depth of their centroids under the
@@ -784,8 +890,9 @@ typedef struct fx_window_vertex {
     fx_fixed fog;                       /* fog coordinate (eye distance) */
 } fx_window_vertex;
 
-/* Draws window-coordinate vertices: no transform and no clipping, but culling, polygon
- * offset and every fragment operation apply.  |x|, |y| beyond FX_MAX_WINDOW_COORD, z
+/* Draws window-coordinate vertices in any mode of fx_draw_arrays: no transform and no
+ * clipping (points are not dropped either), but culling, polygon offset and every
+ * fragment operation apply.  |x|, |y| beyond FX_MAX_WINDOW_COORD, z
  * outside [0, 1] or w <= 0 is FX_INVALID_VALUE and the call draws nothing. */
 void fx_draw_window(fx_context *ctx, fx_enum mode, const fx_window_vertex *vertices,
                     uint32_t count);

@@ -19,8 +19,8 @@
  *   FXGL_CFG_FLOAT 1|0        the GL_FLOAT and GL_DOUBLE array types in es_draw.c
  *                             (default 1; 0 for integer-only targets, where gl13.c is
  *                             left out and those types are GL_INVALID_ENUM)
- * The defaults make a 39592 B context on x86-64; the Cortex-M4 program of gl-test
- * (8 textures, 4 lists, 48-vertex batches) has a 12568 B one.
+ * The defaults make a 39968 B context on x86-64; the Cortex-M4 program of gl-test
+ * (8 textures, 4 lists, 48-vertex batches) has a 12944 B one.
  */
 #ifndef FIXEL_GL_FXGL_H
 #define FIXEL_GL_FXGL_H
@@ -117,11 +117,18 @@ typedef struct fxgl_context {
     uint16_t blend_src_rgb, blend_dst_rgb, blend_src_a, blend_dst_a, blend_eq_rgb, blend_eq_a;
     uint16_t alpha_func, logic_op;
     fx_fixed alpha_ref;
+    fx_fixed point_size, line_width;    /* as given (the core rounds them) */
+    int32_t stipple_repeat;
+    uint16_t stipple_pattern;
     uint8_t depth_mask, color_mask[4];
     uint32_t enabled;                   /* FXGL_CAP_* bits (gl/fxgl_internal.h) */
     uint8_t tex2d_enabled[FX_TEXTURE_UNITS];
     uint8_t texgen_enabled[FX_TEXTURE_UNITS];
     uint16_t env_mode[FX_TEXTURE_UNITS];
+    /* the other environment parameters as given (GL enums, scales 1, 2, 4), in the order
+     * of GL_COMBINE_RGB .. GL_ALPHA_SCALE in gl/es_texture.c's table, and the colour */
+    int32_t env_param[FX_TEXTURE_UNITS][16];
+    fx_fixed env_color[FX_TEXTURE_UNITS][4];
     uint16_t fog_mode;
     fx_fixed fog_density, fog_start, fog_end, fog_color[4];
     uint8_t active_texture, client_texture;
@@ -141,6 +148,8 @@ typedef struct fxgl_context {
     uint16_t prim;                      /* GL primitive mode, FXGL_NO_PRIM outside */
     uint16_t batch_count;
     uint8_t prim_skipped;               /* a mode fixel cannot draw: vertices dropped */
+    uint8_t loop_split;                 /* a line loop drawn in pieces: loop_first closes it */
+    fxgl_vertex loop_first;
     fxgl_vertex batch[FXGL_CFG_BATCH];
     uint16_t batch_index[3 * FXGL_CFG_BATCH];   /* a quad strip or polygon of n: 3n - 6 */
     /* display lists */
@@ -153,6 +162,9 @@ typedef struct fxgl_context {
     fx_fixed raster[4];
     uint8_t raster_valid;
     fx_fixed zoom[2];
+    /* the attribute stack (glPushAttrib): entries on the pool, the top's offset + 1 */
+    uint32_t attrib_top;
+    uint8_t attrib_depth;
     fxgl_flush_fn flush;
     void *flush_user;
 } fxgl_context;

@@ -86,6 +86,9 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_COLOR_BUFFER_BIT 0x00004000
 #define GL_HINT_BIT 0x00008000
 #define GL_TEXTURE_BIT 0x00040000
+#define GL_SCISSOR_BIT 0x00080000
+#define GL_LIST_BIT 0x00020000
+#define GL_PIXEL_MODE_BIT 0x00000020
 #define GL_ALL_ATTRIB_BITS 0xFFFFFFFF
 
 /* accumulation */
@@ -174,6 +177,10 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_LINE_SMOOTH 0x0B20
 #define GL_LINE_WIDTH 0x0B21
 #define GL_LINE_STIPPLE 0x0B24
+#define GL_LINE_STIPPLE_PATTERN 0x0B25
+#define GL_LINE_STIPPLE_REPEAT 0x0B26
+#define GL_ALIASED_POINT_SIZE_RANGE 0x846D
+#define GL_ALIASED_LINE_WIDTH_RANGE 0x846E
 #define GL_LIST_MODE 0x0B30
 #define GL_MAX_LIST_NESTING 0x0B31
 #define GL_LIST_BASE 0x0B32
@@ -269,6 +276,7 @@ typedef ptrdiff_t GLsizeiptr;
 #define GL_MAX_CLIP_PLANES 0x0D32
 #define GL_MAX_TEXTURE_SIZE 0x0D33
 #define GL_MAX_ATTRIB_STACK_DEPTH 0x0D35
+#define GL_ATTRIB_STACK_DEPTH 0x0BB0
 #define GL_MAX_MODELVIEW_STACK_DEPTH 0x0D36
 #define GL_MAX_NAME_STACK_DEPTH 0x0D37
 #define GL_MAX_PROJECTION_STACK_DEPTH 0x0D38
@@ -759,6 +767,7 @@ GLAPI void APIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param);
 GLAPI void APIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param);
 GLAPI void APIENTRY glTexEnvx(GLenum target, GLenum pname, GLfixed param);
 GLAPI void APIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
+GLAPI void APIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
 GLAPI void APIENTRY glTexEnvxv(GLenum target, GLenum pname, const GLfixed *params);
 GLAPI void APIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param);
 GLAPI void APIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
@@ -783,6 +792,7 @@ GLAPI void APIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat 
 GLAPI void APIENTRY glTexParameterxv(GLenum target, GLenum pname, const GLfixed *params);
 GLAPI void APIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params);
 GLAPI void APIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+GLAPI void APIENTRY glGetTexEnvxv(GLenum target, GLenum pname, GLfixed *params);
 GLAPI void APIENTRY glGetTexParameterxv(GLenum target, GLenum pname, GLfixed *params);
 GLAPI void APIENTRY glGetPointerv(GLenum pname, GLvoid **params);
 GLAPI void APIENTRY glSampleCoverage(GLclampf value, GLboolean invert);

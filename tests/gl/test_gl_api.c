@@ -35,13 +35,77 @@ static void errors_and_get(void)
     CHECK(glGetError() == GL_INVALID_ENUM);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glIsEnabled(GL_DEPTH_TEST) == GL_TRUE);
-    glBegin(GL_LINES);                  /* fixel draws triangles only: docs/gl.md */
+    glBegin(GL_LINES);                  /* points and lines are the core's (FX_CFG_LINES) */
     glVertex2f(0, 0);
+    glVertex2f(0.5f, 0.25f);
     glEnd();
-    CHECK(glGetError() == GL_INVALID_OPERATION);
+    CHECK(glGetError() == GL_NO_ERROR);
+    {
+        GLfloat f[2];
+        glLineWidth(0.0f);
+        CHECK(glGetError() == GL_INVALID_VALUE);
+        glLineWidth(2.5f);              /* kept as given; the core rounds it to 3 */
+        glPointSize(4.0f);
+        glGetFloatv(GL_LINE_WIDTH, f);
+        CHECK(f[0] == 2.5f);
+        glGetFloatv(GL_POINT_SIZE, f);
+        CHECK(f[0] == 4.0f);
+        glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, f);
+        CHECK(f[0] == 1.0f && f[1] == 64.0f);
+        glLineStipple(300, 0x1234);     /* the factor is clamped to 256 */
+        glGetIntegerv(GL_LINE_STIPPLE_PATTERN, v);
+        CHECK(v[0] == 0x1234);
+        glGetIntegerv(GL_LINE_STIPPLE_REPEAT, v);
+        CHECK(v[0] == 256);
+        glEnable(GL_LINE_STIPPLE);
+        CHECK(glIsEnabled(GL_LINE_STIPPLE) == GL_TRUE);
+        glDisable(GL_LINE_STIPPLE);
+        glLineWidth(1.0f);
+        glPointSize(1.0f);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
+    {   /* every texture environment parameter reads back as set, per unit */
+        GLfloat col[4] = { 0.5f, 0.25f, 1.0f, 0.0f }, got[4];
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_SRC1_RGB, v);
+        CHECK(v[0] == GL_PREVIOUS);                 /* GL's initial value */
+        glActiveTexture(GL_TEXTURE1);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_INTERPOLATE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_ALPHA, GL_PRIMARY_COLOR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_ONE_MINUS_SRC_ALPHA);
+        glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 4.0f);
+        glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, col);
+        CHECK(glGetError() == GL_NO_ERROR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_RGB_SCALE, 3);     /* refused: kept at 4 */
+        CHECK(glGetError() == GL_INVALID_VALUE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_COLOR);   /* refused for alpha */
+        CHECK(glGetError() != GL_NO_ERROR);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB, v);
+        CHECK(v[0] == GL_INTERPOLATE);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_SRC2_ALPHA, v);
+        CHECK(v[0] == GL_PRIMARY_COLOR);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_OPERAND1_RGB, v);
+        CHECK(v[0] == GL_ONE_MINUS_SRC_ALPHA);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, v);
+        CHECK(v[0] == GL_SRC_ALPHA);
+        glGetTexEnvfv(GL_TEXTURE_ENV, GL_RGB_SCALE, got);
+        CHECK(got[0] == 4.0f);
+        glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, got);
+        CHECK(got[0] == 0.5f && got[1] == 0.25f && got[2] == 1.0f && got[3] == 0.0f);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, v);
+        CHECK(v[0] == GL_COMBINE);
+        glActiveTexture(GL_TEXTURE0);
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB, v);
+        CHECK(v[0] == GL_MODULATE);                 /* unit 0 untouched */
+        glGetTexEnviv(GL_TEXTURE_ENV, GL_FOG_COLOR, v);
+        CHECK(glGetError() == GL_INVALID_ENUM);
+        glActiveTexture(GL_TEXTURE1);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1.0f);
+        glActiveTexture(GL_TEXTURE0);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
     glEnd();
-    CHECK(glGetError() == GL_INVALID_OPERATION);
-    glPushAttrib(GL_ALL_ATTRIB_BITS);   /* listed as not implemented */
     CHECK(glGetError() == GL_INVALID_OPERATION);
     glInitNames();
     CHECK(glGetError() == GL_INVALID_OPERATION);
@@ -99,8 +163,22 @@ static void textures(void)
     CHECK(bound == (GLint)t[1]);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
     CHECK(glGetError() == GL_INVALID_VALUE);  /* borders: none */
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
-    CHECK(glGetError() == GL_INVALID_OPERATION);
+    {   /* INTENSITY: the core's FX_I8, (I, I, I, I) from the source's red */
+        static const unsigned char grey[4] = { 128, 7, 9, 11 };
+        glBindTexture(GL_TEXTURE_2D, t[2]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_INTENSITY, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glEnable(GL_TEXTURE_2D);
+        glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+        glDisable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glFinish();
+        CHECK(px[0] == 128 && px[1] == 128 && px[2] == 128 && px[3] == 128);
+        glTexImage2D(GL_TEXTURE_2D, 1, GL_LUMINANCE, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, grey);
+        CHECK(glGetError() == GL_INVALID_OPERATION);   /* a level of another format */
+        glBindTexture(GL_TEXTURE_2D, t[1]);
+    }
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_FLOAT, texels);
     CHECK(glGetError() == GL_INVALID_ENUM);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
@@ -218,6 +296,147 @@ static void batches(void)
     OSMesaDestroyContext(c2);
 }
 
+/* Vertex e of an n-vertex ring, with a colour of its own. */
+static void ring_vertex(int e, int n)
+{
+    double a = 2.0 * 3.14159265358979 * e / n;
+    glColor3f((float)(e % 7) / 28.0f, (float)(e % 5) / 20.0f, 0.125f);
+    glVertex2d(0.9 * cos(a) * (0.6 + 0.4 * cos(a * 7)), 0.9 * sin(a));
+}
+
+/* A 301-vertex line strip and loop (several batches: the strip's carried vertex, the
+ * loop's closing segment) against the same segments as GL_LINES, added up: a segment
+ * drawn twice or missed changes the image. */
+static void long_lines(void)
+{
+    static const GLenum modes[2] = { GL_LINE_STRIP, GL_LINE_LOOP };
+    OSMesaContext c = make(OSMESA_RGBA, 0, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 0, 0, 0, px2, GL_UNSIGNED_BYTE);
+    int m, k, i, n = 301;
+    for (m = 0; m < 2; m++) {
+        for (k = 0; k < 2; k++) {
+            OSMesaMakeCurrent(k ? c2 : c, k ? px2 : px, GL_UNSIGNED_BYTE, W, H);
+            glShadeModel(GL_FLAT);
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ONE);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glBegin(k ? GL_LINES : modes[m]);
+            if (!k)
+                for (i = 0; i < n; i++) ring_vertex(i, n);
+            else
+                for (i = 0; i < (m == 0 ? n - 1 : n); i++) {
+                    ring_vertex(i, n);
+                    ring_vertex((i + 1) % n, n);
+                }
+            glEnd();
+            glFinish();
+        }
+        CHECK(glGetError() == GL_NO_ERROR);
+        if (memcmp(px, px2, sizeof px) != 0)
+            printf("FAIL long_lines: mode 0x%x differs from its segments\n", modes[m]);
+        failures += memcmp(px, px2, sizeof px) != 0;
+    }
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
+/* glPushAttrib / glPopAttrib: the groups in the mask come back, the others keep their
+ * changes; the same scene drawn before and after a push, changes and a pop is the same
+ * image; the stack's limits. */
+static void scene_for_attrib(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(-0.9f, -0.9f, 0.5f);
+    glVertex3f(0.9f, -0.5f, -0.5f);
+    glVertex3f(0.0f, 0.9f, 0.0f);
+    glEnd();
+    glFinish();
+}
+
+static void attrib_stack(void)
+{
+    GLint v[4];
+    GLfloat f[4];
+    int i;
+    OSMesaContext c = make(OSMESA_RGBA, 16, 0, 0, px, GL_UNSIGNED_BYTE);
+    OSMesaContext c2 = make(OSMESA_RGBA, 16, 0, 0, px2, GL_UNSIGNED_BYTE);
+    OSMesaMakeCurrent(c, px, GL_UNSIGNED_BYTE, W, H);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(1.0f, 0.5f, 0.25f, 0.5f);
+    glClearColor(0.0f, 0.0f, 0.25f, 1.0f);
+    scene_for_attrib();
+    OSMesaMakeCurrent(c2, px2, GL_UNSIGNED_BYTE, W, H);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(1.0f, 0.5f, 0.25f, 0.5f);
+    glClearColor(0.0f, 0.0f, 0.25f, 1.0f);
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glGetIntegerv(GL_ATTRIB_STACK_DEPTH, v);
+    CHECK(v[0] == 1);
+    glDisable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_NEVER);
+    glColor4f(0.0f, 1.0f, 0.0f, 1.0f);
+    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    glViewport(0, 0, 4, 4);
+    glShadeModel(GL_FLAT);
+    glLineWidth(5.0f);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glPopAttrib();
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK(glIsEnabled(GL_BLEND) == GL_TRUE && glIsEnabled(GL_DEPTH_TEST) == GL_FALSE);
+    glGetIntegerv(GL_BLEND_DST, v);
+    CHECK(v[0] == GL_ONE_MINUS_SRC_ALPHA);
+    glGetIntegerv(GL_DEPTH_FUNC, v);
+    CHECK(v[0] == GL_LESS);
+    glGetIntegerv(GL_VIEWPORT, v);
+    CHECK(v[2] == W && v[3] == H);
+    glGetFloatv(GL_CURRENT_COLOR, f);
+    CHECK(f[0] == 1.0f && f[1] == 0.5f && f[3] == 0.5f);
+    glGetFloatv(GL_LINE_WIDTH, f);
+    CHECK(f[0] == 1.0f);
+    glGetIntegerv(GL_SHADE_MODEL, v);
+    CHECK(v[0] == GL_SMOOTH);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, v);
+    CHECK(v[0] == GL_MODULATE);
+    scene_for_attrib();
+    if (memcmp(px, px2, sizeof px) != 0)
+        printf("FAIL attrib_stack: the scene after glPopAttrib differs\n");
+    failures += memcmp(px, px2, sizeof px) != 0;
+    /* only the groups pushed come back */
+    glPushAttrib(GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(GL_GREATER);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);
+    glPopAttrib();
+    glGetIntegerv(GL_DEPTH_FUNC, v);
+    CHECK(v[0] == GL_LESS && glIsEnabled(GL_DEPTH_TEST) == GL_FALSE);
+    CHECK(glIsEnabled(GL_CULL_FACE) == GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    /* limits */
+    glPopAttrib();
+    CHECK(glGetError() == GL_STACK_UNDERFLOW);
+    for (i = 0; i < 16; i++)
+        glPushAttrib(GL_CURRENT_BIT);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glPushAttrib(GL_CURRENT_BIT);
+    CHECK(glGetError() == GL_STACK_OVERFLOW);
+    glGetIntegerv(GL_MAX_ATTRIB_STACK_DEPTH, v);
+    CHECK(v[0] == 16);
+    for (i = 0; i < 16; i++)
+        glPopAttrib();
+    CHECK(glGetError() == GL_NO_ERROR);
+    glBegin(GL_TRIANGLES);
+    glPushAttrib(GL_CURRENT_BIT);
+    glEnd();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    OSMesaDestroyContext(c);
+    OSMesaDestroyContext(c2);
+}
+
 static void lists(void)
 {
     GLuint l;
@@ -252,6 +471,32 @@ static void lists(void)
     glDisableClientState(GL_VERTEX_ARRAY);
     glCallLists(2, GL_UNSIGNED_BYTE, NULL);
     CHECK(glGetError() == GL_INVALID_VALUE);
+    {   /* glClearColor, glClear, glViewport, glFog, glLineWidth recorded, not executed */
+        GLint vp[4];
+        GLfloat f;
+        l = glGenLists(1);
+        glNewList(l, GL_COMPILE);
+        glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glViewport(1, 2, 3, 4);
+        glFogf(GL_FOG_DENSITY, 0.5f);
+        glLineWidth(3.0f);
+        glEndList();
+        glFinish();
+        glGetIntegerv(GL_VIEWPORT, vp);
+        glGetFloatv(GL_FOG_DENSITY, &f);
+        CHECK(px[1] == 0 && vp[2] == W && f == 1.0f);   /* nothing ran at compile time */
+        glCallList(l);
+        glFinish();
+        glGetIntegerv(GL_VIEWPORT, vp);
+        glGetFloatv(GL_FOG_DENSITY, &f);
+        CHECK(px[1] == 255 && px[4 * (W * H - 1) + 1] == 255);
+        CHECK(vp[0] == 1 && vp[1] == 2 && vp[2] == 3 && vp[3] == 4 && f == 0.5f);
+        glGetFloatv(GL_LINE_WIDTH, &f);
+        CHECK(f == 3.0f);
+        CHECK(glGetError() == GL_NO_ERROR);
+        glDeleteLists(l, 1);
+    }
     OSMesaDestroyContext(c);
 }
 
@@ -525,6 +770,8 @@ int main(void)
     textures();
     pool_limits();
     batches();
+    long_lines();
+    attrib_stack();
     lists();
     osmesa_formats();
     bad_input();
@@ -534,6 +781,6 @@ int main(void)
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
+    printf("test_gl_api: errors, glGet, textures, pool, batches, long lines, attribute stack, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
     return 0;
 }

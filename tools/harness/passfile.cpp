@@ -34,7 +34,7 @@ const Sym kSetCap[] = {Sym::DepthTest, Sym::ScissorTest, Sym::CullFace, Sym::Pol
                        Sym::TextureGenR, Sym::TextureGenQ, Sym::ClipPlane0, Sym::ClipPlane1,
                        Sym::Lighting, Sym::Light0, Sym::Light1, Sym::Light2, Sym::Light3,
                        Sym::Light4, Sym::Light5, Sym::Light6, Sym::Light7, Sym::ColorMaterial,
-                       Sym::Normalize, Sym::RescaleNormal, Sym::None};
+                       Sym::Normalize, Sym::RescaleNormal, Sym::LineStipple, Sym::None};
 const Sym kSetFunc[] = {Sym::Never, Sym::Less, Sym::Equal, Sym::Lequal, Sym::Greater,
                         Sym::Notequal, Sym::Gequal, Sym::Always, Sym::None};
 const Sym kSetShade[] = {Sym::Flat, Sym::Smooth, Sym::None};
@@ -42,7 +42,7 @@ const Sym kSetFace[] = {Sym::Front, Sym::Back, Sym::FrontAndBack, Sym::None};
 const Sym kSetWinding[] = {Sym::Cw, Sym::Ccw, Sym::None};
 const Sym kSetMatrix[] = {Sym::Modelview, Sym::Projection, Sym::Texture, Sym::None};
 const Sym kSetMode[] = {Sym::Triangles, Sym::TriangleStrip, Sym::TriangleFan, Sym::Quads,
-                        Sym::None};
+                        Sym::Points, Sym::Lines, Sym::LineStrip, Sym::LineLoop, Sym::None};
 const Sym kSetBuffer[] = {Sym::Color, Sym::Depth, Sym::Stencil, Sym::Accum, Sym::None};
 const Sym kSetDriver[] = {Sym::Softpipe, Sym::Llvmpipe, Sym::Both, Sym::None};
 const Sym kSetFormat[] = {Sym::Rgb565, Sym::Rgb565be, Sym::Rgba8888, Sym::Xrgb8888, Sym::None};
@@ -72,7 +72,7 @@ const Sym kSetMinFilter[] = {Sym::Nearest, Sym::Linear, Sym::NearestMipmapNeares
 const Sym kSetMagFilter[] = {Sym::Nearest, Sym::Linear, Sym::None};
 const Sym kSetWrap[] = {Sym::Repeat, Sym::ClampToEdge, Sym::MirroredRepeat, Sym::None};
 const Sym kSetTexFormat[] = {Sym::Rgba8888, Sym::Rgb565, Sym::Rgba4444, Sym::Rgba5551, Sym::L8,
-                             Sym::A8, Sym::La88, Sym::P4, Sym::P8, Sym::None};
+                             Sym::A8, Sym::La88, Sym::I8, Sym::P4, Sym::P8, Sym::None};
 const Sym kSetPaletteFormat[] = {Sym::Rgb565, Sym::Rgba8888, Sym::None};
 const Sym kSetEnvPname[] = {Sym::TextureEnvMode, Sym::CombineRgb, Sym::CombineAlpha,
                             Sym::Src0Rgb, Sym::Src1Rgb, Sym::Src2Rgb, Sym::Src0Alpha,
@@ -1390,7 +1390,7 @@ int texel_bits(Sym format) {
     switch (format) {
     case Sym::Rgba8888: return 32;
     case Sym::Rgb565: case Sym::Rgba4444: case Sym::Rgba5551: case Sym::La88: return 16;
-    case Sym::L8: case Sym::A8: case Sym::P8: return 8;
+    case Sym::L8: case Sym::A8: case Sym::I8: case Sym::P8: return 8;
     case Sym::P4: return 4;
     default: return 0;
     }

@@ -46,6 +46,7 @@ fx_format texture_format(pf::Sym s) {
     case pf::Sym::L8: return FX_L8;
     case pf::Sym::A8: return FX_A8;
     case pf::Sym::La88: return FX_LA88;
+    case pf::Sym::I8: return FX_I8;
     case pf::Sym::P4: return FX_P4;
     case pf::Sym::P8: return FX_P8;
     default: return FX_RGBA8888;
@@ -295,7 +296,8 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
             for (fx_window_vertex &v : wv)
                 for (int k = 0; k < 4; k++) v.tex[u][k] = current_tc_[u][k];
         }
-        bool parts = max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN;
+        bool parts = max_seconds_ > 0 && c.count > 3 * kDrawChunk &&
+                     (mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP);
         if (c.op == pf::Op::DrawArrays) {
             if (parts) return draw_parts(c, mode, wv.data() + c.first, err);
             fx_draw_window(ctx, mode, wv.data() + c.first, c.count);
@@ -329,7 +331,8 @@ bool FixelRenderer::draw(const pf::Command &c, std::string &err) {
                         a.has_normal ? a.fx_normal.data() : nullptr);
     normal_array_ = a.has_normal;
     if (!check(&c, "", err)) return false;
-    if (max_seconds_ > 0 && c.count > 3 * kDrawChunk && mode != FX_TRIANGLE_FAN)
+    if (max_seconds_ > 0 && c.count > 3 * kDrawChunk &&
+        (mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP))
         return draw_parts(c, mode, nullptr, err);
     if (c.op == pf::Op::DrawArrays) {
         fx_draw_arrays(ctx, mode, c.first, c.count);
