@@ -72,6 +72,15 @@
  *                       its layout does not depend on the option.  Flash of light.c on
  *                       Cortex-M4: 6.3 KB at -Os, 7.4 KB at -O2; the size profile of
  *                       `make embedded` builds with 0 (docs/lighting.md)
+ *   FX_CFG_DEPTH_TEXTURE 1|0  the second depth reads: depth textures (FX_DEPTH16 and
+ *                       FX_DEPTH24 as texture formats, fx_texture_compare,
+ *                       fx_texture_depth_mode) and the read-only peel buffer
+ *                       (FX_DEPTH_PEEL, FX_DEPTH_PEEL_TEST, fx_peel_func, fx_peel_copy).
+ *                       0: fx_texture_init refuses the depth formats with
+ *                       FX_INVALID_ENUM, the compare calls return FX_INVALID_OPERATION,
+ *                       fx_attach(FX_DEPTH_PEEL), fx_peel_func and fx_peel_copy set it
+ *                       and FX_DEPTH_PEEL_TEST is an invalid enum.  Flash on Cortex-M4:
+ *                       the size table of docs/embedded.md
  *   FX_CFG_FAST_SPANS  specialised span functions for the common states (the span table,
  *                      src/fx_span.h; FX_SPAN_INSTANCES counts them).  Flash of span.c +
  *                      span_tex.c on Cortex-M4:
@@ -102,6 +111,9 @@
 #endif
 #ifndef FX_CFG_LIGHTING
 #define FX_CFG_LIGHTING 1
+#endif
+#ifndef FX_CFG_DEPTH_TEXTURE
+#define FX_CFG_DEPTH_TEXTURE 1
 #endif
 #ifndef FX_CFG_FAST_SPANS
 #ifdef __OPTIMIZE_SIZE__
@@ -154,8 +166,9 @@ typedef enum fx_format {
     FX_RGB565_BE = 2,   /* the same value big-endian: the byte order SPI panels take */
     FX_RGBA8888 = 3,    /* bytes R, G, B, A (GL_RGBA / GL_UNSIGNED_BYTE) */
     FX_XRGB8888 = 4,    /* 32-bit 0xXXRRGGBB little-endian: bytes B, G, R, X (fbdev, DRM) */
-    FX_DEPTH16 = 16,    /* uint16_t per pixel, native endian */
-    FX_DEPTH24 = 17,    /* low 24 bits of a uint32_t per pixel, native endian */
+    FX_DEPTH16 = 16,    /* uint16_t per pixel, native endian (also a texture format) */
+    FX_DEPTH24 = 17,    /* low 24 bits of a uint32_t per pixel, native endian (also a
+                         * texture format: the top byte is ignored) */
     FX_STENCIL1 = 32,   /* FX_STENCIL1 + (n - 1): n packed 1-bit planes, n = 1..8 */
     FX_STENCIL8 = 39,
     FX_ACCUM16 = 48,    /* four int16_t per pixel (R, G, B, A), native endian */
@@ -210,6 +223,8 @@ typedef struct fx_texture {
     uint8_t palette_format;         /* FX_RGB565 or FX_RGBA8888 */
     uint8_t wrap_s, wrap_t;         /* private: 0 REPEAT, 1 CLAMP_TO_EDGE, 2 MIRRORED_REPEAT */
     uint8_t min_filter, mag_filter; /* private: 0..5 in FX_NEAREST .. FX_LINEAR_MIPMAP_LINEAR order */
+    uint8_t compare;                /* private: 0 off, else 1 + the function (0..7 NEVER..ALWAYS) */
+    uint8_t depth_mode;             /* private: 0 LUMINANCE 1 INTENSITY 2 ALPHA */
 } fx_texture;
 
 /* Bytes level `level` of a width x height texture of this format needs; 0 if invalid. */
@@ -231,7 +246,7 @@ fx_error fx_texture_palette(fx_texture *tex, fx_format format, uint16_t count,
 /* ---- enums for the state calls --------------------------------------------------- */
 typedef enum fx_enum {
     /* attachments */
-    FX_COLOR_BACK = 0x100, FX_COLOR_FRONT, FX_DEPTH, FX_STENCIL, FX_ACCUM,
+    FX_COLOR_BACK = 0x100, FX_COLOR_FRONT, FX_DEPTH, FX_STENCIL, FX_ACCUM, FX_DEPTH_PEEL,
     /* draw buffer and faces */
     FX_FRONT = 0x200, FX_BACK, FX_FRONT_AND_BACK,
     FX_CW = 0x210, FX_CCW,
@@ -239,6 +254,7 @@ typedef enum fx_enum {
     FX_DEPTH_TEST = 0x300, FX_SCISSOR_TEST, FX_CULL_FACE, FX_POLYGON_OFFSET_FILL,
     FX_ALPHA_TEST, FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP,
     FX_CLIP_PLANE0, FX_CLIP_PLANE1,
+    FX_DEPTH_PEEL_TEST = 0x320,
     /* comparison functions */
     FX_NEVER = 0x400, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER, FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS,
     /* shading */
@@ -288,6 +304,9 @@ typedef enum fx_enum {
     FX_TEXTURE0 = 0xD70, FX_TEXTURE1, FX_CONSTANT, FX_PRIMARY_COLOR, FX_PREVIOUS,
     /* texture coordinate generation (FX_SPHERE_MAP: s and t only, see fx_texgen_mode) */
     FX_OBJECT_LINEAR = 0xD90, FX_EYE_LINEAR, FX_SPHERE_MAP,
+    /* depth textures: compare modes and DEPTH_TEXTURE_MODE's results */
+    FX_COMPARE_NONE = 0xD98, FX_COMPARE_R_TO_TEXTURE,
+    FX_LUMINANCE = 0xD9C, FX_INTENSITY, FX_ALPHA,
     /* fog modes (FX_LINEAR above) */
     FX_EXP = 0xDA0, FX_EXP2,
     /* accumulation operations (FX_ADD above too) */
@@ -376,6 +395,7 @@ typedef struct fx_state {
     uint32_t clear_depth;               /* 0..2^24-1 scale of depth 1.0 */
     uint16_t enables;                   /* FX_EN_* bits (private) */
     uint8_t depth_func;                 /* 0..7 = NEVER..ALWAYS */
+    uint8_t peel_func;                  /* the peel test's, 0..7 */
     uint8_t depth_write;
     uint8_t color_mask;                 /* bit 0 R .. bit 3 A */
     uint8_t shade_smooth;
@@ -475,6 +495,7 @@ typedef struct fx_context {
     fx_buffer depth;
     fx_buffer stencil;
     fx_buffer accum;
+    fx_buffer peel;                     /* FX_DEPTH_PEEL: read-only second depth buffer */
     fx_matrix_stack modelview;
     fx_matrix_stack_short projection, texture[FX_TEXTURE_UNITS];
     uint8_t matrix_mode;                /* 0 modelview, 1 projection, 2 texture */
@@ -553,6 +574,23 @@ void fx_force_general_spans(fx_context *ctx, int on);
 /* Alpha test against an 8-bit reference, round(clamp(ref) * 255). */
 void fx_alpha_func(fx_context *ctx, fx_enum func, fx_fixed ref);
 
+/* The peel test (FX_CFG_DEPTH_TEXTURE): a second, read-only depth comparison for depth
+ * peeling, the seed's "two Z-buffers" (docs/multipass.md).  FX_DEPTH_PEEL attaches a
+ * caller buffer of the depth buffer's format and size; while FX_DEPTH_PEEL_TEST and
+ * FX_DEPTH_TEST are enabled a fragment lives on only if its depth compares true by
+ * fx_peel_func (default FX_GREATER: behind the layer already peeled) with the peel
+ * buffer's value at its pixel.  It runs after the alpha test and before the stencil
+ * test, and a failing fragment is discarded as the alpha test discards (the order of
+ * GL's ARB_shadow form of the same test: a compared depth texture and the alpha test).
+ * The peel buffer is never written by drawing.  A draw with the test enabled and a peel
+ * buffer whose format is not the depth buffer's sets FX_INVALID_OPERATION and draws
+ * nothing; with no peel buffer the test passes. */
+void fx_peel_func(fx_context *ctx, fx_enum func);
+/* Copies the depth buffer into the peel buffer inside the scissor box (recorded in band
+ * mode, so each band copies its own rows); FX_INVALID_OPERATION without both buffers or
+ * with different formats. */
+void fx_peel_copy(fx_context *ctx);
+
 /* Stencil.  With an N-plane buffer, ref is clamped to [0, 2^N - 1] and the masks act on
  * the low N bits, as GL defines for an N-bit stencil buffer.  The _separate forms take
  * FX_FRONT, FX_BACK or FX_FRONT_AND_BACK (GL 2.0 two-sided stencil); facing is the
@@ -591,6 +629,20 @@ void fx_bind_texture(fx_context *ctx, const fx_texture *tex);
  * Rebind after changing a bound texture. */
 fx_error fx_texture_filter(fx_texture *tex, fx_enum min_filter, fx_enum mag_filter);
 fx_error fx_texture_wrap(fx_texture *tex, fx_enum wrap_s, fx_enum wrap_t);
+/* Depth textures (FX_DEPTH16, FX_DEPTH24; ARB_depth_texture and ARB_shadow, GL 1.4
+ * 3.8.4, 3.8.14).  mode FX_COMPARE_R_TO_TEXTURE compares each texel's depth D with the
+ * fragment's r / q clamped to [0, 1] and rounded to the texture's bits, by func (FX_NEVER
+ * .. FX_ALWAYS; GL's LEQUAL passes when r <= D): 1 where it passes, 0 where not;
+ * FX_LINEAR filters the four results (percentage-closer filtering).  r / q is evaluated
+ * per fragment, corrected for perspective, from the triangle's vertices.  FX_COMPARE_NONE
+ * (the default) samples D itself, rounded to 8 bits.  Other formats:
+ * FX_INVALID_OPERATION. */
+fx_error fx_texture_compare(fx_texture *tex, fx_enum mode, fx_enum func);
+/* DEPTH_TEXTURE_MODE: the result R (0..1) as FX_LUMINANCE (R, R, R, 1, the default),
+ * FX_INTENSITY (R, R, R, R) or FX_ALPHA (0, 0, 0, R) for the texture environment.
+ * INTENSITY enters the environment as an RGBA texel (R, R, R, R): the same for every
+ * mode but BLEND, whose alpha is then Af * R rather than GL's intensity blend. */
+fx_error fx_texture_depth_mode(fx_texture *tex, fx_enum mode);
 /* glTexEnv on the active unit: FX_TEXTURE_ENV_MODE, FX_COMBINE_RGB, FX_COMBINE_ALPHA,
  * FX_SRCn_RGB / _ALPHA, FX_OPERANDn_RGB / _ALPHA take enums; FX_RGB_SCALE and
  * FX_ALPHA_SCALE take 1, 2 or 4 (as an integer). */

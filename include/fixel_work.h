@@ -80,6 +80,9 @@ typedef struct fx_raster {
     fx_format color_format;
     uint8_t depth_bits;         /* 0 none, 16, 24 */
     uint8_t depth_test, depth_func, depth_write;
+    uint8_t peel_test, peel_func;   /* the peel test (FX_DEPTH_PEEL_TEST) and its function */
+    const uint8_t *peel;            /* the peel buffer: the depth buffer's format */
+    uint32_t peel_stride;
     uint8_t color_mask;
     uint8_t smooth, cull, cull_face, front_ccw, offset;
     uint8_t alpha_used;         /* the fragment's alpha reaches a test, blend or the buffer */

@@ -16,7 +16,7 @@
 #include "fx_internal.h"
 
 #define FX_REC_STATE 1
-/* FX_REC_CLEAR 2 and FX_REC_ACCUM 3 are in fx_internal.h */
+/* FX_REC_CLEAR 2, FX_REC_ACCUM 3 and FX_REC_PEEL_COPY 5 are in fx_internal.h */
 #define FX_REC_TRI 4
 
 #define FX_REC_FULL 1u          /* TRI: whole fx_vtx records */
@@ -302,6 +302,8 @@ static void fx_replay_band(fx_context *ctx)
             memcpy(&op, p, sizeof op);
             if (h.type == FX_REC_CLEAR)
                 fx_clear(ctx, op.arg);
+            else if (h.type == FX_REC_PEEL_COPY)
+                fx_peel_copy(ctx);
             else
                 fx_accum(ctx, (fx_enum)op.arg, op.value);
         }

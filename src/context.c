@@ -46,6 +46,7 @@ void fx_init(fx_context *ctx)
     ctx->state.depth_far = FX_ONE;
     ctx->state.clear_depth = ((uint32_t)1 << 24) - 1u;
     ctx->state.depth_func = 1; /* LESS */
+    ctx->state.peel_func = 4;  /* GREATER: behind the layer peeled */
     ctx->state.depth_write = 1;
     ctx->state.color_mask = 0xF;
     ctx->state.shade_smooth = 1;
@@ -109,6 +110,7 @@ static const fx_buffer *fx_any_attached(const fx_context *ctx, fx_enum skip)
     if (skip != FX_DEPTH && ctx->depth.data) return &ctx->depth;
     if (skip != FX_STENCIL && ctx->stencil.data) return &ctx->stencil;
     if (skip != FX_ACCUM && ctx->accum.data) return &ctx->accum;
+    if (skip != FX_DEPTH_PEEL && ctx->peel.data) return &ctx->peel;
     return NULL;
 }
 
@@ -119,6 +121,7 @@ static int fx_format_fits(fx_enum attachment, fx_format f)
     case FX_COLOR_FRONT:
         return fx_is_color_format(f);
     case FX_DEPTH:
+    case FX_DEPTH_PEEL:
         return f == FX_DEPTH16 || f == FX_DEPTH24;
     case FX_STENCIL:
         return fx_stencil_planes(f) != 0;
@@ -137,6 +140,7 @@ static fx_buffer *fx_attachment_slot(fx_context *ctx, fx_enum attachment)
     case FX_DEPTH: return &ctx->depth;
     case FX_STENCIL: return &ctx->stencil;
     case FX_ACCUM: return &ctx->accum;
+    case FX_DEPTH_PEEL: return &ctx->peel;
     default: return NULL;
     }
 }
@@ -164,7 +168,8 @@ void fx_attach(fx_context *ctx, fx_enum attachment, const fx_buffer *buffer)
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    if ((attachment == FX_STENCIL && !FX_CFG_STENCIL) || (attachment == FX_ACCUM && !FX_CFG_ACCUM)) {
+    if ((attachment == FX_STENCIL && !FX_CFG_STENCIL) || (attachment == FX_ACCUM && !FX_CFG_ACCUM) ||
+        (attachment == FX_DEPTH_PEEL && !FX_CFG_DEPTH_TEXTURE)) {
         fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */
         return;
     }
@@ -217,6 +222,7 @@ static uint16_t fx_enable_bit(fx_enum cap)
     case FX_BLEND: return FX_CFG_BLEND ? FX_EN_BLEND : 0;
     case FX_COLOR_LOGIC_OP: return FX_CFG_BLEND ? FX_EN_LOGIC_OP : 0;
     case FX_FOG: return FX_CFG_FOG ? FX_EN_FOG : 0;
+    case FX_DEPTH_PEEL_TEST: return FX_CFG_DEPTH_TEXTURE ? FX_EN_PEEL_TEST : 0;
     default: return 0;
     }
 }
@@ -359,6 +365,23 @@ void fx_depth_func(fx_context *ctx, fx_enum func)
         return;
     }
     ctx->state.depth_func = (uint8_t)f;
+}
+
+void fx_peel_func(fx_context *ctx, fx_enum func)
+{
+    int32_t f;
+    if (ctx == NULL)
+        return;
+    if (!FX_CFG_DEPTH_TEXTURE) {
+        fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */
+        return;
+    }
+    f = fx_func_index(func);
+    if (f < 0) {
+        fx_set_error(ctx, FX_INVALID_ENUM);
+        return;
+    }
+    ctx->state.peel_func = (uint8_t)f;
 }
 
 void fx_depth_mask(fx_context *ctx, int write)

@@ -215,7 +215,12 @@ int fx_raster_begin(fx_context *ctx, fx_raster *r, int with_viewport)
         return 0;
     r->rec = ctx->rec.mode == FX_REC_RECORDING ? ctx : NULL;
     fx_raster_state(r, s);
+    if (!fx_peel_prepare(ctx, r)) {
+        fx_set_error(ctx, FX_INVALID_OPERATION);
+        return 0;
+    }
     r->key = fx_raster_key(r);
-    fx_pick_span(r, r->key, ctx->force_general_spans);
+    /* the peel test is the general span's only */
+    fx_pick_span(r, r->key, ctx->force_general_spans || r->peel_test);
     return 1;
 }

@@ -42,4 +42,18 @@ static FX_ALWAYS_INLINE int fx_depth_stage(const fx_raster *r, uint8_t *drow, in
     return fx_depth_test(drow, x, z, bits, r->depth_func, r->depth_write);
 }
 
+/* The peel test of the fragment at pixel x of memory row `row` with z (as fx_depth_test's)
+ * against the read-only peel buffer, which has the depth buffer's `bits`. */
+static inline int fx_peel_pass(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
+                               uint32_t bits)
+{
+    const uint8_t *prow = r->peel + row * r->peel_stride;
+    uint32_t frag = fx_frag_depth(z), d;
+    if (bits == 16)
+        d = ((const uint16_t *)(const void *)prow)[x];
+    else
+        d = ((const uint32_t *)(const void *)prow)[x] & 0xFFFFFFu;
+    return fx_compare(r->peel_func, frag, d);
+}
+
 #endif

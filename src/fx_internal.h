@@ -14,6 +14,7 @@
 #define FX_EN_BLEND 0x0040u
 #define FX_EN_LOGIC_OP 0x0080u
 #define FX_EN_FOG 0x0100u
+#define FX_EN_PEEL_TEST 0x0200u
 
 /* Depth is carried through the pipeline in units of the 24-bit depth LSB with
  * FX_Z_FRAC fraction bits: window z 1.0 is (2^24 - 1) << FX_Z_FRAC, below 2^30, so a
@@ -49,6 +50,7 @@ int fx_window_box(const fx_context *ctx, const fx_buffer *b, fx_rect *box);
 int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value);
 #define FX_REC_CLEAR 2
 #define FX_REC_ACCUM 3
+#define FX_REC_PEEL_COPY 5
 
 /* Grows a dirty box by memory columns [x0, x1) and rows [row0, row1). */
 void fx_dirty_add(fx_rect *dirty, int32_t x0, int32_t row0, int32_t x1, int32_t row1);
@@ -93,8 +95,17 @@ void fx_blend(const fx_state *st, const uint8_t s[4], const uint8_t d[4], uint8_
 int fx_texture_complete(const fx_texture *t);
 uint8_t fx_texture_base(const fx_texture *t);
 /* Samples t at u, v (texels of level 0, FX_UV_FRAC bits) with level of detail lod
- * (FX_LOD_FRAC bits) by its filters and wraps; out in 8.8. */
-void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod, uint32_t out[4]);
+ * (FX_LOD_FRAC bits) by its filters and wraps; out in 8.8.  ref: a compared depth
+ * texture's reference (fx_depth_ref), read by no other. */
+void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod, uint32_t ref,
+                       uint32_t out[4]);
+/* fx_texture.depth_mode */
+#define FX_DEPTH_MODE_LUMINANCE 0
+#define FX_DEPTH_MODE_ALPHA 2
+/* A compared depth texture's reference for unit `unit` at pixel (x, y) of triangle t:
+ * r / q at the pixel's centre, corrected for perspective, clamped to [0, 1] and scaled
+ * to [0, max], rounded. */
+uint32_t fx_depth_ref(const fx_tri *t, uint32_t unit, int32_t x, int32_t y, uint32_t max);
 
 /* What a texture environment reads: the texel of each unit, the primary colour and the
  * result of the previous unit (which the environment replaces), all 8.8. */
@@ -154,6 +165,11 @@ void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
 /* The value a clear to z24 (24-bit scale) stores in a `bits`-bit depth buffer: the same
  * rounding a fragment at that depth gets, so EQUAL after a clear works. */
 uint32_t fx_depth_clear_value(uint8_t bits, uint32_t z24);
+
+/* The peel test of a draw onto r (peel_test, peel, peel_func): on while FX_DEPTH_PEEL_TEST
+ * and the depth test are and a peel buffer is attached; 0 (the draw is refused) when
+ * its format is not the depth buffer's. */
+int fx_peel_prepare(const fx_context *ctx, fx_raster *r);
 
 /* Converts FX_Z units (24-bit scale) to the units of a depth buffer of `bits` bits,
  * still with FX_Z_FRAC fraction bits: z * (2^bits - 1) / (2^24 - 1). */

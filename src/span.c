@@ -57,6 +57,10 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
 {
     if (r->alpha_test && !fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref))
         return;
+#if FX_CFG_DEPTH_TEXTURE
+    if (r->peel_test && !fx_peel_pass(r, row, x, z, r->depth_bits))
+        return;
+#endif
     if (r->stencil_test) {
         if (!fx_stencil_depth(r, row, x, z, r->depth_test ? r->depth + row * r->depth_stride : NULL,
                               r->depth_test ? r->depth_bits : 0u, back))
@@ -82,10 +86,29 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
                           r->color_mask);
 }
 
-/* Texturing and fog of one fragment: the primary colour c (8.16) through each enabled
- * unit's environment, then fog, rounded once to 8 bits. */
+#if FX_CFG_DEPTH_TEXTURE
+/* The comparison reference of unit `unit` at pixel (x, y) when it samples a compared
+ * depth texture, else 0 (read by no other texture). */
+static uint32_t fx_unit_ref(const fx_raster *r, uint32_t unit, int32_t x, int32_t y)
+{
+    const fx_texture *t = &r->st->unit[unit].tex;
+    if (!t->compare)
+        return 0;
+    return fx_depth_ref(&r->work->tri, unit, x, y, t->format == FX_DEPTH16 ? 0xFFFFu : 0xFFFFFFu);
+}
+#endif
+
+#if FX_CFG_DEPTH_TEXTURE
+#define FX_UNIT_REF(r, unit, x, y) fx_unit_ref(r, unit, x, y)
+#else
+#define FX_UNIT_REF(r, unit, x, y) 0u
+#endif
+
+/* Texturing and fog of one fragment at pixel (x, y): the primary colour c (8.16)
+ * through each enabled unit's environment, then fog, rounded once to 8 bits. */
 static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
-                     const uint32_t *v, const int32_t *lod, int32_t fog, uint8_t rgba[4])
+                     const uint32_t *v, const int32_t *lod, int32_t fog, int32_t x, int32_t y,
+                     uint8_t rgba[4])
 {
     fx_env_inputs in;
     uint32_t k, unit;
@@ -97,7 +120,7 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texture_sample(&r->st->unit[unit].tex, (int32_t)u[unit], (int32_t)v[unit],
-                              lod[unit], in.texel[unit]);
+                              lod[unit], FX_UNIT_REF(r, unit, x, y), in.texel[unit]);
         else
             in.texel[unit][0] = in.texel[unit][1] = in.texel[unit][2] = in.texel[unit][3] = 0;
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
@@ -106,6 +129,8 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
 #else
     (void)r; (void)unit; (void)u; (void)v; (void)lod;
 #endif
+    (void)x;
+    (void)y;
 #if FX_CFG_FOG
     if (r->fog)
         fx_fog_apply(r->st, fog, in.previous);
@@ -147,11 +172,11 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
                 pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
             }
             if (r->texturing || r->fog)
-                fx_shade(r, pc, pu, pv, lod, fog, rgba);
+                fx_shade(r, pc, pu, pv, lod, fog, run->x + i, run->y, rgba);
             else
                 fx_rgba8_of(pc, rgba);
         } else if (r->texturing || r->fog) {
-            fx_shade(r, c, u, v, lod, fog, rgba);
+            fx_shade(r, c, u, v, lod, fog, run->x + i, run->y, rgba);
         } else {
             fx_rgba8_of(c, rgba);
         }

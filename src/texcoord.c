@@ -63,6 +63,14 @@ static int fx_texture_fields_ok(const fx_texture *tex)
     case FX_RGBA8888: case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551: case FX_LA88:
     case FX_L8: case FX_A8:
         break;
+#if FX_CFG_DEPTH_TEXTURE
+    case FX_DEPTH16:
+    case FX_DEPTH24:
+        /* compare: 0 off or 1 + NEVER..ALWAYS; depth_mode: LUMINANCE, INTENSITY, ALPHA */
+        if (tex->compare > 8 || tex->depth_mode > 2)
+            return 0;
+        break;
+#endif
     case FX_P4:
     case FX_P8:
         if (tex->palette == NULL)
@@ -75,7 +83,8 @@ static int fx_texture_fields_ok(const fx_texture *tex)
     default:
         return 0;
     }
-    if (tex->levels == 0 || tex->levels > FX_MAX_LEVELS)
+    if (tex->levels == 0 || tex->levels > FX_MAX_LEVELS ||
+        (tex->compare != 0 && tex->format != FX_DEPTH16 && tex->format != FX_DEPTH24))
         return 0;
     for (k = 0; k < tex->levels; k++)
         if (tex->level[k] == NULL)

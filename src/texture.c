@@ -22,6 +22,10 @@ static uint32_t fx_texel_bits(fx_format f)
     case FX_A8:
     case FX_P8: return 8;
     case FX_P4: return 4;
+#if FX_CFG_DEPTH_TEXTURE
+    case FX_DEPTH16: return 16;
+    case FX_DEPTH24: return 32;
+#endif
     default: return 0;
     }
 }
@@ -137,6 +141,48 @@ fx_error fx_texture_wrap(fx_texture *tex, fx_enum wrap_s, fx_enum wrap_t)
     return FX_NO_ERROR;
 }
 
+#if FX_CFG_DEPTH_TEXTURE
+static int fx_is_depth_texture(const fx_texture *t)
+{
+    return t->format == FX_DEPTH16 || t->format == FX_DEPTH24;
+}
+#endif
+
+fx_error fx_texture_compare(fx_texture *tex, fx_enum mode, fx_enum func)
+{
+#if FX_CFG_DEPTH_TEXTURE
+    int32_t f = fx_func_index(func);
+    if (tex == NULL)
+        return FX_INVALID_VALUE;
+    if ((mode != FX_COMPARE_NONE && mode != FX_COMPARE_R_TO_TEXTURE) || f < 0)
+        return FX_INVALID_ENUM;
+    if (!fx_is_depth_texture(tex))
+        return FX_INVALID_OPERATION;
+    tex->compare = (uint8_t)(mode == FX_COMPARE_NONE ? 0 : 1 + f);
+    return FX_NO_ERROR;
+#else
+    (void)tex; (void)mode; (void)func;
+    return FX_INVALID_OPERATION;
+#endif
+}
+
+fx_error fx_texture_depth_mode(fx_texture *tex, fx_enum mode)
+{
+#if FX_CFG_DEPTH_TEXTURE
+    if (tex == NULL)
+        return FX_INVALID_VALUE;
+    if (mode < FX_LUMINANCE || mode > FX_ALPHA)
+        return FX_INVALID_ENUM;
+    if (!fx_is_depth_texture(tex))
+        return FX_INVALID_OPERATION;
+    tex->depth_mode = (uint8_t)((int32_t)mode - (int32_t)FX_LUMINANCE);
+    return FX_NO_ERROR;
+#else
+    (void)tex; (void)mode;
+    return FX_INVALID_OPERATION;
+#endif
+}
+
 int fx_texture_complete(const fx_texture *t)
 {
     uint8_t needed = 1;
@@ -161,6 +207,13 @@ uint8_t fx_texture_base(const fx_texture *t)
     case FX_L8: return FX_BASE_LUMINANCE;
     case FX_LA88: return FX_BASE_LUMINANCE_ALPHA;
     case FX_RGB565: return FX_BASE_RGB;
+#if FX_CFG_DEPTH_TEXTURE
+    /* DEPTH_TEXTURE_MODE: INTENSITY enters as RGBA (fx_texture_depth_mode) */
+    case FX_DEPTH16:
+    case FX_DEPTH24:
+        return t->depth_mode == FX_DEPTH_MODE_LUMINANCE ? FX_BASE_LUMINANCE
+               : t->depth_mode == FX_DEPTH_MODE_ALPHA ? FX_BASE_ALPHA : FX_BASE_RGBA;
+#endif
     case FX_P4:
     case FX_P8: return t->palette_format == FX_RGB565 ? FX_BASE_RGB : FX_BASE_RGBA;
     default: return FX_BASE_RGBA;
@@ -177,14 +230,44 @@ static void fx_palette_entry(const fx_texture *t, uint32_t index, uint8_t out[4]
     }
 }
 
+#if FX_CFG_DEPTH_TEXTURE
+/* A depth texel d (the texture's bits, largest value max) as DEPTH_TEXTURE_MODE gives
+ * it: compared with ref (0 or 255) or itself rounded to 8 bits. */
+static void fx_depth_texel(const fx_texture *t, uint32_t d, uint32_t max, uint32_t ref,
+                           uint8_t out[4])
+{
+    /* d * 255 < 2^32 for d < 2^24 */
+    uint8_t v = t->compare ? (fx_compare((uint8_t)(t->compare - 1u), ref, d) ? 255u : 0u)
+                           : (uint8_t)((d * 255u + max / 2u) / max);
+    out[0] = out[1] = out[2] = t->depth_mode == FX_DEPTH_MODE_ALPHA ? 0u : v;
+    out[3] = t->depth_mode == FX_DEPTH_MODE_LUMINANCE ? 255u : v;
+}
+#endif
+
 /* Texel (i, j) of a level as 8-bit RGBA, with GL's expansion of each base format
- * (table 3.20: L -> (L, L, L, 1), A -> (0, 0, 0, A), RGB -> (R, G, B, 1)). */
+ * (table 3.20: L -> (L, L, L, 1), A -> (0, 0, 0, A), RGB -> (R, G, B, 1)); ref is a
+ * depth texture's comparison value (fx_texture_sample). */
 static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_bytes, uint32_t i,
-                     uint32_t j, uint8_t out[4])
+                     uint32_t j, uint32_t ref, uint8_t out[4])
 {
     const uint8_t *row = base + j * row_bytes;
     uint32_t v;
     switch (t->format) {
+#if FX_CFG_DEPTH_TEXTURE
+    /* native endian, as the depth buffers they are copied from */
+    case FX_DEPTH16: {
+        uint16_t d;
+        memcpy(&d, row + 2 * i, sizeof d);
+        fx_depth_texel(t, d, 0xFFFFu, ref, out);
+        break;
+    }
+    case FX_DEPTH24: {
+        uint32_t d;
+        memcpy(&d, row + 4 * i, sizeof d);
+        fx_depth_texel(t, d & 0xFFFFFFu, 0xFFFFFFu, ref, out);
+        break;
+    }
+#endif
     case FX_RGBA8888:
         memcpy(out, row + 4 * i, 4);
         break;
@@ -248,7 +331,7 @@ static uint32_t fx_wrap(uint8_t mode, int32_t i, uint32_t size)
 
 /* One level, NEAREST or LINEAR, at u, v in texels of that level (FX_UV_FRAC bits). */
 static void fx_sample_level(const fx_texture *t, uint8_t level, int linear, int32_t u,
-                            int32_t v, uint32_t out[4])
+                            int32_t v, uint32_t ref, uint32_t out[4])
 {
     uint32_t w = fx_level_size(t->width, level), h = fx_level_size(t->height, level);
     uint32_t row_bytes = fx_texel_row_bytes((fx_format)t->format, (uint16_t)w);
@@ -257,7 +340,7 @@ static void fx_sample_level(const fx_texture *t, uint8_t level, int linear, int3
     uint32_t k;
     if (!linear) {
         fx_texel(t, base, row_bytes, fx_wrap(t->wrap_s, fx_shr32(u, FX_UV_FRAC), w),
-                 fx_wrap(t->wrap_t, fx_shr32(v, FX_UV_FRAC), h), c[0]);
+                 fx_wrap(t->wrap_t, fx_shr32(v, FX_UV_FRAC), h), ref, c[0]);
         for (k = 0; k < 4; k++)
             out[k] = (uint32_t)c[0][k] << 8;
         return;
@@ -270,13 +353,76 @@ static void fx_sample_level(const fx_texture *t, uint8_t level, int linear, int3
         uint32_t y0 = fx_wrap(t->wrap_t, j0, h), y1 = fx_wrap(t->wrap_t, j0 + 1, h);
         uint32_t wt[4];
         fx_bilinear_weights((uint32_t)us, (uint32_t)vs, wt);
-        fx_texel(t, base, row_bytes, x0, y0, c[0]);
-        fx_texel(t, base, row_bytes, x1, y0, c[1]);
-        fx_texel(t, base, row_bytes, x0, y1, c[2]);
-        fx_texel(t, base, row_bytes, x1, y1, c[3]);
+        fx_texel(t, base, row_bytes, x0, y0, ref, c[0]);
+        fx_texel(t, base, row_bytes, x1, y0, ref, c[1]);
+        fx_texel(t, base, row_bytes, x0, y1, ref, c[2]);
+        fx_texel(t, base, row_bytes, x1, y1, ref, c[3]);
         fx_bilinear(c, wt, out);
     }
 }
+
+#if FX_CFG_DEPTH_TEXTURE
+/* The shift that brings v > 0 below 2^30. */
+static uint32_t fx_shift_to_30_bits(int64_t v)
+{
+    uint64_t hi = (uint64_t)v >> 30;
+    return hi >> 32 ? 32u + fx_bits32((uint32_t)(hi >> 32)) : fx_bits32((uint32_t)hi);
+}
+
+/* v held within the int32 range. */
+static int64_t fx_hold32(int64_t v)
+{
+    return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : v);
+}
+
+/* The weights e_k (the areas of the sub-triangles opposite each vertex, from window
+ * positions in 1/4096 pixel relative to the centre: below 2^26, products below 2^53)
+ * times q_k = w_min / w_k (0.30) are the perspective-correct weights up to a common
+ * factor; held within 2^30 at each step, and each sum of products of up to 2^31 by
+ * 2^31 taken a quarter at a time, so nothing leaves int64. */
+uint32_t fx_depth_ref(const fx_tri *t, uint32_t unit, int32_t x, int32_t y, uint32_t max)
+{
+    const int32_t half = 1 << (FX_VTX_FRAC - 1);
+    int64_t dx[3], dy[3], e[3], sum, num = 0, den = 0;
+    uint32_t k, sh;
+    for (k = 0; k < 3; k++) {
+        dx[k] = fx_shr32(t->v[k]->x - (x * (1 << FX_VTX_FRAC) + half), 4);
+        dy[k] = fx_shr32(t->v[k]->y - (y * (1 << FX_VTX_FRAC) + half), 4);
+    }
+    e[0] = dx[1] * dy[2] - dx[2] * dy[1];
+    e[1] = dx[2] * dy[0] - dx[0] * dy[2];
+    e[2] = dx[0] * dy[1] - dx[1] * dy[0];
+    sum = e[0] + e[1] + e[2];
+    if (sum == 0)
+        return 0;
+    sh = fx_shift_to_30_bits(sum < 0 ? -sum : sum);
+    for (k = 0; k < 3; k++)   /* covered pixels lie inside up to rounding: |e_k| ~ sum */
+        e[k] = fx_hold32(fx_shr64(sum < 0 ? -e[k] : e[k], sh)) * t->q[k];
+    sum = e[0] + e[1] + e[2];
+    if (sum <= 0)
+        return 0;
+    sh = fx_shift_to_30_bits(sum);
+    for (k = 0; k < 3; k++) {
+        int64_t b = fx_hold32(fx_shr64(e[k], sh));
+        num += fx_shr64(b * t->v[k]->tex[unit][2], 2);
+        den += fx_shr64(b * t->v[k]->tex[unit][3], 2);
+    }
+    if (den < 0) {
+        num = -num;
+        den = -den;
+    }
+    if (den == 0 || num <= 0)
+        return 0;
+    if (num >= den)
+        return max;
+    /* 0 < num < den: both below 2^38, so num * max (max < 2^24) fits */
+    while (den >= ((int64_t)1 << 38)) {
+        num >>= 1;
+        den >>= 1;
+    }
+    return (uint32_t)((num * (int64_t)max + den / 2) / den);
+}
+#endif
 
 /* u, v at level 0 scaled to level l. */
 static int32_t fx_at_level(int32_t u, uint8_t level)
@@ -284,7 +430,7 @@ static int32_t fx_at_level(int32_t u, uint8_t level)
     return fx_shr32(u, level);
 }
 
-void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod,
+void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod, uint32_t ref,
                        uint32_t out[4])
 {
     uint8_t f = t->min_filter, last = (uint8_t)(t->levels - 1u);
@@ -292,18 +438,18 @@ void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod,
      * NEAREST_MIPMAP_* minification, else 0 */
     int32_t c = (t->mag_filter == 1 && (f == 2 || f == 4)) ? (1 << (FX_LOD_FRAC - 1)) : 0;
     if (lod <= c) {
-        fx_sample_level(t, 0, t->mag_filter == 1, u, v, out);
+        fx_sample_level(t, 0, t->mag_filter == 1, u, v, ref, out);
         return;
     }
     if (f < 2) {
-        fx_sample_level(t, 0, f == 1, u, v, out);
+        fx_sample_level(t, 0, f == 1, u, v, ref, out);
         return;
     }
     if (f == 2 || f == 3) {
         /* MIPMAP_NEAREST: level ceil(lod + 1/2) - 1, i.e. lod rounded half down */
         int32_t d = (lod + (1 << (FX_LOD_FRAC - 1)) - 1) >> FX_LOD_FRAC;
         uint8_t l = (uint8_t)(d > last ? last : d);
-        fx_sample_level(t, l, f == 3, fx_at_level(u, l), fx_at_level(v, l), out);
+        fx_sample_level(t, l, f == 3, fx_at_level(u, l), fx_at_level(v, l), ref, out);
         return;
     }
     {
@@ -314,12 +460,12 @@ void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod,
         int linear = f == 5;
         uint8_t l0 = (uint8_t)(d > last ? last : d);
         uint8_t l1 = (uint8_t)(d + 1 > last ? last : d + 1);
-        fx_sample_level(t, l0, linear, fx_at_level(u, l0), fx_at_level(v, l0), lo);
+        fx_sample_level(t, l0, linear, fx_at_level(u, l0), fx_at_level(v, l0), ref, lo);
         if (l1 == l0 || frac == 0) {
             memcpy(out, lo, sizeof lo);
             return;
         }
-        fx_sample_level(t, l1, linear, fx_at_level(u, l1), fx_at_level(v, l1), hi);
+        fx_sample_level(t, l1, linear, fx_at_level(u, l1), fx_at_level(v, l1), ref, hi);
         for (k = 0; k < 4; k++)
             out[k] = (lo[k] * ((1u << FX_LOD_FRAC) - frac) + hi[k] * frac +
                       (1u << (FX_LOD_FRAC - 1))) >> FX_LOD_FRAC;
@@ -363,6 +509,18 @@ fx_error fx_texture_filter(fx_texture *tex, fx_enum min_filter, fx_enum mag_filt
 fx_error fx_texture_wrap(fx_texture *tex, fx_enum wrap_s, fx_enum wrap_t)
 {
     (void)tex; (void)wrap_s; (void)wrap_t;
+    return FX_INVALID_OPERATION;
+}
+
+fx_error fx_texture_compare(fx_texture *tex, fx_enum mode, fx_enum func)
+{
+    (void)tex; (void)mode; (void)func;
+    return FX_INVALID_OPERATION;
+}
+
+fx_error fx_texture_depth_mode(fx_texture *tex, fx_enum mode)
+{
+    (void)tex; (void)mode;
     return FX_INVALID_OPERATION;
 }
 
