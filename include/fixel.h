@@ -638,6 +638,15 @@ fx_error fx_texture_wrap(fx_texture *tex, fx_enum wrap_s, fx_enum wrap_t);
  * (the default) samples D itself, rounded to 8 bits.  Other formats:
  * FX_INVALID_OPERATION. */
 fx_error fx_texture_compare(fx_texture *tex, fx_enum mode, fx_enum func);
+/* glCopyTexSubImage2D of depth: the window rectangle x, y, width, height (inside the
+ * buffer) of the attached depth buffer into `texels`, a level of a width x height
+ * FX_DEPTH16 or FX_DEPTH24 texture (rows t = 0 first, i.e. window row y first), each
+ * value converted to the texture's bits by round(d * (2^M - 1) / (2^N - 1)).  Not while
+ * a band frame records (the depth buffer holds one band): FX_INVALID_OPERATION, as
+ * without a depth buffer; another format FX_INVALID_ENUM; a rectangle outside the buffer
+ * or texels NULL FX_INVALID_VALUE.  Nothing is written on error. */
+void fx_copy_depth(fx_context *ctx, int32_t x, int32_t y, uint16_t width, uint16_t height,
+                   fx_format format, void *texels);
 /* DEPTH_TEXTURE_MODE: the result R (0..1) as FX_LUMINANCE (R, R, R, 1, the default),
  * FX_INTENSITY (R, R, R, R) or FX_ALPHA (0, 0, 0, R) for the texture environment.
  * INTENSITY enters the environment as an RGBA texel (R, R, R, R): the same for every

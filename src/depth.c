@@ -75,3 +75,65 @@ int fx_peel_prepare(const fx_context *ctx, fx_raster *r)
 #endif
     return 1;
 }
+
+#if FX_CFG_DEPTH_TEXTURE
+/* d of a `from`-bit buffer in `to` bits (16 or 24), rounded: d (2^to - 1) / (2^from - 1). */
+static uint32_t fx_depth_convert(uint32_t d, uint32_t from, uint32_t to)
+{
+    uint32_t max_from = (1u << from) - 1u, max_to = (1u << to) - 1u;
+    if (from == to)
+        return d;
+    /* d * max_to < 2^48 */
+    return (uint32_t)(((uint64_t)d * max_to + max_from / 2u) / max_from);
+}
+#endif
+
+void fx_copy_depth(fx_context *ctx, int32_t x, int32_t y, uint16_t width, uint16_t height,
+                   fx_format format, void *texels)
+{
+#if FX_CFG_DEPTH_TEXTURE
+    const fx_buffer *b;
+    uint32_t from, to, i, j;
+    if (ctx == NULL)
+        return;
+    b = &ctx->depth;
+    if (ctx->rec.mode != FX_REC_OFF || b->data == NULL) {
+        fx_set_error(ctx, FX_INVALID_OPERATION);
+        return;
+    }
+    if (format != FX_DEPTH16 && format != FX_DEPTH24) {
+        fx_set_error(ctx, FX_INVALID_ENUM);
+        return;
+    }
+    if (texels == NULL || x < 0 || y < 0 || width == 0 || height == 0 ||
+        x + (int32_t)width > (int32_t)b->width || y + (int32_t)height > (int32_t)b->height) {
+        fx_set_error(ctx, FX_INVALID_VALUE);
+        return;
+    }
+    from = b->format == FX_DEPTH16 ? 16u : 24u;
+    to = format == FX_DEPTH16 ? 16u : 24u;
+    for (j = 0; j < height; j++) {
+        /* window row y + j is memory row height - 1 - (y + j) */
+        const uint8_t *row = (const uint8_t *)b->data +
+                             (uint32_t)(b->height - 1 - (y + (int32_t)j)) * b->stride;
+        for (i = 0; i < width; i++) {
+            uint32_t d, at = j * width + i;
+            if (from == 16)
+                d = ((const uint16_t *)(const void *)row)[(uint32_t)x + i];
+            else
+                d = ((const uint32_t *)(const void *)row)[(uint32_t)x + i] & 0xFFFFFFu;
+            d = fx_depth_convert(d, from, to);
+            if (to == 16) {
+                uint16_t v = (uint16_t)d;
+                memcpy((uint8_t *)texels + 2u * at, &v, sizeof v);
+            } else {
+                memcpy((uint8_t *)texels + 4u * at, &d, sizeof d);
+            }
+        }
+    }
+#else
+    (void)x; (void)y; (void)width; (void)height; (void)format; (void)texels;
+    if (ctx != NULL)
+        fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */
+#endif
+}

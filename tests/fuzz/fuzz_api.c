@@ -153,7 +153,7 @@ static const fx_enum set_caps[] = {
     FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP, FX_TEXTURE_2D, FX_FOG, FX_TEXTURE_GEN_S,
     FX_TEXTURE_GEN_T, FX_TEXTURE_GEN_R, FX_TEXTURE_GEN_Q, FX_CLIP_PLANE0, FX_CLIP_PLANE1,
     FX_LIGHTING, FX_LIGHT0, FX_LIGHT1, FX_LIGHT7, FX_COLOR_MATERIAL, FX_NORMALIZE,
-    FX_RESCALE_NORMAL,
+    FX_RESCALE_NORMAL, FX_DEPTH_PEEL_TEST,
 };
 static const fx_enum set_func[] = {FX_NEVER, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER,
                                    FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS};
@@ -604,7 +604,7 @@ enum {
     OP_TRANSLATE, OP_SCALE, OP_ROTATE, OP_FRUSTUM, OP_ORTHO, OP_GET_MATRIX, OP_PIXEL_ORTHO,
     OP_CLIP_PLANE, OP_VERTEX_ARRAY, OP_COLOR_ARRAY, OP_COLOR, OP_DRAW_ARRAYS,
     OP_DRAW_ELEMENTS, OP_DRAW_WINDOW, OP_DRAW_WINDOW2, OP_NULL_CTX, OP_SIZE_HELPERS,
-    OP_DEPTH_SORT, OP_LIGHTING, OP_COUNT
+    OP_DEPTH_SORT, OP_LIGHTING, OP_PEEL_FUNC, OP_COUNT
 };
 
 /* Ops a band-mode frame may hold (fuzz_equiv): no attachments, buffer swaps, frames,
@@ -880,6 +880,11 @@ static int do_op(rd *r, int op)
         fx_depth_func(ctx, e);
         expect(is_in(e, set_func) ? FX_NO_ERROR : FX_INVALID_ENUM, clear, "fx_depth_func");
         break;
+    case OP_PEEL_FUNC:
+        e = renum(r, set_func);
+        fx_peel_func(ctx, e);
+        expect(is_in(e, set_func) ? FX_NO_ERROR : FX_INVALID_ENUM, clear, "fx_peel_func");
+        break;
     case OP_DEPTH_MASK:
         fx_depth_mask(ctx, (int)(int8_t)r8(r));
         break;
@@ -1154,7 +1159,7 @@ static int do_op(rd *r, int op)
          * bad palette format or a short palette (never another valid format or palette
          * format: those describe different memory, which fixel cannot check) */
         case 9: {
-            static const uint8_t not_tex[] = {0, FX_XRGB8888, FX_DEPTH16, FX_DEPTH24,
+            static const uint8_t not_tex[] = {0, FX_XRGB8888,
                                               FX_STENCIL1, FX_STENCIL8, FX_ACCUM16, 255};
             copy.format = not_tex[r8(r) % N(not_tex)];
             bad = 1;
@@ -1606,6 +1611,8 @@ static int do_op(rd *r, int op)
         fx_enable(NULL, FX_BLEND); fx_disable(NULL, FX_BLEND); fx_viewport(NULL, 0, 0, 1, 1);
         fx_depth_range(NULL, 0, FX_ONE); fx_scissor(NULL, 0, 0, 1, 1);
         fx_clear_color(NULL, 0, 0, 0, 0); fx_clear_depth(NULL, 0); fx_clear(NULL, FX_COLOR_BUFFER_BIT);
+        fx_peel_func(NULL, FX_LESS); fx_peel_copy(NULL);
+        fx_copy_depth(NULL, 0, 0, 1, 1, FX_DEPTH16, NULL);
         fx_depth_func(NULL, FX_LESS); fx_depth_mask(NULL, 1); fx_color_mask(NULL, 1, 1, 1, 1);
         fx_shade_model(NULL, FX_FLAT); fx_cull_face(NULL, FX_BACK); fx_front_face(NULL, FX_CW);
         fx_polygon_offset(NULL, 0, 0); fx_dirty_rect(NULL, &rect); fx_dirty_reset(NULL);

@@ -197,14 +197,15 @@ static void test_textures(void)
     memset(&t, 0x5A, sizeof t);
     before = t;
     ROW("T1");
-    CHECK_EQ(fx_texture_bytes(FX_DEPTH16, 4, 4, 0), 0);
+    CHECK_EQ(fx_texture_bytes(FX_ACCUM16, 4, 4, 0), 0);
+    CHECK_EQ(fx_texture_bytes(FX_DEPTH16, 4, 4, 0), FX_CFG_DEPTH_TEXTURE ? 32 : 0);
     CHECK_EQ(fx_texture_bytes(FX_P4, 3, 2, 0), 4);
     CHECK_EQ(fx_texture_bytes(FX_RGBA8888, 4, 4, FX_MAX_LEVELS), 0);
     ROW("T2");
     CHECK_EQ(fx_texture_init(NULL, FX_L8, 4, 4, texels, 16), FX_INVALID_VALUE);
     CHECK_EQ(fx_texture_init(&t, FX_L8, 4, 4, NULL, 16), FX_INVALID_VALUE);
     ROW("T3");
-    CHECK_EQ(fx_texture_init(&t, FX_DEPTH24, 4, 4, texels, 64), FX_INVALID_ENUM);
+    CHECK_EQ(fx_texture_init(&t, FX_STENCIL8, 4, 4, texels, 64), FX_INVALID_ENUM);
     CHECK_EQ(fx_texture_init(&t, FX_XRGB8888, 4, 4, texels, 64), FX_INVALID_ENUM);
     ROW("T4");
     CHECK_EQ(fx_texture_init(&t, FX_L8, 0, 4, texels, 16), FX_INVALID_VALUE);
@@ -386,6 +387,31 @@ static void test_fragment(void)
     EXPECT("F6", fx_blend_equation(&ctx, FX_ADD), FX_INVALID_ENUM);
     EXPECT("F6", fx_blend_equation_separate(&ctx, FX_FUNC_ADD, FX_MAX + 1), FX_INVALID_ENUM);
     EXPECT("F7", fx_logic_op(&ctx, FX_SET + 1), FX_INVALID_ENUM);
+    EXPECT("F8", fx_peel_func(&ctx, FX_ADD), FX_INVALID_ENUM);
+    EXPECT("F9", fx_peel_copy(&ctx), FX_INVALID_OPERATION);          /* no peel buffer */
+    {
+        static uint16_t peel16[W * H];
+        fx_buffer pb;
+        fx_window_vertex v[3];
+        int k;
+        fx_buffer_init(&pb, FX_DEPTH16, W, H, peel16, sizeof peel16);
+        fx_attach(&ctx, FX_DEPTH_PEEL, &pb);                          /* 16 bits, depth 24 */
+        CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
+        EXPECT("F9", fx_peel_copy(&ctx), FX_INVALID_OPERATION);
+        memset(v, 0, sizeof v);
+        for (k = 0; k < 3; k++) {
+            v[k].x = FX_FIXED(k == 1 ? W : 0);
+            v[k].y = FX_FIXED(k == 2 ? H : 0);
+            v[k].w = FX_ONE;
+            v[k].rgba[0] = 255;
+        }
+        fx_enable(&ctx, FX_DEPTH_TEST);
+        fx_enable(&ctx, FX_DEPTH_PEEL_TEST);
+        EXPECT("F10", fx_draw_window(&ctx, FX_TRIANGLES, v, 3), FX_INVALID_OPERATION);
+        fx_attach(&ctx, FX_DEPTH_PEEL, NULL);
+        fx_disable(&ctx, FX_DEPTH_PEEL_TEST);
+        fx_disable(&ctx, FX_DEPTH_TEST);
+    }
 }
 
 /* ---- texturing and fog ------------------------------------------------------------------- */
@@ -425,7 +451,7 @@ static void test_texturing(void)
     bad.format = 0;
     EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
     bad = t;
-    bad.format = FX_DEPTH16;
+    bad.format = FX_ACCUM16;
     EXPECT("X1", fx_bind_texture(&ctx, &bad), FX_INVALID_VALUE);
     bad = t;
     bad.levels = 2;                                                  /* level[1] NULL */
@@ -501,6 +527,28 @@ static void test_texturing(void)
     EXPECT("X12", fx_fog_mode(&ctx, FX_ADD), FX_INVALID_ENUM);
     EXPECT("X13", fx_fog_params(&ctx, -1, 0, FX_ONE), FX_INVALID_VALUE);
     OK("X13", fx_fog_params(&ctx, 0, FX_ONE, FX_ONE));               /* start == end: f = 1 */
+    {
+        static uint16_t d16[4];
+        fx_texture dt, ct, keep;
+        CHECK_EQ(fx_texture_init(&dt, FX_DEPTH16, 2, 2, d16, sizeof d16), FX_NO_ERROR);
+        CHECK_EQ(fx_texture_init(&ct, FX_L8, 2, 2, d16, sizeof d16), FX_NO_ERROR);
+        ROW("X14");
+        CHECK_EQ(fx_texture_compare(NULL, FX_COMPARE_R_TO_TEXTURE, FX_LEQUAL), FX_INVALID_VALUE);
+        CHECK_EQ(fx_texture_depth_mode(NULL, FX_ALPHA), FX_INVALID_VALUE);
+        keep = dt;
+        ROW("X15");
+        CHECK_EQ(fx_texture_compare(&dt, FX_LEQUAL, FX_LEQUAL), FX_INVALID_ENUM);
+        CHECK_EQ(fx_texture_compare(&dt, FX_COMPARE_R_TO_TEXTURE, FX_ALWAYS + 1), FX_INVALID_ENUM);
+        CHECK_EQ(fx_texture_depth_mode(&dt, FX_COMPARE_NONE), FX_INVALID_ENUM);
+        CHECK(memcmp(&dt, &keep, sizeof dt) == 0);
+        keep = ct;
+        ROW("X16");
+        CHECK_EQ(fx_texture_compare(&ct, FX_COMPARE_R_TO_TEXTURE, FX_LEQUAL), FX_INVALID_OPERATION);
+        CHECK_EQ(fx_texture_depth_mode(&ct, FX_ALPHA), FX_INVALID_OPERATION);
+        CHECK(memcmp(&ct, &keep, sizeof ct) == 0);
+        ct.compare = 4;
+        EXPECT("X1", fx_bind_texture(&ctx, &ct), FX_INVALID_VALUE);
+    }
 }
 
 /* ---- accumulation ----------------------------------------------------------------------- */

@@ -311,7 +311,7 @@ static void test_texgen_and_bad_input(void)
     /* bad textures */
     memset(&t, 0x33, sizeof t);
     before = t;
-    CHECK_EQ(fx_texture_init(&t, FX_DEPTH16, 1, 1, tex, 4), FX_INVALID_ENUM);
+    CHECK_EQ(fx_texture_init(&t, FX_ACCUM16, 1, 1, tex, 4), FX_INVALID_ENUM);
     CHECK_EQ(fx_texture_init(&t, FX_RGBA8888, 0, 1, tex, 4), FX_INVALID_VALUE);
     CHECK_EQ(fx_texture_init(&t, FX_RGBA8888, FX_MAX_SIZE + 1, 1, tex, 4), FX_INVALID_VALUE);
     CHECK_EQ(fx_texture_init(&t, FX_RGBA8888, 2, 1, tex, 4), FX_INVALID_VALUE);

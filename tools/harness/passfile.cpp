@@ -72,7 +72,10 @@ const Sym kSetMinFilter[] = {Sym::Nearest, Sym::Linear, Sym::NearestMipmapNeares
 const Sym kSetMagFilter[] = {Sym::Nearest, Sym::Linear, Sym::None};
 const Sym kSetWrap[] = {Sym::Repeat, Sym::ClampToEdge, Sym::MirroredRepeat, Sym::None};
 const Sym kSetTexFormat[] = {Sym::Rgba8888, Sym::Rgb565, Sym::Rgba4444, Sym::Rgba5551, Sym::L8,
-                             Sym::A8, Sym::La88, Sym::P4, Sym::P8, Sym::None};
+                             Sym::A8, Sym::La88, Sym::P4, Sym::P8, Sym::Depth16, Sym::Depth24,
+                             Sym::None};
+const Sym kSetCompareMode[] = {Sym::CompareNone, Sym::CompareRToTexture, Sym::None};
+const Sym kSetDepthMode[] = {Sym::Luminance, Sym::Intensity, Sym::AlphaMode, Sym::None};
 const Sym kSetPaletteFormat[] = {Sym::Rgb565, Sym::Rgba8888, Sym::None};
 const Sym kSetEnvPname[] = {Sym::TextureEnvMode, Sym::CombineRgb, Sym::CombineAlpha,
                             Sym::Src0Rgb, Sym::Src1Rgb, Sym::Src2Rgb, Sym::Src0Alpha,
@@ -129,14 +132,15 @@ const SetDef kSets[] = {
     {"texgen_plane", kSetTexgenPlane}, {"fog_mode", kSetFogMode}, {"accum_op", kSetAccumOp},
     {"draw_buffer", kSetDrawBuffer}, {"light_pname", kSetLightPname},
     {"material_pname", kSetMaterialPname}, {"color_material_mode", kSetColorMaterialMode},
-    {"light_model_pname", kSetLightModelPname},
+    {"light_model_pname", kSetLightModelPname}, {"compare_mode", kSetCompareMode},
+    {"depth_mode", kSetDepthMode},
 };
 
 // ---- the command table -----------------------------------------------------------------
 // What the parser does with a command besides (or instead of) emitting it.
 enum class Kind {
     Render,         // emitted as Command{op}
-    Size, ColorBuffer, DepthBuffer, StencilBuffer, AccumBuffer, Layers,   // header
+    Size, ColorBuffer, DepthBuffer, StencilBuffer, AccumBuffer, PeelBuffer, Layers,   // header
     PassStart, Note, Tolerance, SameAs,                                   // meta
     Repeat, Begin, ArrayDecl, End, Vertex,                                // blocks
     DrawArrays, DrawElements,
@@ -891,6 +895,7 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
     case Kind::DepthBuffer:
     case Kind::StencilBuffer:
     case Kind::AccumBuffer:
+    case Kind::PeelBuffer:
     case Kind::Layers:
         if (!header_open_)
             return fail(ln, "'" + word + "' belongs in the header, before any pass or drawing");
@@ -930,6 +935,10 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
     case Kind::AccumBuffer:
         if (p.a[0].i != 0 && p.a[0].i != 16) return fail(ln, "accum_buffer takes 0 or 16");
         f_.accum_bits = static_cast<int>(p.a[0].i);
+        return true;
+    case Kind::PeelBuffer:
+        if (p.a[0].i > 1) return fail(ln, "peel_buffer takes 0 or 1");
+        f_.peel_buffer = p.a[0].i == 1;
         return true;
     case Kind::Layers:
         f_.layers = static_cast<int>(p.a[0].i);
@@ -1080,6 +1089,13 @@ bool Parser::line(int ln, const std::vector<std::string> &tok) {
             cmd.texture = find_texture(p.a[0].s);
             if (cmd.texture < 0)
                 return fail(ln, "no texture named '" + p.a[0].s + "' (declare it first)");
+            Sym tf = f_.textures[static_cast<size_t>(cmd.texture)].format;
+            bool depth_op = cmd.op == Op::TextureCompare || cmd.op == Op::DepthTextureMode ||
+                            cmd.op == Op::CopyTexDepth;
+            if (depth_op && tf != Sym::Depth16 && tf != Sym::Depth24)
+                return fail(ln, std::string("'") + cmd.name + "' needs a depth16 or depth24 texture");
+            if (cmd.op == Op::CopyTexDepth && f_.depth_bits == 0)
+                return fail(ln, "copy_tex_depth needs a depth buffer");
         }
         if (!charge(ln, command_bytes(cmd), 1, "commands")) return false;
         f_.cmds.push_back(cmd);
@@ -1392,6 +1408,8 @@ int texel_bits(Sym format) {
     case Sym::Rgb565: case Sym::Rgba4444: case Sym::Rgba5551: case Sym::La88: return 16;
     case Sym::L8: case Sym::A8: case Sym::P8: return 8;
     case Sym::P4: return 4;
+    case Sym::Depth16: return 16;
+    case Sym::Depth24: return 32;
     default: return 0;
     }
 }
@@ -1423,6 +1441,14 @@ std::vector<uint8_t> pack_level(Sym fmt, const std::vector<uint32_t> &v, int w, 
         const uint32_t *row = &v[static_cast<size_t>(j) * static_cast<size_t>(w)];
         for (int i = 0; i < w; i++) {
             uint32_t x = row[i];
+            if (fmt == Sym::Depth16 || fmt == Sym::Depth24) {
+                // native endian, as fixel's depth buffers and depth textures
+                uint16_t x16 = static_cast<uint16_t>(x);
+                const uint8_t *p = fmt == Sym::Depth16 ? reinterpret_cast<const uint8_t *>(&x16)
+                                                       : reinterpret_cast<const uint8_t *>(&x);
+                out.insert(out.end(), p, p + (fmt == Sym::Depth16 ? 2 : 4));
+                continue;
+            }
             switch (texel_bits(fmt)) {
             case 32:
                 for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<uint8_t>(x >> s));
@@ -1462,6 +1488,8 @@ std::vector<Channel> texel_channels(Sym format) {
     case Sym::Rgba5551: return {{11, 5}, {6, 5}, {1, 5}, {0, 1}};
     case Sym::La88: return {{8, 8}, {0, 8}};
     case Sym::P4: return {{0, 4}};
+    case Sym::Depth16: return {{0, 16}};
+    case Sym::Depth24: return {{0, 24}};
     default: return {{0, 8}};
     }
 }

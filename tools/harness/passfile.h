@@ -157,6 +157,7 @@ struct File {
     int depth_bits = 0;
     int stencil_bits = 0;
     int accum_bits = 0;
+    bool peel_buffer = false;     // a second, read-only depth buffer (peel_test)
     int layers = 0;               // bench: full-frame layers per frame (0: one per pass)
     std::string note;             // file-level `note`
     std::vector<Pass> passes;

@@ -48,6 +48,8 @@ fx_format texture_format(pf::Sym s) {
     case pf::Sym::La88: return FX_LA88;
     case pf::Sym::P4: return FX_P4;
     case pf::Sym::P8: return FX_P8;
+    case pf::Sym::Depth16: return FX_DEPTH16;
+    case pf::Sym::Depth24: return FX_DEPTH24;
     default: return FX_RGBA8888;
     }
 }
@@ -138,6 +140,14 @@ bool FixelRenderer::setup(std::string &err) {
         }
         fx_attach(ctx, FX_DEPTH, &depth_);
         if (!check(nullptr, "fx_attach (depth)", err)) return false;
+        if (f_.peel_buffer) {
+            if (!alloc(depth_.format, w, h, mem_peel_, peel_, "peel", e)) {
+                err = f_.path + ": " + e;
+                return false;
+            }
+            fx_attach(ctx, FX_DEPTH_PEEL, &peel_);
+            if (!check(nullptr, "fx_attach (peel)", err)) return false;
+        }
     }
     if (f_.stencil_bits) {
         fx_format sf = static_cast<fx_format>(FX_STENCIL1 + (f_.stencil_bits - 1));
@@ -159,11 +169,12 @@ bool FixelRenderer::setup(std::string &err) {
     if (band_rows_ > 0) {
         // The band buffers replace the frame-size ones as attachments (all of a
         // context's attachments have one size: detach first).
-        const fx_buffer *full[5] = {&back_, &front_, &depth_, &stencil_, &accum_};
-        const fx_enum slot[5] = {FX_COLOR_BACK, FX_COLOR_FRONT, FX_DEPTH, FX_STENCIL, FX_ACCUM};
-        for (int k = 0; k < 5; k++)
+        const fx_buffer *full[kBuffers] = {&back_, &front_, &depth_, &stencil_, &accum_, &peel_};
+        const fx_enum slot[kBuffers] = {FX_COLOR_BACK, FX_COLOR_FRONT, FX_DEPTH, FX_STENCIL,
+                                        FX_ACCUM, FX_DEPTH_PEEL};
+        for (int k = 0; k < kBuffers; k++)
             if (full[k]->data) fx_attach(ctx, slot[k], nullptr);
-        for (int k = 0; k < 5; k++) {
+        for (int k = 0; k < kBuffers; k++) {
             if (!full[k]->data) continue;
             if (!alloc(full[k]->format, w, band_rows_, band_mem_[k], band_[k], "band", e)) {
                 err = f_.path + ": " + e;
@@ -349,14 +360,14 @@ void FixelRenderer::set_bands(int rows, bool frame_per_pass) {
 void FixelRenderer::frame_bytes(
     std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const {
     out = {{"back colour", &mem_back_}, {"front colour", &mem_front_}, {"depth", &mem_depth_},
-           {"stencil", &mem_stencil_}, {"accum", &mem_accum_}};
+           {"stencil", &mem_stencil_}, {"accum", &mem_accum_}, {"peel", &mem_peel_}};
 }
 
 // Rows first_row.. of the frame-size buffers to the band buffers (store: back).  Stencil
 // planes are stored one after another, each as high as its buffer (fixel.h).
 void FixelRenderer::copy_band(uint16_t first_row, uint16_t rows, bool store) {
-    const fx_buffer *full[5] = {&back_, &front_, &depth_, &stencil_, &accum_};
-    for (int k = 0; k < 5; k++) {
+    const fx_buffer *full[kBuffers] = {&back_, &front_, &depth_, &stencil_, &accum_, &peel_};
+    for (int k = 0; k < kBuffers; k++) {
         const fx_buffer &fb = *full[k], &bb = band_[k];
         if (!fb.data) continue;
         int planes = k == 3 ? f_.stencil_bits : 1;
@@ -504,6 +515,56 @@ bool FixelRenderer::op_TextureFilter(const pf::Command &c, std::string &err) {
 bool FixelRenderer::op_TextureWrap(const pf::Command &c, std::string &err) {
     fx_texture *t = &tex_[static_cast<size_t>(c.texture)].tex;
     return texture_changed(c, fx_texture_wrap(t, fx_of(c.a[1].e), fx_of(c.a[2].e)), err);
+}
+
+bool FixelRenderer::op_TextureCompare(const pf::Command &c, std::string &err) {
+    fx_texture *t = &tex_[static_cast<size_t>(c.texture)].tex;
+    return texture_changed(c, fx_texture_compare(t, fx_of(c.a[1].e), fx_of(c.a[2].e)), err);
+}
+
+bool FixelRenderer::op_DepthTextureMode(const pf::Command &c, std::string &err) {
+    fx_texture *t = &tex_[static_cast<size_t>(c.texture)].tex;
+    return texture_changed(c, fx_texture_depth_mode(t, fx_of(c.a[1].e)), err);
+}
+
+// The copy reads the whole frame's depth: in band mode the frame so far is ended first
+// (its bands stored to the frame-size buffers, as swap_buffers does) and the copy is made
+// from the frame-size depth buffer, attached for it alone.
+bool FixelRenderer::op_CopyTexDepth(const pf::Command &c, std::string &err) {
+    fx_context *ctx = ctx_.get();
+    Tex &x = tex_[static_cast<size_t>(c.texture)];
+    int32_t cx = static_cast<int32_t>(c.a[1].i), cy = static_cast<int32_t>(c.a[2].i);
+    if (band_rows_ > 0) {
+        if (!end_frame(err)) return false;
+        fx_context copy;
+        fx_init(&copy);
+        fx_attach(&copy, FX_DEPTH, &depth_);
+        fx_copy_depth(&copy, cx, cy, x.tex.width, x.tex.height, static_cast<fx_format>(x.tex.format),
+                      x.levels[0].data());
+        fx_error e = fx_get_error(&copy);
+        if (e != FX_NO_ERROR) {
+            err = f_.path + ":" + std::to_string(c.line) + ": fixel set " + fx_error_name(e) +
+                  " in '" + c.name + "'";
+            return false;
+        }
+        return begin_frame(err);
+    }
+    fx_copy_depth(ctx, cx, cy, x.tex.width, x.tex.height, static_cast<fx_format>(x.tex.format),
+                  x.levels[0].data());
+    return check(&c, "", err);
+}
+
+bool FixelRenderer::op_PeelTest(const pf::Command &c, std::string &) {
+    if (c.a[0].i)
+        fx_enable(ctx_.get(), FX_DEPTH_PEEL_TEST);
+    else
+        fx_disable(ctx_.get(), FX_DEPTH_PEEL_TEST);
+    return true;
+}
+
+bool FixelRenderer::op_PeelCopy(const pf::Command &, std::string &) {
+    fx_peel_copy(ctx_.get());
+    return true;
 }
 
 bool FixelRenderer::op_TexEnv(const pf::Command &c, std::string &) {

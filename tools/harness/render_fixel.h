@@ -42,7 +42,7 @@ public:
     // The spans the draws of the last run chose: (span kind, fast case, colour format)
     // as the state key picked them (fixel_work.h's fx_raster, read after each draw).
     const std::set<std::tuple<int, int, int>> &spans_used() const { return spans_; }
-    // Every frame-size buffer's bytes (back, front, depth, stencil, accum), in that order,
+    // Every frame-size buffer's bytes (back, front, depth, stencil, accum, peel), in that order,
     // with the name of each: what band mode must reproduce exactly.
     void frame_bytes(std::vector<std::pair<const char *, const std::vector<uint8_t> *>> &out) const;
 
@@ -74,8 +74,9 @@ private:
     const pf::File &f_;
     const SnapFn *snap_ = nullptr;   // run()'s, for op_Snapshot
     std::unique_ptr<fx_context> ctx_;
-    std::vector<uint8_t> mem_back_, mem_front_, mem_depth_, mem_stencil_, mem_accum_;
-    fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{};
+    std::vector<uint8_t> mem_back_, mem_front_, mem_depth_, mem_stencil_, mem_accum_, mem_peel_;
+    fx_buffer back_{}, front_{}, depth_{}, stencil_{}, accum_{}, peel_{};
+    static constexpr int kBuffers = 6;   // the frame-size buffers, as copy_band walks them
     // Band mode: band buffers (the attached ones), the arena, the next band expected.
     bool force_general_ = false;
     // A normal array is set: draws without normals then clear it.  Files that never
@@ -87,8 +88,8 @@ private:
     std::set<std::tuple<int, int, int>> spans_;
     int band_rows_ = 0;
     bool frame_per_pass_ = true;
-    std::vector<uint8_t> band_mem_[5];
-    fx_buffer band_[5]{};
+    std::vector<uint8_t> band_mem_[kBuffers];
+    fx_buffer band_[kBuffers]{};
     std::unique_ptr<uint64_t[]> arena_;   // uninitialised: its pages are touched as used
     int next_row_ = 0;
     std::vector<std::vector<fx_window_vertex>> window_;   // per array (window arrays only)

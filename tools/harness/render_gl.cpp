@@ -45,6 +45,7 @@ void upload_level(const pf::Texture &t, int l) {
     size_t n = v.size();
     std::vector<uint8_t> b;
     std::vector<uint16_t> s;
+    std::vector<uint32_t> d;
     GLenum internal = GL_RGBA, format = GL_RGBA, type = GL_UNSIGNED_BYTE;
     auto rgba_bytes = [&](uint32_t x) {
         for (int k = 24; k >= 0; k -= 8) b.push_back(static_cast<uint8_t>(x >> k));
@@ -81,6 +82,19 @@ void upload_level(const pf::Texture &t, int l) {
             b.push_back(static_cast<uint8_t>(x));
         }
         break;
+    case Sym::Depth16:
+        internal = GL_DEPTH_COMPONENT16;
+        format = GL_DEPTH_COMPONENT;
+        type = GL_UNSIGNED_SHORT;
+        s.assign(v.begin(), v.end());
+        break;
+    case Sym::Depth24:
+        // d / (2^24 - 1) as a 32-bit fraction: d replicated into the low byte
+        internal = GL_DEPTH_COMPONENT24;
+        format = GL_DEPTH_COMPONENT;
+        type = GL_UNSIGNED_INT;
+        for (uint32_t x : v) d.push_back((x & 0xFFFFFFu) << 8 | (x & 0xFFFFFFu) >> 16);
+        break;
     default:   // P4, P8
         if (t.palette_format == Sym::Rgb565) {
             internal = format = GL_RGB;
@@ -92,8 +106,10 @@ void upload_level(const pf::Texture &t, int l) {
         break;
     }
     (void)n;
-    glTexImage2D(GL_TEXTURE_2D, l, static_cast<GLint>(internal), w, h, 0, format, type,
-                 s.empty() ? static_cast<const void *>(b.data()) : static_cast<const void *>(s.data()));
+    const void *data = !d.empty() ? static_cast<const void *>(d.data())
+                       : !s.empty() ? static_cast<const void *>(s.data())
+                                    : static_cast<const void *>(b.data());
+    glTexImage2D(GL_TEXTURE_2D, l, static_cast<GLint>(internal), w, h, 0, format, type, data);
 }
 
 const char *gl_error_name(GLenum e) {
@@ -186,7 +202,132 @@ bool GLRenderer::setup(bool native565, std::string &err) {
         if (!check(nullptr, what.c_str(), err)) return false;
     }
     glBindTexture(GL_TEXTURE_2D, 0);
+    if (f_.peel_buffer && f_.depth_bits) {
+        glGenTextures(1, &peel_tex_);
+        glActiveTexture(GL_TEXTURE0 + kPeelUnit);
+        glBindTexture(GL_TEXTURE_2D, peel_tex_);
+        glTexImage2D(GL_TEXTURE_2D, 0, f_.depth_bits == 16 ? GL_DEPTH_COMPONENT16 : GL_DEPTH_COMPONENT24,
+                     f_.width, f_.height, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_ALPHA);
+        // the compared result multiplies the fragment's alpha; colour passes through
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_REPLACE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_RGB, GL_PREVIOUS);
+        glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_MODULATE);
+        glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_ALPHA, GL_PREVIOUS);
+        glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_ALPHA, GL_TEXTURE);
+        glActiveTexture(GL_TEXTURE0);
+        if (!check(nullptr, "the peel buffer's depth texture", err)) return false;
+    }
     return check(nullptr, "setup", err);
+}
+
+// Before a draw with the peel test: unit kPeelUnit maps each fragment to its window
+// position, s = x / W, t = y / H, r = its window depth, from its eye position (texgen
+// EYE_LINEAR under the identity) through the projection, the viewport and the depth
+// range as they are now.  fixel compares the depth-buffer values exactly; GL's r is a
+// float interpolation of the same depth, within about 1 LSB of the stored value, so r
+// is moved 2 LSB towards failing for the strict functions (the layer just peeled must
+// fail) and towards passing for the others; surfaces closer than that differ, which
+// the pass files' tolerances count.
+void GLRenderer::peel_begin() {
+    GLdouble proj[16], vp_d[4], range[2];
+    GLint vp[4];
+    glGetDoublev(GL_PROJECTION_MATRIX, proj);
+    glGetIntegerv(GL_VIEWPORT, vp);
+    glGetDoublev(GL_DEPTH_RANGE, range);
+    for (int k = 0; k < 4; k++) vp_d[k] = vp[k];
+    double lsb = f_.depth_bits == 16 ? 1.0 / 65535.0 : 32.0 / 16777215.0, eps = 0;
+    switch (peel_func_) {
+    case GL_GREATER: eps = -2 * lsb; break;
+    case GL_LESS: eps = 2 * lsb; break;
+    case GL_GEQUAL: eps = 2 * lsb; break;
+    case GL_LEQUAL: eps = -2 * lsb; break;
+    default: break;
+    }
+    // window-normalised coordinates from clip coordinates (row-major rows s, t, r, q)
+    double wm[4][4] = {
+        {vp_d[2] / (2.0 * f_.width), 0, 0, (vp_d[0] + vp_d[2] / 2.0) / f_.width},
+        {0, vp_d[3] / (2.0 * f_.height), 0, (vp_d[1] + vp_d[3] / 2.0) / f_.height},
+        {0, 0, (range[1] - range[0]) / 2.0, (range[1] + range[0]) / 2.0 + eps},
+        {0, 0, 0, 1}};
+    GLdouble tm[16];   // column-major wm * proj
+    for (int col = 0; col < 4; col++)
+        for (int row = 0; row < 4; row++) {
+            double v = 0;
+            for (int k = 0; k < 4; k++) v += wm[row][k] * proj[col * 4 + k];
+            tm[col * 4 + row] = v;
+        }
+    glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_TEXTURE_BIT | GL_TRANSFORM_BIT);
+    glActiveTexture(GL_TEXTURE0 + kPeelUnit);
+    glEnable(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, static_cast<GLint>(peel_func_));
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    static const GLdouble planes[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+    static const GLenum coord[4] = {GL_S, GL_T, GL_R, GL_Q};
+    static const GLenum gen[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
+                                  GL_TEXTURE_GEN_Q};
+    for (int k = 0; k < 4; k++) {
+        glTexGeni(coord[k], GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        glTexGendv(coord[k], GL_EYE_PLANE, planes[k]);
+        glEnable(gen[k]);
+    }
+    glPopMatrix();
+    glMatrixMode(GL_TEXTURE);
+    glLoadMatrixd(tm);
+    glMatrixMode(GL_MODELVIEW);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + active_));
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.0f);
+}
+
+void GLRenderer::peel_end() {
+    glPopAttrib();
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + active_));
+}
+
+bool GLRenderer::op_PeelTest(const pf::Command &c, std::string &err) {
+    peel_on_ = c.a[0].i != 0 && peel_tex_ != 0;
+    if (peel_on_ && glIsEnabled(GL_ALPHA_TEST)) {
+        err = f_.path + ":" + std::to_string(c.line) +
+              ": peel_test with the alpha test on: OSMesa's emulation needs the alpha test";
+        return false;
+    }
+    return true;
+}
+
+bool GLRenderer::op_PeelFunc(const pf::Command &c, std::string &) {
+    peel_func_ = gl_of(c.a[0].e);
+    return true;
+}
+
+// fixel copies inside the scissor box when the scissor test is on
+bool GLRenderer::op_PeelCopy(const pf::Command &c, std::string &err) {
+    if (peel_tex_ == 0) {
+        err = f_.path + ":" + std::to_string(c.line) + ": peel_copy needs peel_buffer 1";
+        return false;
+    }
+    GLint box[4] = {0, 0, f_.width, f_.height};
+    if (glIsEnabled(GL_SCISSOR_TEST)) {
+        GLint sc[4];
+        glGetIntegerv(GL_SCISSOR_BOX, sc);
+        box[0] = std::max(0, sc[0]);
+        box[1] = std::max(0, sc[1]);
+        box[2] = std::min(f_.width, sc[0] + sc[2]) - box[0];
+        box[3] = std::min(f_.height, sc[1] + sc[3]) - box[1];
+    }
+    glActiveTexture(GL_TEXTURE0 + kPeelUnit);
+    if (box[2] > 0 && box[3] > 0)
+        glCopyTexSubImage2D(GL_TEXTURE_2D, 0, box[0], box[1], box[0], box[1], box[2], box[3]);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + active_));
+    return check(&c, "", err);
 }
 
 void GLRenderer::finish() { glFinish(); }
@@ -231,7 +372,9 @@ void GLRenderer::draw(const pf::Command &c) {
         glDisable(GL_CLIP_PLANE1);
     }
     if (edge_check_) feedback(c);
+    if (peel_on_) peel_begin();
     draw_vertices(c);
+    if (peel_on_) peel_end();
     if (a.window) {
         for (int u = 0; u < 2; u++) {
             glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + u));
@@ -493,6 +636,32 @@ bool GLRenderer::op_TextureFilter(const pf::Command &c, std::string &) {
 bool GLRenderer::op_TextureWrap(const pf::Command &c, std::string &) {
     texture_parameters(c, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T);
     return true;
+}
+
+bool GLRenderer::op_TextureCompare(const pf::Command &c, std::string &) {
+    texture_parameters(c, GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC);
+    return true;
+}
+
+bool GLRenderer::op_DepthTextureMode(const pf::Command &c, std::string &) {
+    GLint prev = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &prev);
+    glBindTexture(GL_TEXTURE_2D, tex_ids_[static_cast<size_t>(c.texture)]);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, static_cast<GLint>(gl_of(c.a[1].e)));
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(prev));
+    return true;
+}
+
+// glCopyTexSubImage2D of the depth buffer into level 0, the texture's size
+bool GLRenderer::op_CopyTexDepth(const pf::Command &c, std::string &err) {
+    const pf::Texture &t = f_.textures[static_cast<size_t>(c.texture)];
+    GLint prev = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &prev);
+    glBindTexture(GL_TEXTURE_2D, tex_ids_[static_cast<size_t>(c.texture)]);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, static_cast<GLint>(c.a[1].i),
+                        static_cast<GLint>(c.a[2].i), t.width, t.height);
+    glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(prev));
+    return check(&c, "", err);
 }
 
 bool GLRenderer::op_TexEnv(const pf::Command &c, std::string &) {

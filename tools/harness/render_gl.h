@@ -47,6 +47,8 @@ private:
     void feedback(const pf::Command &c);
     bool snapshot(const pf::Command &c, const SnapFn &snap, std::string &err);
     void exchange_color();
+    void peel_begin();
+    void peel_end();
 
     const pf::File &f_;
     const SnapFn *snap_ = nullptr;   // run()'s, for op_Snapshot
@@ -65,6 +67,13 @@ private:
     // the other colour buffer (see exchange_color)
     bool drawing_front_ = false;
     std::vector<uint8_t> other_;
+    // The peel buffer, emulated (peel_buffer, peel_test): a depth texture of the whole
+    // buffer on unit kPeelUnit, sampled at each fragment's window position with r its
+    // window depth, compared by peel_func_, the result in alpha and the alpha test.
+    static constexpr int kPeelUnit = 2;
+    unsigned peel_tex_ = 0;
+    bool peel_on_ = false;
+    unsigned peel_func_ = 0x0204;   // GL_GREATER
 };
 
 #endif

@@ -234,6 +234,39 @@ def set_tolerances():
     tol_edges("mp_composition:frame2", 10, 1, 11)
     tol_edges("mp_composition:front_overlay", 10, 1, 9)
     tol_edges("mp_composition:frame2_again", 10, 1, 11)
+    # peeling: (softpipe, llvmpipe, floor) px over the budget, 24- then 16-bit depth
+    peel = {"opaque": ((2, 0, 2), (6, 0, 6)), "sorted_parallel": ((2, 0, 2), (6, 0, 6)),
+            "peeled_parallel": ((2, 0, 2), (11, 3, 8)), "sorted_crossing": ((3, 0, 3), (7, 0, 7)),
+            "peeled_crossing": ((3, 0, 3), (7, 0, 7))}
+    for p, figures in peel.items():
+        for f, (fs, fl, fl0) in zip(("mp_peeling", "mp_peeling_d16"), figures):
+            tol_edges(f + ":" + p, fs, fl, fl0, blend=p != "opaque")
+            if p.startswith("peeled"):
+                TOLERANCES[f + ":" + p][:0] = ["note " + l for l in wrap(
+                    "OSMesa's peel test is a depth texture compared with each fragment's float "
+                    "window depth, moved 32 (24-bit) or 2 (16-bit) LSB towards failing so that "
+                    "the layer just peeled fails as in fixel's exact comparison; layers closer "
+                    "than that, at the panes' crossings, are the pixels over 1 LSB.")]
+    tol("mp_shadow_map:light_view", "note The light's view: flat colours, identical.")
+    tol("mp_shadow_map_d16:light_view", "note The light's view: flat colours, identical.")
+    acne = ("Acne pixels: without polygon offset each lit surface compares its own depth with "
+            "itself, and where r / q and the stored depth round to the same value the outcome is "
+            "each renderer's own (fixel's r / q exact from 16-bit fractions at the vertices, "
+            "OSMesa's in float); measured fixel {fs} px from softpipe, {fl} from llvmpipe, floor "
+            "{fl0} px.")
+    soft = ("softpipe: {fs} px over 1 LSB, along the shadow edges where softpipe's comparison of "
+            "a {b}-bit map differs from llvmpipe's (floor {fl0} px, the same pixels); fixel is "
+            "within {fl} px of llvmpipe.")
+    for f, b, no_off, off, lin in (("mp_shadow_map", 24, (25, 25, 2), (1, 0, 1), (1877, 0, 1874)),
+                                   ("mp_shadow_map_d16", 16, (602, 110, 492), (750, 2, 752),
+                                    (2462, 5, 2459))):
+        fs, fl, fl0 = no_off
+        tol(f + ":no_offset", *(["note " + l for l in wrap(acne.format(fs=fs, fl=fl, fl0=fl0))] +
+                                ["tolerance max=1 over=%d" % max(fs, fl, fl0)]))
+        for p, (fs, fl, fl0) in (("offset", off), ("offset_linear", lin)):
+            lines = ["note " + l for l in wrap(soft.format(fs=fs, fl=fl, fl0=fl0, b=b))]
+            tol(f + ":" + p, *(lines + ["tolerance max=1 over=%d" % max(fl, 1),
+                                        "tolerance max=1 over=%d driver=softpipe" % max(fs, fl0)]))
 
 
 def camera_setup(pf, eye, target):
@@ -781,6 +814,197 @@ front-buffer overlay (same_as frame2).""")
 
 
 GENERATORS.append(gen_composition)
+
+# ---- 8. depth peeling with two depth buffers (the peel buffer) ---------------------------
+def mat_mul(a, b):
+    """a * b, column-major 4x4."""
+    return [sum(a[k * 4 + r] * b[c * 4 + k] for k in range(4)) for c in range(4) for r in range(4)]
+
+
+def frustum_matrix(l, r, b, t, n, f):
+    return [2 * n / (r - l), 0, 0, 0, 0, 2 * n / (t - b), 0, 0,
+            (r + l) / (r - l), (t + b) / (t - b), -(f + n) / (f - n), -1,
+            0, 0, -2 * f * n / (f - n), 0]
+
+
+def rotated_pane(angle, half_w, y0, y1, rgba):
+    """A vertical pane through the y axis turned by angle degrees about it."""
+    c, s = math.cos(math.radians(angle)), math.sin(math.radians(angle))
+    a, b = (-half_w * c, 0, half_w * s), (half_w * c, 0, -half_w * s)
+    return quad((a[0], y0, a[2]), (b[0], y0, b[2]), (b[0], y1, b[2]), (a[0], y1, a[2]), rgba)
+
+
+def peel_layers(draw, layers):
+    """Back-to-front peeling with the peel buffer: after the opaque scene the peel buffer
+    holds its depth; each layer takes two passes over the transparent geometry: the
+    farthest fragment in front of the peel buffer (depth cleared to 0, depth_func greater,
+    peel_func less, colour writes off), then that layer blended (depth_func equal), and
+    its depth copied into the peel buffer for the next layer."""
+    out = ["peel_copy", "peel_func less", "peel_test 1"]
+    for _ in range(layers):
+        out += ["clear_depth 0", "clear depth", "depth_func greater", "color_mask 0 0 0 0", draw,
+                "depth_func equal", "depth_mask 0", "color_mask 1 1 1 0", "enable blend", draw,
+                "disable blend", "depth_mask 1", "peel_copy"]
+    return out + ["peel_test 0", "clear_depth 1", "depth_func less", "color_mask 1 1 1 1"]
+
+
+def gen_peeling_file(name, depth):
+    pf = PassFile(name, """
+%s.pass: transparency without sorting, the seed's "two Z-buffers": depth peeling with
+fixel's peel buffer (a second, read-only depth buffer and its own comparison; OSMesa
+renders it with a depth texture of the copied depth buffer, ARB_shadow and the alpha
+test).  Each layer is peeled from the back in two passes (find it, blend it), as
+docs/multipass.md explains.  Four parallel panes, where a sort is exact, peeled give the
+sorted image (same_as); four panes crossing on one axis, where no order of the polygons
+is right, peeled are right per pixel.""" % name,
+                  ["color_buffer rgba8888", "depth_buffer %d" % depth, "peel_buffer 1"])
+    cam = camera_setup(pf, (3, 4.5, 10), (0, 1.25, 0))
+    floor = tiles(-8, -8, 8, 8, 8, 8, FLOOR_A, FLOOR_B)
+    boxes = box_shaded((-4, 0, -5), (-2, 2.5, -3), (208, 64, 40)) + box_shaded((2.5, 0, -4), (4, 1.5, -2.5), (64, 96, 208))
+    parallel = [pane(-3.0, 0.5, 0.25, 2.75, 1.5, (255, 200, 40, 128)),
+                pane(-1.5, 2.0, 0.75, 3.25, 0.5, (40, 200, 255, 112)),
+                pane(-0.5, 3.0, 0.0, 2.25, -0.5, (240, 64, 200, 144)),
+                pane(-2.25, 1.25, 1.25, 3.75, -1.5, (96, 255, 96, 96))]
+    crossing = [rotated_pane(a, 1.75, 0.125, 2.875, rgba) for a, rgba in
+                ((15, (255, 200, 40, 128)), (60, (40, 200, 255, 112)),
+                 (105, (240, 64, 200, 144)), (150, (96, 255, 96, 96)))]
+    pf.add(block(floor, "floor"), block(boxes, "boxes"), block(parallel, "parallel"),
+           block(crossing, "crossing"))
+    opaque = ["clear color depth", "draw_arrays floor quads 0 %d" % (4 * len(floor)),
+              "draw_arrays boxes quads 0 %d" % (4 * len(boxes))]
+    pf.add(SKY, "enable depth_test", "blend_func src_alpha one_minus_src_alpha")
+    pf.start("opaque", "The opaque floor and boxes with the depth test.")
+    pf.add(opaque)
+    pf.start("sorted_parallel", """Four parallel panes sorted back to front on the host (fx_depth_sort's
+order), blended with depth writes off: exact, since no two of them interpenetrate.""")
+    pf.add(opaque, "enable blend", "depth_mask 0", "color_mask 1 1 1 0",
+           tri_block(depth_sorted(triangles_of(parallel), cam)), "color_mask 1 1 1 1",
+           "depth_mask 1", "disable blend")
+    pf.start("peeled_parallel", """The same panes drawn in the file's order, nearest first, and peeled in four
+layers: the sorted image again (same_as sorted_parallel).""")
+    pf.lines.append("same_as sorted_parallel")
+    pf.add(opaque, peel_layers("draw_arrays parallel quads 0 16", 4))
+    pf.start("sorted_crossing", """Four panes crossing on one vertical axis, sorted by their centroids as
+fx_depth_sort does: every pane is partly in front of and partly behind another, so
+any order of the polygons is wrong somewhere (the near halves of the far panes are
+drawn under the far halves of the near ones).""")
+    pf.add(opaque, "enable blend", "depth_mask 0", "color_mask 1 1 1 0",
+           tri_block(depth_sorted(triangles_of(crossing), cam)), "color_mask 1 1 1 1",
+           "depth_mask 1", "disable blend")
+    pf.start("peeled_crossing", """The crossing panes peeled in four layers (at most four lie over a pixel):
+right per pixel, with no sort.""")
+    pf.add(opaque, peel_layers("draw_arrays crossing quads 0 16", 4))
+    return [pf]
+
+
+def gen_peeling():
+    return gen_peeling_file("mp_peeling", 24) + gen_peeling_file("mp_peeling_d16", 16)
+
+
+GENERATORS.append(gen_peeling)
+
+
+# ---- 9. shadow map: a spot light's depth texture, compared (ARB_shadow) -----------------
+MAP = 128
+LIGHT_EYE, LIGHT_AT = (-4, 9, 3), (0.5, 0, -0.5)
+LIGHT_NEAR, LIGHT_FAR, LIGHT_HALF = 4, 20, 2.0
+BIAS = [0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]
+
+
+def shadow_scene():
+    """Floor, two boxes and a plate on a post: the plate shades the boxes and the floor."""
+    floor = tiles(-7, -7, 7, 7, 7, 7, (200, 190, 170, 255), (150, 140, 128, 255))
+    objects = (box_shaded((-2.5, 0, -1.5), (-1, 1.5, 0), (208, 96, 64)) +
+               box_shaded((1, 0, -3), (2.5, 3, -1.5), (96, 128, 216)) +
+               box_shaded((-0.25, 0, 1), (0.25, 2.25, 1.5), (160, 160, 160)) +
+               box_shaded((-1.5, 2.25, 0), (1, 2.5, 2.5), (96, 200, 120)))
+    return floor + objects
+
+
+def scaled(quads, f):
+    return [(c, shade(rgba[:3], f)) for c, rgba in quads]
+
+
+def gen_shadow_map_file(name, depth, shadow_unit):
+    other = 1 - shadow_unit
+    pf = PassFile(name, """
+%s.pass: shadow mapping with a spot light (ARB_depth_texture + ARB_shadow, GL 1.4).
+The scene is drawn from the light into a %dx%d corner of the buffer (its border
+cleared to depth 0: outside the square spot everything is shaded), the depth buffer
+copied into a depth%d texture (copy_tex_depth), then the scene from the camera: in
+ambient colours, then again with depth_func equal and blend one one in the lit
+colours, modulated by the map compared with each fragment's r / q (texgen
+eye_linear on s, t, r, q, the texture matrix the light's bias * projection * view).
+Without polygon offset on the map the lit surfaces shade themselves (acne); with it
+they do not; LINEAR filters four comparisons (percentage-closer).  The map is on
+texture unit %d.""" % (name, MAP, MAP, depth, shadow_unit),
+                  ["color_buffer rgba8888", "depth_buffer %d" % depth])
+    scene = shadow_scene()
+    n = 4 * len(scene)
+    pf.add(block(scene, "lit"), block(scaled(scene, 0.35), "ambient"), block(scaled(scene, 0.65), "direct"))
+    pf.add("texture shadow depth%d %d %d" % (depth, MAP, MAP), "  fill " + "0" * (4 if depth == 16 else 8), "end")
+    light_view = look_at(LIGHT_EYE, LIGHT_AT)
+    light_proj = frustum_matrix(-LIGHT_HALF, LIGHT_HALF, -LIGHT_HALF, LIGHT_HALF, LIGHT_NEAR, LIGHT_FAR)
+    tex_matrix = mat_mul(BIAS, mat_mul(light_proj, light_view))
+
+    def light_pass(offset):
+        out = ["viewport 0 0 %d %d" % (MAP, MAP), "matrix_mode projection", "load_identity",
+               "frustum %s %s %s %s %d %d" % (num(-LIGHT_HALF), num(LIGHT_HALF), num(-LIGHT_HALF),
+                                              num(LIGHT_HALF), LIGHT_NEAR, LIGHT_FAR),
+               "matrix_mode modelview", matrix_line("load_matrix", light_view),
+               "enable scissor_test", "scissor 0 0 %d %d" % (MAP, MAP), "clear_depth 0",
+               "clear_color 0 0 0 1", "clear color depth", "scissor 1 1 %d %d" % (MAP - 2, MAP - 2),
+               "clear_depth 1", "clear depth", "disable scissor_test"]
+        if offset:
+            out += ["polygon_offset 1.5 4", "enable polygon_offset_fill"]
+        out += ["draw_arrays lit quads 0 %d" % n, "disable polygon_offset_fill",
+                "copy_tex_depth shadow 0 0", "viewport 0 0 %d %d" % (W, H)]
+        return out
+
+    cam = look_at((7, 7.5, 10), (0, 0.75, -0.5))
+
+    def camera_pass(filt, func="lequal"):
+        out = ["matrix_mode projection", "load_identity", FRUSTUM, "matrix_mode modelview",
+               matrix_line("load_matrix", cam), SKY, "clear color depth",
+               "draw_arrays ambient quads 0 %d" % n, "texture_filter shadow %s %s" % (filt, filt),
+               "texture_compare shadow compare_r_to_texture %s" % func,
+               "active_texture %d" % shadow_unit, "bind_texture shadow", "enable texture_2d",
+               "tex_env texture_env_mode modulate"]
+        for c in "strq":
+            row = ["1" if k == "strq".index(c) else "0" for k in range(4)]
+            out += ["texgen_mode %s eye_linear" % c, "texgen_plane %s eye_plane %s" % (c, " ".join(row)),
+                    "enable texture_gen_%s" % c]
+        out += ["matrix_mode texture", matrix_line("load_matrix", tex_matrix), "matrix_mode modelview",
+                "depth_func equal", "enable blend", "blend_func one one",
+                "draw_arrays direct quads 0 %d" % n, "disable blend", "depth_func less",
+                "disable texture_2d"] + ["disable texture_gen_%s" % c for c in "strq"] + [
+                "matrix_mode texture", "load_identity", "matrix_mode modelview",
+                "active_texture %d" % other]
+        return out
+
+    pf.add("enable depth_test", "texture_wrap shadow clamp_to_edge clamp_to_edge",
+           "depth_texture_mode shadow luminance", "active_texture %d" % other)
+    pf.start("light_view", """The scene as the light sees it, in the %dx%d corner whose depth becomes
+the map (border depth 0).""" % (MAP, MAP))
+    pf.add(light_pass(False))
+    pf.start("no_offset", """The map drawn without polygon offset, NEAREST: each lit surface compares
+its own depth with itself, so half of it shades (acne).""")
+    pf.add(light_pass(False), camera_pass("nearest"))
+    pf.start("offset", """The map drawn with polygon_offset 1.5 4 (pushed back a little): the acne
+is gone; shadows of the plate and the boxes remain.""")
+    pf.add(light_pass(True), camera_pass("nearest"))
+    pf.start("offset_linear", """The same map filtered LINEAR: four comparisons weighted bilinearly
+(percentage-closer filtering), soft shadow edges one texel wide.""")
+    pf.add(light_pass(True), camera_pass("linear"))
+    return [pf]
+
+
+def gen_shadow_map():
+    return gen_shadow_map_file("mp_shadow_map", 24, 0) + gen_shadow_map_file("mp_shadow_map_d16", 16, 1)
+
+
+GENERATORS.append(gen_shadow_map)
+
 
 if __name__ == "__main__":
     main()
