@@ -22,6 +22,7 @@ set(FX_CFG_BAND ON CACHE BOOL "band rendering (OFF saves about 1.4 KB)")
 set(FX_CFG_TEXTURE ON CACHE BOOL "textures, texture environments, COMBINE, texgen (OFF saves about 8 KB)")
 set(FX_CFG_BLEND ON CACHE BOOL "blending and logic op (OFF saves about 0.8 KB)")
 set(FX_CFG_LIGHTING ON CACHE BOOL "per-vertex lighting, normals, SPHERE_MAP texgen (flash: docs/lighting.md)")
+set(FX_CFG_DEPTH_TEXTURE ON CACHE BOOL "depth textures with compare, the peel buffer, fx_copy_depth (OFF saves about 1.8 KB)")
 set(FX_CFG_FAST_SPANS "" CACHE STRING
     "specialised spans: 2 every format (47 KB at -Os), 1 the RGB565_BE panel set (7.8 KB), 0 none (1.4 KB); empty: fixel.h's default (1 with -Os, else 2)")
 set_property(CACHE FX_CFG_FAST_SPANS PROPERTY STRINGS "" 0 1 2)
@@ -29,7 +30,7 @@ set(FIXEL_OPTIMIZATION "-O2" CACHE STRING
     "the core's optimisation flag, after any of the build type's (-O2 as the Makefile; -Os is the size profile of docs/embedded.md)")
 option(FIXEL_WERROR "core warnings are errors, as in the Makefile" ON)
 
-set(FIXEL_FEATURE_OPTIONS STENCIL FOG ACCUM BAND TEXTURE BLEND LIGHTING)
+set(FIXEL_FEATURE_OPTIONS STENCIL FOG ACCUM BAND TEXTURE BLEND LIGHTING DEPTH_TEXTURE)
 set(fixel_defines "")
 foreach(feature IN LISTS FIXEL_FEATURE_OPTIONS)
     if(NOT FX_CFG_${feature})

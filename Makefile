@@ -105,7 +105,7 @@ $(DEP_FILES):
 
 # The core with the optional features left out (FX_CFG_* = 0, include/fixel.h).
 CFG_OFF = -DFX_CFG_STENCIL=0 -DFX_CFG_FOG=0 -DFX_CFG_ACCUM=0 -DFX_CFG_BAND=0 \
-          -DFX_CFG_TEXTURE=0 -DFX_CFG_BLEND=0 -DFX_CFG_LIGHTING=0
+          -DFX_CFG_TEXTURE=0 -DFX_CFG_BLEND=0 -DFX_CFG_LIGHTING=0 -DFX_CFG_DEPTH_TEXTURE=0
 $(OUT)/unit-cfg/test_features_off: tests/cfg/test_features_off.c $(CORE_SRC) $(wildcard src/*.h) $(wildcard include/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CORE_WARN) $(CFG_OFF) -O1 -g -Iinclude -Isrc $(SAN) tests/cfg/test_features_off.c $(CORE_SRC) -o $@

@@ -35,7 +35,7 @@ if triplet.contains('x86_64') or triplet.contains('aarch64') or triplet.contains
 endif
 core_args += [get_option('FIXEL_OPTIMIZATION'), '-ffreestanding', '-fno-builtin']
 
-foreach feature : ['STENCIL', 'FOG', 'ACCUM', 'BAND', 'TEXTURE', 'BLEND', 'LIGHTING']
+foreach feature : ['STENCIL', 'FOG', 'ACCUM', 'BAND', 'TEXTURE', 'BLEND', 'LIGHTING', 'DEPTH_TEXTURE']
   if not get_option('FX_CFG_' + feature)
     core_args += '-DFX_CFG_' + feature + '=0'
   endif

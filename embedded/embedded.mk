@@ -63,8 +63,9 @@ EMB_FLASH_BUDGET  ?= 43008
 # 102 KB at -O2: for hosts).  Both are gates on Cortex-M4: flash within
 # EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
 # The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
-# has no room for); the speed profile keeps it.
-EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0
+# has no room for) and the depth textures and peel buffer (FX_CFG_DEPTH_TEXTURE 0: 1.8 KB
+# at -Os, docs/embedded.md section 3); the speed profile keeps both.
+EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0 -DFX_CFG_DEPTH_TEXTURE=0
 EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1
 EMB_CORE_OPT_mcu   := $(EMB_PROFILE_size) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_speed := $(EMB_PROFILE_speed) -ffunction-sections -fdata-sections
@@ -147,10 +148,14 @@ $(EMB)/sizes.md: $(foreach t,$(EMB_CORE_TARGETS),$(EMB)/$(t)/libfixel.a) \
 # The lighting corpus (tests/passes/light_*.pass) is left out: the firmware images run
 # the size profile's core, which has no lighting (FX_CFG_LIGHTING 0); lit scenes run on
 # Cortex-M4 through the GL ES program (gl-es-m4, the speed profile's core).
-EMB_LIT_PASSES  := $(wildcard tests/passes/light_*.pass)
-EMB_PASSES      := $(filter-out $(EMB_LIT_PASSES),$(wildcard tests/passes/*.pass)) $(wildcard embedded/passes/*.pass)
+# So are the depth-texture scenes (mp_peeling*, mp_shadow_map*): the size profile has no
+# depth textures or peel buffer (FX_CFG_DEPTH_TEXTURE 0), and copy_tex_depth writes into a
+# texture's memory (fx_copy_depth's output pointer), which a recording cannot replay.
+EMB_HOST_ONLY_PASSES  := $(wildcard tests/passes/light_*.pass) $(wildcard tests/passes/mp_peeling*.pass) \
+                   $(wildcard tests/passes/mp_shadow_map*.pass)
+EMB_PASSES      := $(filter-out $(EMB_HOST_ONLY_PASSES),$(wildcard tests/passes/*.pass)) $(wildcard embedded/passes/*.pass)
 # The micro:bit set: its own small scenes first, then what else fits its RAM and flash.
-EMB_SMALL_PASSES := $(wildcard embedded/passes/*.pass) $(filter-out $(EMB_LIT_PASSES),$(wildcard tests/passes/*.pass))
+EMB_SMALL_PASSES := $(wildcard embedded/passes/*.pass) $(filter-out $(EMB_HOST_ONLY_PASSES),$(wildcard tests/passes/*.pass))
 EMB_SMALL_RAM   ?= 7680
 EMB_SMALL_FLASH ?= 131072
 EMB_GEN_FILES   := $(EMB_GEN)/fxp_api.h $(EMB_GEN)/fxp_dispatch.inc $(EMB_GEN)/fxrec_wrap.cpp $(EMB_GEN)/wrap.flags

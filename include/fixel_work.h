@@ -90,6 +90,7 @@ typedef struct fx_raster {
     uint8_t alpha_test, stencil_test, blend, logic_op, fog;
     uint8_t texturing;          /* bit u: unit u samples (enabled and complete) */
     uint8_t tex_lod;            /* bit u: unit u needs its level of detail */
+    uint8_t tex_compare;        /* bit u: unit u compares a depth texture (FX_CFG_DEPTH_TEXTURE) */
     uint8_t tex_base[FX_TEXTURE_UNITS];
     fx_fixed offset_factor, offset_units;
     const fx_state *st;         /* the context's state, unchanged during a draw */

@@ -136,6 +136,8 @@ static void fx_texturing_prepare(fx_raster *r, const fx_state *s)
         if (t->min_filter != t->mag_filter)
             r->tex_lod = (uint8_t)(r->tex_lod | (1u << u));
         r->tex_base[u] = fx_texture_base(t);
+        if (t->compare)
+            r->tex_compare = (uint8_t)(r->tex_compare | (1u << u));
     }
 #else
     (void)r;

@@ -93,6 +93,9 @@ void fx_blend(const fx_state *st, const uint8_t s[4], const uint8_t d[4], uint8_
 #define FX_C88_ONE ((uint32_t)255 << 8)
 
 int fx_texture_complete(const fx_texture *t);
+/* 0 if texels are not aligned as the format's texel fetch reads them (depth formats:
+ * their 16- or 32-bit word). */
+int fx_texel_aligned(fx_format f, const void *texels);
 uint8_t fx_texture_base(const fx_texture *t);
 /* Samples t at u, v (texels of level 0, FX_UV_FRAC bits) with level of detail lod
  * (FX_LOD_FRAC bits) by its filters and wraps; out in 8.8.  ref: a compared depth

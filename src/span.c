@@ -87,27 +87,24 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
 }
 
 #if FX_CFG_DEPTH_TEXTURE
-/* The comparison reference of unit `unit` at pixel (x, y) when it samples a compared
- * depth texture, else 0 (read by no other texture). */
-static uint32_t fx_unit_ref(const fx_raster *r, uint32_t unit, int32_t x, int32_t y)
+/* The comparison references of the units that sample a compared depth texture
+ * (r->tex_compare) at pixel (x, y); the others' are never read.  Out of line: its
+ * frame is off the sampling path's stack. */
+static FX_NOINLINE void fx_depth_refs(const fx_raster *r, int32_t x, int32_t y, uint32_t *ref)
 {
-    const fx_texture *t = &r->st->unit[unit].tex;
-    if (!t->compare)
-        return 0;
-    return fx_depth_ref(&r->work->tri, unit, x, y, t->format == FX_DEPTH16 ? 0xFFFFu : 0xFFFFFFu);
+    uint32_t unit;
+    for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
+        if (r->tex_compare & (1u << unit))
+            ref[unit] = fx_depth_ref(&r->work->tri, unit, x, y,
+                                     r->st->unit[unit].tex.format == FX_DEPTH16 ? 0xFFFFu : 0xFFFFFFu);
 }
 #endif
 
-#if FX_CFG_DEPTH_TEXTURE
-#define FX_UNIT_REF(r, unit, x, y) fx_unit_ref(r, unit, x, y)
-#else
-#define FX_UNIT_REF(r, unit, x, y) 0u
-#endif
-
-/* Texturing and fog of one fragment at pixel (x, y): the primary colour c (8.16)
- * through each enabled unit's environment, then fog, rounded once to 8 bits. */
+/* Texturing and fog of one fragment: the primary colour c (8.16) through each enabled
+ * unit's environment (ref: the compared depth textures' references), then fog, rounded
+ * once to 8 bits. */
 static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
-                     const uint32_t *v, const int32_t *lod, int32_t fog, int32_t x, int32_t y,
+                     const uint32_t *v, const int32_t *lod, const uint32_t *ref, int32_t fog,
                      uint8_t rgba[4])
 {
     fx_env_inputs in;
@@ -120,17 +117,15 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texture_sample(&r->st->unit[unit].tex, (int32_t)u[unit], (int32_t)v[unit],
-                              lod[unit], FX_UNIT_REF(r, unit, x, y), in.texel[unit]);
+                              lod[unit], ref[unit], in.texel[unit]);
         else
             in.texel[unit][0] = in.texel[unit][1] = in.texel[unit][2] = in.texel[unit][3] = 0;
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texenv_apply(&r->st->unit[unit], unit, r->tex_base[unit], &in);
 #else
-    (void)r; (void)unit; (void)u; (void)v; (void)lod;
+    (void)r; (void)unit; (void)u; (void)v; (void)lod; (void)ref;
 #endif
-    (void)x;
-    (void)y;
 #if FX_CFG_FOG
     if (r->fog)
         fx_fog_apply(r->st, fog, in.previous);
@@ -149,6 +144,7 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
     /* z and texel coordinates step in unsigned arithmetic: the step after the last
      * pixel may leave their range. */
     uint32_t z = (uint32_t)run->z, u[FX_TEXTURE_UNITS], v[FX_TEXTURE_UNITS];
+    uint32_t ref[FX_TEXTURE_UNITS] = {0};
     int32_t c[4], lod[FX_TEXTURE_UNITS], fog = run->fog, i, k;
     uint8_t rgba[4];
     for (k = 0; k < 4; k++)
@@ -160,6 +156,10 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
     }
     uint32_t q = run->q;
     for (i = 0; i < run->n; i++) {
+#if FX_CFG_DEPTH_TEXTURE
+        if (r->tex_compare)
+            fx_depth_refs(r, run->x + i, run->y, ref);
+#endif
         if (run->persp) {
             /* the values of this pixel: the stepped ones over q */
             uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
@@ -172,11 +172,11 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
                 pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
             }
             if (r->texturing || r->fog)
-                fx_shade(r, pc, pu, pv, lod, fog, run->x + i, run->y, rgba);
+                fx_shade(r, pc, pu, pv, lod, ref, fog, rgba);
             else
                 fx_rgba8_of(pc, rgba);
         } else if (r->texturing || r->fog) {
-            fx_shade(r, c, u, v, lod, fog, run->x + i, run->y, rgba);
+            fx_shade(r, c, u, v, lod, ref, fog, rgba);
         } else {
             fx_rgba8_of(c, rgba);
         }

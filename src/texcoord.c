@@ -87,7 +87,7 @@ static int fx_texture_fields_ok(const fx_texture *tex)
         (tex->compare != 0 && tex->format != FX_DEPTH16 && tex->format != FX_DEPTH24))
         return 0;
     for (k = 0; k < tex->levels; k++)
-        if (tex->level[k] == NULL)
+        if (tex->level[k] == NULL || !fx_texel_aligned((fx_format)tex->format, tex->level[k]))
             return 0;
     return 1;
 }

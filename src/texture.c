@@ -50,11 +50,21 @@ uint32_t fx_texture_bytes(fx_format format, uint16_t width, uint16_t height, uin
            fx_level_size(height, level);
 }
 
+/* Depth texels are read as 16- or 32-bit words: a depth level must be aligned to its
+ * word (rows are whole words, tightly packed). */
+int fx_texel_aligned(fx_format f, const void *texels)
+{
+    uint32_t word = fx_texel_bits(f) / 8u;
+    if ((f != FX_DEPTH16 && f != FX_DEPTH24) || word == 0)
+        return 1;
+    return ((uintptr_t)texels % word) == 0;
+}
+
 fx_error fx_texture_init(fx_texture *tex, fx_format format, uint16_t width, uint16_t height,
                          const void *texels, uint32_t bytes)
 {
     uint32_t need;
-    if (tex == NULL || texels == NULL)
+    if (tex == NULL || texels == NULL || !fx_texel_aligned(format, texels))
         return FX_INVALID_VALUE;
     if (fx_texel_bits(format) == 0)
         return FX_INVALID_ENUM;
@@ -75,7 +85,8 @@ fx_error fx_texture_init(fx_texture *tex, fx_format format, uint16_t width, uint
 fx_error fx_texture_level(fx_texture *tex, uint8_t level, const void *texels, uint32_t bytes)
 {
     uint32_t need;
-    if (tex == NULL || texels == NULL || tex->levels == 0)
+    if (tex == NULL || texels == NULL || tex->levels == 0 ||
+        !fx_texel_aligned((fx_format)tex->format, texels))
         return FX_INVALID_VALUE;
     if (level == 0 || level != tex->levels || level >= FX_MAX_LEVELS)
         return FX_INVALID_VALUE;
@@ -252,21 +263,20 @@ static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_byte
 {
     const uint8_t *row = base + j * row_bytes;
     uint32_t v;
+#if !FX_CFG_DEPTH_TEXTURE
+    (void)ref;   /* no depth textures: nothing compares */
+#endif
     switch (t->format) {
 #if FX_CFG_DEPTH_TEXTURE
-    /* native endian, as the depth buffers they are copied from */
-    case FX_DEPTH16: {
-        uint16_t d;
-        memcpy(&d, row + 2 * i, sizeof d);
-        fx_depth_texel(t, d, 0xFFFFu, ref, out);
+    /* native-endian words, as the depth buffers they are copied from (levels aligned to
+     * their word: fx_texel_aligned) */
+    case FX_DEPTH16:
+        fx_depth_texel(t, ((const uint16_t *)(const void *)row)[i], 0xFFFFu, ref, out);
         break;
-    }
-    case FX_DEPTH24: {
-        uint32_t d;
-        memcpy(&d, row + 4 * i, sizeof d);
-        fx_depth_texel(t, d & 0xFFFFFFu, 0xFFFFFFu, ref, out);
+    case FX_DEPTH24:
+        fx_depth_texel(t, ((const uint32_t *)(const void *)row)[i] & 0xFFFFFFu, 0xFFFFFFu, ref,
+                       out);
         break;
-    }
 #endif
     case FX_RGBA8888:
         memcpy(out, row + 4 * i, 4);
@@ -383,15 +393,17 @@ static int64_t fx_hold32(int64_t v)
 uint32_t fx_depth_ref(const fx_tri *t, uint32_t unit, int32_t x, int32_t y, uint32_t max)
 {
     const int32_t half = 1 << (FX_VTX_FRAC - 1);
-    int64_t dx[3], dy[3], e[3], sum, num = 0, den = 0;
+    int32_t dx[3], dy[3];
+    int64_t e[3], sum, num = 0, den = 0;
     uint32_t k, sh;
     for (k = 0; k < 3; k++) {
         dx[k] = fx_shr32(t->v[k]->x - (x * (1 << FX_VTX_FRAC) + half), 4);
         dy[k] = fx_shr32(t->v[k]->y - (y * (1 << FX_VTX_FRAC) + half), 4);
     }
-    e[0] = dx[1] * dy[2] - dx[2] * dy[1];
-    e[1] = dx[2] * dy[0] - dx[0] * dy[2];
-    e[2] = dx[0] * dy[1] - dx[1] * dy[0];
+    for (k = 0; k < 3; k++) {
+        uint32_t a = (k + 1u) % 3u, b = (k + 2u) % 3u;
+        e[k] = (int64_t)dx[a] * dy[b] - (int64_t)dx[b] * dy[a];
+    }
     sum = e[0] + e[1] + e[2];
     if (sum == 0)
         return 0;

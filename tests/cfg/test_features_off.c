@@ -1,5 +1,5 @@
 /* The core built with FX_CFG_STENCIL, FX_CFG_FOG, FX_CFG_ACCUM, FX_CFG_BAND,
- * FX_CFG_TEXTURE, FX_CFG_BLEND and FX_CFG_LIGHTING at 0:
+ * FX_CFG_TEXTURE, FX_CFG_BLEND, FX_CFG_LIGHTING and FX_CFG_DEPTH_TEXTURE at 0:
  * the left-out calls report FX_INVALID_OPERATION (or an invalid enum for their
  * capabilities), change nothing, and the rest still draws. */
 #include <string.h>
@@ -9,12 +9,13 @@
 static uint8_t color_mem[16 * 16 * 4];
 static uint8_t stencil_mem[2 * 16];
 static int16_t accum_mem[16 * 16 * 4];
+static uint16_t depth_mem[16 * 16], peel_mem[16 * 16];
 static uint64_t arena[64];
 
 int main(void)
 {
     fx_context ctx;
-    fx_buffer cb, sb, ab;
+    fx_buffer cb, sb, ab, db, pb;
     fx_window_vertex v[3];
     int k;
     fx_init(&ctx);
@@ -30,6 +31,25 @@ int main(void)
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
     fx_enable(&ctx, FX_STENCIL_TEST);
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
+    /* FX_CFG_DEPTH_TEXTURE 0: no peel buffer, no depth copies */
+    CHECK_EQ(fx_buffer_init(&db, FX_DEPTH16, 16, 16, depth_mem, sizeof depth_mem), FX_NO_ERROR);
+    CHECK_EQ(fx_buffer_init(&pb, FX_DEPTH16, 16, 16, peel_mem, sizeof peel_mem), FX_NO_ERROR);
+    fx_attach(&ctx, FX_DEPTH_PEEL, &pb);
+    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+    CHECK(ctx.peel.data == NULL);
+    fx_enable(&ctx, FX_DEPTH_PEEL_TEST);
+    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
+    fx_peel_func(&ctx, FX_LESS);
+    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+    fx_attach(&ctx, FX_DEPTH, &db);
+    fx_peel_copy(&ctx);
+    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+    fx_copy_depth(&ctx, 0, 0, 4, 4, FX_DEPTH16, peel_mem);
+    CHECK_EQ(fx_get_error(&ctx), FX_INVALID_OPERATION);
+    CHECK_EQ(peel_mem[0], 0);
+    fx_attach(&ctx, FX_DEPTH, NULL);
+    CHECK_EQ(fx_texture_compare(NULL, FX_COMPARE_R_TO_TEXTURE, FX_LEQUAL), FX_INVALID_OPERATION);
+    CHECK_EQ(fx_texture_depth_mode(NULL, FX_ALPHA), FX_INVALID_OPERATION);
     fx_enable(&ctx, FX_FOG);
     CHECK_EQ(fx_get_error(&ctx), FX_INVALID_ENUM);
     fx_stencil_func(&ctx, FX_LESS, 1, 1);

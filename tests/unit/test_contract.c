@@ -548,6 +548,24 @@ static void test_texturing(void)
         CHECK(memcmp(&ct, &keep, sizeof ct) == 0);
         ct.compare = 4;
         EXPECT("X1", fx_bind_texture(&ctx, &ct), FX_INVALID_VALUE);
+        ROW("X20");
+        CHECK_EQ(fx_texture_init(&ct, FX_DEPTH16, 1, 1, (uint8_t *)d16 + 1, 2), FX_INVALID_VALUE);
+        keep = dt;
+        keep.level[0] = (uint8_t *)d16 + 1;
+        EXPECT("X20", fx_bind_texture(&ctx, &keep), FX_INVALID_VALUE);
+    }
+    {
+        static uint32_t out24[4];
+        EXPECT("X18", fx_copy_depth(&ctx, 0, 0, 2, 2, FX_RGBA8888, out24), FX_INVALID_ENUM);
+        EXPECT("X19", fx_copy_depth(&ctx, 0, 0, 2, 2, FX_DEPTH24, NULL), FX_INVALID_VALUE);
+        EXPECT("X19", fx_copy_depth(&ctx, W - 1, 0, 2, 2, FX_DEPTH24, out24), FX_INVALID_VALUE);
+        EXPECT("X19", fx_copy_depth(&ctx, -1, 0, 1, 1, FX_DEPTH24, out24), FX_INVALID_VALUE);
+        EXPECT("X19", fx_copy_depth(&ctx, 0, 0, 0, 1, FX_DEPTH24, out24), FX_INVALID_VALUE);
+        CHECK_EQ(out24[0], 0);
+        OK("X19", fx_copy_depth(&ctx, 0, 0, 2, 2, FX_DEPTH24, out24));
+        fx_attach(&ctx, FX_DEPTH, NULL);
+        EXPECT("X17", fx_copy_depth(&ctx, 0, 0, 2, 2, FX_DEPTH24, out24), FX_INVALID_OPERATION);
+        fx_attach(&ctx, FX_DEPTH, &db);
     }
 }
 

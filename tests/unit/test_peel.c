@@ -346,6 +346,34 @@ static void test_perspective_r(void)
     CHECK(checked > 60);
 }
 
+/* fx_copy_depth: rows from window row y up, converted between 24 and 16 bits rounded. */
+static void test_copy_depth(void)
+{
+    static uint16_t t16[W * 4];
+    static uint32_t t24[W * 4];
+    int x, y;
+    setup(FX_DEPTH24);
+    fx_clear_depth(&ctx, FX_ONE / 3);
+    fx_clear(&ctx, FX_DEPTH_BUFFER_BIT);
+    rect(0, 0, W, 2, FX_ONE / 5, 255, 255, 255);   /* window rows 0 and 1 nearer */
+    fx_copy_depth(&ctx, 0, 1, W, 4, FX_DEPTH16, t16);
+    fx_copy_depth(&ctx, 0, 1, W, 4, FX_DEPTH24, t24);
+    CHECK_EQ(fx_get_error(&ctx), FX_NO_ERROR);
+    for (y = 0; y < 4; y++)
+        for (x = 0; x < W; x++) {
+            uint32_t d = depth_mem[(H - 1 - (y + 1)) * W + x] & 0xFFFFFFu;
+            CHECK_EQ(t24[y * W + x], d);
+            CHECK_EQ(t16[y * W + x], (uint32_t)floor(d * 65535.0 / 16777215.0 + 0.5));
+        }
+    CHECK(t24[0] < t24[W]);   /* texel row 0 is window row 1, the rectangle's */
+    /* 16 to 24 bits */
+    setup(FX_DEPTH16);
+    fx_clear_depth(&ctx, FX_ONE / 3);
+    fx_clear(&ctx, FX_DEPTH_BUFFER_BIT);
+    fx_copy_depth(&ctx, 0, 0, 2, 1, FX_DEPTH24, t24);
+    CHECK_EQ(t24[0], (uint32_t)floor((depth_mem[(H - 1) * W / 2] & 0xFFFFu) * 16777215.0 / 65535.0 + 0.5));
+}
+
 int main(void)
 {
     test_layers(FX_DEPTH16);
@@ -356,5 +384,6 @@ int main(void)
     test_compare(FX_DEPTH24);
     test_pcf();
     test_perspective_r();
+    test_copy_depth();
     CHECK_END("test_peel");
 }
