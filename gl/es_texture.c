@@ -8,6 +8,8 @@
 /* ---- GL images: row size and texel reads --------------------------------------- */
 static int32_t texel_bytes(GLenum format, GLenum type)
 {
+    if (format == GL_DEPTH_COMPONENT)   /* depth values as 16- or 32-bit fractions */
+        return type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_INT ? 4 : 0;
     if (type == GL_UNSIGNED_SHORT_5_6_5)
         return format == GL_RGB ? 2 : 0;
     if (type == GL_UNSIGNED_SHORT_4_4_4_4 || type == GL_UNSIGNED_SHORT_5_5_5_1)
@@ -80,7 +82,38 @@ static fx_format storage_format(GLint internal_format, GLenum type)
     case 1: case GL_LUMINANCE: case GL_LUMINANCE8: return FX_L8;
     case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: return FX_LA88;
     case GL_ALPHA: case GL_ALPHA8: return FX_A8;
+    /* depth textures: 16 or 24 bits (32 is kept in 24, the depth buffer's most) */
+    case GL_DEPTH_COMPONENT16: return FX_DEPTH16;
+    case GL_DEPTH_COMPONENT: return type == GL_UNSIGNED_SHORT ? FX_DEPTH16 : FX_DEPTH24;
+    case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32: return FX_DEPTH24;
     default: return FX_FORMAT_NONE;
+    }
+}
+
+static int is_depth_format(uint8_t format)
+{
+    return format == FX_DEPTH16 || format == FX_DEPTH24;
+}
+
+/* A depth value of the source (a 16- or 32-bit fraction of 1) stored in fixel's depth
+ * texel (16 or 24 bits, native endian), rounded. */
+static void write_depth_texel(fx_format format, uint8_t *dst, uint32_t i, GLenum type,
+                              const uint8_t *src_texel)
+{
+    uint32_t d;
+    uint16_t d16;
+    if (type == GL_UNSIGNED_SHORT) {
+        memcpy(&d16, src_texel, 2);
+        d = (uint32_t)(((uint64_t)d16 * 16777215u + 32767u) / 65535u);
+    } else {
+        memcpy(&d, src_texel, 4);
+        d = (uint32_t)(((uint64_t)d * 16777215u + 2147483647u) / 4294967295u);
+    }
+    if (format == FX_DEPTH16) {
+        d16 = (uint16_t)(((uint64_t)d * 65535u + 8388607u) / 16777215u);
+        memcpy(dst + 2 * i, &d16, 2);
+    } else {
+        memcpy(dst + 4 * i, &d, 4);
     }
 }
 
@@ -159,6 +192,9 @@ static void reset_object(fxgl_texture_object *t, GLuint name)
     t->min_filter = FX_NEAREST_MIPMAP_LINEAR;
     t->mag_filter = FX_LINEAR;
     t->wrap_s = t->wrap_t = FX_REPEAT;
+    t->compare_mode = FX_COMPARE_NONE;
+    t->compare_func = FX_LEQUAL;
+    t->depth_mode = FX_LUMINANCE;
 }
 
 /* Describes the object's levels to the core: level 0 and the levels after it that
@@ -180,6 +216,10 @@ static void rebuild(fxgl_texture_object *t)
     }
     fx_texture_filter(&t->tex, (fx_enum)t->min_filter, (fx_enum)t->mag_filter);
     fx_texture_wrap(&t->tex, (fx_enum)t->wrap_s, (fx_enum)t->wrap_t);
+    if (is_depth_format(t->format) &&
+        (fx_texture_compare(&t->tex, (fx_enum)t->compare_mode, (fx_enum)t->compare_func) != FX_NO_ERROR ||
+         fx_texture_depth_mode(&t->tex, (fx_enum)t->depth_mode) != FX_NO_ERROR))
+        return;
     if ((t->format == FX_P4 || t->format == FX_P8) &&
         fx_texture_palette(&t->tex, (fx_format)t->palette_format, t->palette_size, t->palette) != FX_NO_ERROR)
         return;
@@ -298,9 +338,13 @@ static void convert_rows(const fxgl_context *gl, fx_format format, int alpha, ui
         const uint8_t *row = src + (size_t)y * row_bytes;
         for (x = 0; x < w; x++) {
             uint8_t rgba[4];
+            uint32_t at = (uint32_t)(y0 + y) * dst_stride_texels + (uint32_t)(x0 + x);
+            if (is_depth_format((uint8_t)format)) {
+                write_depth_texel(format, dst, at, type, row + (size_t)x * (size_t)tb);
+                continue;
+            }
             fxgl_read_texel(src_format, type, row, x, rgba);
-            write_texel(format, alpha, dst, (uint32_t)(y0 + y) * dst_stride_texels + (uint32_t)(x0 + x),
-                        rgba, type, row + (size_t)x * (size_t)tb);
+            write_texel(format, alpha, dst, at, rgba, type, row + (size_t)x * (size_t)tb);
         }
     }
 }
@@ -330,6 +374,10 @@ void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei wid
     if (fmt == FX_FORMAT_NONE) {
         fxgl_error(gl, internal_format == GL_INTENSITY || internal_format == GL_INTENSITY8
                        ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
+        return;
+    }
+    if ((format == GL_DEPTH_COMPONENT) != is_depth_format((uint8_t)fmt)) {
+        fxgl_error(gl, GL_INVALID_OPERATION);   /* depth data for a depth texture only */
         return;
     }
     t = bound_object(gl);
@@ -384,8 +432,76 @@ void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
+    if ((format == GL_DEPTH_COMPONENT) != is_depth_format(t->format)) {
+        fxgl_error(gl, GL_INVALID_OPERATION);
+        return;
+    }
     convert_rows(gl, (fx_format)t->format, !t->opaque, (uint8_t *)t->level[level],
                  t->width[level], x, y, width, height, format, type, (const uint8_t *)pixels);
+}
+
+/* ---- copies from the depth buffer (depth textures; colour copies are not implemented:
+ * GL_INVALID_OPERATION, docs/gl.md) ------------------------------------------------- */
+
+/* Rows y .. y + h - 1 of the depth buffer from column x into level `level` of t at
+ * (xo, yo), one row at a time (the level's rows are its width apart); the core checks
+ * the rectangle (inside the buffer) and converts the bits. */
+static void copy_depth(fxgl_context *gl, const fxgl_texture_object *t, GLint level, GLint xo,
+                       GLint yo, GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    uint32_t word = t->format == FX_DEPTH16 ? 2u : 4u;
+    GLsizei j;
+    for (j = 0; j < h; j++)
+        fx_copy_depth(&gl->fx, x, y + j, (uint16_t)w, 1, (fx_format)t->format,
+                      (uint8_t *)t->level[level] +
+                          ((uint32_t)(yo + j) * t->width[level] + (uint32_t)xo) * word);
+}
+
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internal_format, GLint x, GLint y,
+                      GLsizei width, GLsizei height, GLint border)
+{
+    fxgl_texture_object *t;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    if (!is_depth_format((uint8_t)storage_format((GLint)internal_format, GL_UNSIGNED_INT))) {
+        fxgl_error(gl, GL_INVALID_OPERATION);   /* colour copies: not implemented */
+        return;
+    }
+    /* the level as glTexImage2D makes it, then the copy; unsized: the depth buffer's bits */
+    if (internal_format == GL_DEPTH_COMPONENT && gl->fx.depth.format == FX_DEPTH16)
+        internal_format = GL_DEPTH_COMPONENT16;
+    glTexImage2D(target, level, (GLint)internal_format, width, height, border,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+    t = bound_object(gl);
+    if (level < 0 || level >= FX_MAX_LEVELS || !(t->levels >> level & 1u) ||
+        t->width[level] != width || t->height[level] != height || !is_depth_format(t->format))
+        return;   /* glTexImage2D refused it (its error is set) */
+    copy_depth(gl, t, level, 0, 0, x, y, width, height);
+}
+
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y,
+                         GLsizei width, GLsizei height)
+{
+    const fxgl_texture_object *t;
+    FXGL_CTX(gl);
+    if (target != GL_TEXTURE_2D) {
+        fxgl_error(gl, GL_INVALID_ENUM);
+        return;
+    }
+    t = bound_object(gl);
+    if (level < 0 || level >= FX_MAX_LEVELS || !(t->levels >> level & 1u) || xo < 0 || yo < 0 ||
+        width < 0 || height < 0 || xo + width > t->width[level] || yo + height > t->height[level]) {
+        fxgl_error(gl, GL_INVALID_VALUE);
+        return;
+    }
+    if (!is_depth_format(t->format)) {
+        fxgl_error(gl, GL_INVALID_OPERATION);   /* colour copies: not implemented */
+        return;
+    }
+    copy_depth(gl, t, level, xo, yo, x, y, width, height);
 }
 
 /* ---- parameters ------------------------------------------------------------------ */
@@ -448,6 +564,28 @@ void glTexParameteri(GLenum target, GLenum pname, GLint param)
     case GL_GENERATE_MIPMAP:
         fxgl_error(gl, param ? GL_INVALID_OPERATION : GL_NO_ERROR);
         return;
+    /* depth textures (ARB_shadow): kept by any texture, used by depth ones */
+    case GL_TEXTURE_COMPARE_MODE:
+        if (param != GL_NONE && param != GL_COMPARE_R_TO_TEXTURE) {
+            fxgl_error(gl, GL_INVALID_ENUM);
+            return;
+        }
+        t->compare_mode = param == GL_NONE ? FX_COMPARE_NONE : FX_COMPARE_R_TO_TEXTURE;
+        break;
+    case GL_TEXTURE_COMPARE_FUNC:
+        if (param < GL_NEVER || param > GL_ALWAYS) {
+            fxgl_error(gl, GL_INVALID_ENUM);
+            return;
+        }
+        t->compare_func = (uint16_t)(FX_NEVER + (param - GL_NEVER));   /* the same order */
+        break;
+    case GL_DEPTH_TEXTURE_MODE:
+        if (param != GL_LUMINANCE && param != GL_INTENSITY && param != GL_ALPHA) {
+            fxgl_error(gl, GL_INVALID_ENUM);
+            return;
+        }
+        t->depth_mode = param == GL_LUMINANCE ? FX_LUMINANCE : param == GL_INTENSITY ? FX_INTENSITY : FX_ALPHA;
+        break;
     default:
         fxgl_error(gl, GL_INVALID_ENUM);
         return;
@@ -487,6 +625,13 @@ void glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
     case GL_TEXTURE_MAG_FILTER: params[0] = gl_filter(t->mag_filter); break;
     case GL_TEXTURE_WRAP_S: params[0] = gl_wrap(t->wrap_s); break;
     case GL_TEXTURE_WRAP_T: params[0] = gl_wrap(t->wrap_t); break;
+    case GL_TEXTURE_COMPARE_MODE:
+        params[0] = t->compare_mode == FX_COMPARE_NONE ? GL_NONE : GL_COMPARE_R_TO_TEXTURE;
+        break;
+    case GL_TEXTURE_COMPARE_FUNC: params[0] = (GLint)(GL_NEVER + (t->compare_func - FX_NEVER)); break;
+    case GL_DEPTH_TEXTURE_MODE:
+        params[0] = t->depth_mode == FX_LUMINANCE ? GL_LUMINANCE : t->depth_mode == FX_INTENSITY ? GL_INTENSITY : GL_ALPHA;
+        break;
     default: fxgl_error(gl, GL_INVALID_ENUM); break;
     }
 }

@@ -581,11 +581,6 @@ void glTexImage1D(GLenum t, GLint l, GLint i, GLsizei w, GLint b, GLenum f, GLen
     (void)t; (void)l; (void)i; (void)w; (void)b; (void)f; (void)ty; (void)p;
     not_implemented();
 }
-void glCopyTexImage2D(GLenum t, GLint l, GLenum i, GLint x, GLint y, GLsizei w, GLsizei h, GLint b)
-{
-    (void)t; (void)l; (void)i; (void)x; (void)y; (void)w; (void)h; (void)b;
-    not_implemented();
-}
 
 void glEdgeFlag(GLboolean flag) { (void)flag; not_implemented(); }
 void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer)
@@ -630,11 +625,6 @@ void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
 void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid *pixels)
 {
     (void)target; (void)level; (void)format; (void)type; (void)pixels;
-    not_implemented();
-}
-void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y, GLsizei w, GLsizei h)
-{
-    (void)target; (void)level; (void)xo; (void)yo; (void)x; (void)y; (void)w; (void)h;
     not_implemented();
 }
 void glPixelTransferf(GLenum pname, GLfloat param) { (void)pname; (void)param; not_implemented(); }

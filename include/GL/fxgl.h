@@ -85,6 +85,7 @@ typedef struct fxgl_texture_object {
     void *level[FX_MAX_LEVELS];
     uint32_t level_bytes[FX_MAX_LEVELS];
     uint16_t min_filter, mag_filter, wrap_s, wrap_t;   /* fx_enum values */
+    uint16_t compare_mode, compare_func, depth_mode;   /* fx_enum values (depth textures) */
     const void *palette;                /* FX_P4 / FX_P8 levels: in the pool */
     uint16_t palette_size;
     uint8_t palette_format;             /* FX_RGB565 or FX_RGBA8888 */

@@ -126,6 +126,53 @@ static void textures(void)
     OSMesaDestroyContext(c);
 }
 
+/* Depth textures (GL 1.4): copies of the depth buffer, the compare parameters and the
+ * refusals (colour copies, depth data for a colour texture). */
+static void depth_textures(void)
+{
+    static unsigned short d16[4 * 4];
+    GLuint t;
+    GLint v;
+    OSMesaContext c = make(OSMESA_RGBA, 16, 0, 0, px, GL_UNSIGNED_BYTE);
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glClearDepth(0.25);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+    CHECK(glGetError() == GL_INVALID_OPERATION);       /* colour copies: not implemented */
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 0, 0, 4, 4, 0);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+    CHECK(v == 4);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 0, 0, 4, 4);
+    CHECK(glGetError() == GL_INVALID_VALUE);           /* beyond the level */
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 0, 0, 2, 2);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, d16);
+    CHECK(glGetError() == GL_INVALID_OPERATION);       /* depth data for a colour texture */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, 4, 4, 0, GL_DEPTH_COMPONENT, GL_FLOAT, d16);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, 4, 4, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, d16);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_LEQUAL);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_ADD);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_RGBA);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_ALPHA);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, &v);
+    CHECK(v == GL_COMPARE_R_TO_TEXTURE);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, &v);
+    CHECK(v == GL_GEQUAL);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, &v);
+    CHECK(v == GL_ALPHA);
+    OSMesaDestroyContext(c);
+}
+
 /* A caller pool too small for a texture: GL_OUT_OF_MEMORY, the object stays as it was. */
 static void pool_limits(void)
 {
@@ -523,6 +570,7 @@ int main(void)
 {
     errors_and_get();
     textures();
+    depth_textures();
     pool_limits();
     batches();
     lists();
@@ -534,6 +582,6 @@ int main(void)
         printf("test_gl_api: %d failures\n", failures);
         return 1;
     }
-    printf("test_gl_api: errors, glGet, textures, pool, batches, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
+    printf("test_gl_api: errors, glGet, textures, depth textures, pool, batches, lists, OSMesa formats, bad input, buffer objects, paletted textures pass\n");
     return 0;
 }
