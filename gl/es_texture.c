@@ -417,6 +417,14 @@ void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei wid
     rebuild(t);
 }
 
+/* A sub-image's rectangle lies inside an existing level of t. */
+static int sub_rect_ok(const fxgl_texture_object *t, GLint level, GLint x, GLint y, GLsizei width,
+                       GLsizei height)
+{
+    return level >= 0 && level < FX_MAX_LEVELS && (t->levels >> level & 1u) && x >= 0 && y >= 0 &&
+           width >= 0 && height >= 0 && x + width <= t->width[level] && y + height <= t->height[level];
+}
+
 void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
                      GLenum format, GLenum type, const GLvoid *pixels)
 {
@@ -427,8 +435,7 @@ void glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width
         return;
     }
     t = bound_object(gl);
-    if (level < 0 || level >= FX_MAX_LEVELS || !(t->levels >> level & 1u) || x < 0 || y < 0 || width < 0 ||
-        height < 0 || x + width > t->width[level] || y + height > t->height[level] || !pixels) {
+    if (!sub_rect_ok(t, level, x, y, width, height) || !pixels) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }
@@ -492,8 +499,7 @@ void glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x
         return;
     }
     t = bound_object(gl);
-    if (level < 0 || level >= FX_MAX_LEVELS || !(t->levels >> level & 1u) || xo < 0 || yo < 0 ||
-        width < 0 || height < 0 || xo + width > t->width[level] || yo + height > t->height[level]) {
+    if (!sub_rect_ok(t, level, xo, yo, width, height)) {
         fxgl_error(gl, GL_INVALID_VALUE);
         return;
     }

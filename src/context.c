@@ -354,34 +354,34 @@ int32_t fx_func_index(fx_enum func)
     return (int32_t)func - (int32_t)FX_NEVER;
 }
 
-void fx_depth_func(fx_context *ctx, fx_enum func)
+/* The comparison func as 0..7 into *out; FX_INVALID_ENUM and *out unchanged if it is
+ * none. */
+static void fx_set_func(fx_context *ctx, fx_enum func, uint8_t *out)
 {
-    int32_t f;
-    if (ctx == NULL)
-        return;
-    f = fx_func_index(func);
+    int32_t f = fx_func_index(func);
     if (f < 0) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
-    ctx->state.depth_func = (uint8_t)f;
+    *out = (uint8_t)f;
+}
+
+void fx_depth_func(fx_context *ctx, fx_enum func)
+{
+    if (ctx == NULL)
+        return;
+    fx_set_func(ctx, func, &ctx->state.depth_func);
 }
 
 void fx_peel_func(fx_context *ctx, fx_enum func)
 {
-    int32_t f;
     if (ctx == NULL)
         return;
     if (!FX_CFG_DEPTH_TEXTURE) {
         fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */
         return;
     }
-    f = fx_func_index(func);
-    if (f < 0) {
-        fx_set_error(ctx, FX_INVALID_ENUM);
-        return;
-    }
-    ctx->state.peel_func = (uint8_t)f;
+    fx_set_func(ctx, func, &ctx->state.peel_func);
 }
 
 void fx_depth_mask(fx_context *ctx, int write)

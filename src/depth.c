@@ -121,7 +121,7 @@ void fx_copy_depth(fx_context *ctx, int32_t x, int32_t y, uint16_t width, uint16
             if (from == 16)
                 d = ((const uint16_t *)(const void *)row)[(uint32_t)x + i];
             else
-                d = ((const uint32_t *)(const void *)row)[(uint32_t)x + i] & 0xFFFFFFu;
+                d = ((const uint32_t *)(const void *)row)[(uint32_t)x + i] & FX_DEPTH24_MAX;
             d = fx_depth_convert(d, from, to);
             if (to == 16) {
                 uint16_t v = (uint16_t)d;

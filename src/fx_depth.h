@@ -52,7 +52,7 @@ static inline int fx_peel_pass(const fx_raster *r, uint32_t row, int32_t x, uint
     if (bits == 16)
         d = ((const uint16_t *)(const void *)prow)[x];
     else
-        d = ((const uint32_t *)(const void *)prow)[x] & 0xFFFFFFu;
+        d = ((const uint32_t *)(const void *)prow)[x] & FX_DEPTH24_MAX;
     return fx_compare(r->peel_func, frag, d);
 }
 

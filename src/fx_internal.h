@@ -22,6 +22,11 @@
 #define FX_Z_FRAC 6
 #define FX_Z_MAX ((int32_t)((((int32_t)1 << 24) - 1) << FX_Z_FRAC))
 
+/* The largest value of a 16- and of a 24-bit depth buffer, depth texel or comparison
+ * reference (the 24-bit mask of an FX_DEPTH24 word). */
+#define FX_DEPTH16_MAX 0xFFFFu
+#define FX_DEPTH24_MAX 0xFFFFFFu
+
 /* Colour attributes carry 16 fraction bits: 1.0 is 255 << 16. */
 #define FX_C_FRAC 16
 #define FX_C_MAX ((int32_t)255 << FX_C_FRAC)

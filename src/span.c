@@ -96,7 +96,7 @@ static FX_NOINLINE void fx_depth_refs(const fx_raster *r, int32_t x, int32_t y, 
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->tex_compare & (1u << unit))
             ref[unit] = fx_depth_ref(&r->work->tri, unit, x, y,
-                                     r->st->unit[unit].tex.format == FX_DEPTH16 ? 0xFFFFu : 0xFFFFFFu);
+                                     r->st->unit[unit].tex.format == FX_DEPTH16 ? FX_DEPTH16_MAX : FX_DEPTH24_MAX);
 }
 #endif
 

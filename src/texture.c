@@ -271,11 +271,11 @@ static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_byte
     /* native-endian words, as the depth buffers they are copied from (levels aligned to
      * their word: fx_texel_aligned) */
     case FX_DEPTH16:
-        fx_depth_texel(t, ((const uint16_t *)(const void *)row)[i], 0xFFFFu, ref, out);
+        fx_depth_texel(t, ((const uint16_t *)(const void *)row)[i], FX_DEPTH16_MAX, ref, out);
         break;
     case FX_DEPTH24:
-        fx_depth_texel(t, ((const uint32_t *)(const void *)row)[i] & 0xFFFFFFu, 0xFFFFFFu, ref,
-                       out);
+        fx_depth_texel(t, ((const uint32_t *)(const void *)row)[i] & FX_DEPTH24_MAX, FX_DEPTH24_MAX,
+                       ref, out);
         break;
 #endif
     case FX_RGBA8888:

@@ -391,7 +391,7 @@ static void test_fragment(void)
     EXPECT("F9", fx_peel_copy(&ctx), FX_INVALID_OPERATION);          /* no peel buffer */
     {
         static uint16_t peel16[W * H];
-        fx_buffer pb;
+        static fx_buffer pb;   /* static: no uninitialised padding for the comparisons */
         fx_window_vertex v[3];
         int k;
         fx_buffer_init(&pb, FX_DEPTH16, W, H, peel16, sizeof peel16);
