@@ -952,8 +952,9 @@ texture unit %d.""" % (name, MAP, MAP, depth, shadow_unit),
                "frustum %s %s %s %s %d %d" % (num(-LIGHT_HALF), num(LIGHT_HALF), num(-LIGHT_HALF),
                                               num(LIGHT_HALF), LIGHT_NEAR, LIGHT_FAR),
                "matrix_mode modelview", matrix_line("load_matrix", light_view),
+               "clear_color 0 0 0 1", "clear color",
                "enable scissor_test", "scissor 0 0 %d %d" % (MAP, MAP), "clear_depth 0",
-               "clear_color 0 0 0 1", "clear color depth", "scissor 1 1 %d %d" % (MAP - 2, MAP - 2),
+               "clear depth", "scissor 1 1 %d %d" % (MAP - 2, MAP - 2),
                "clear_depth 1", "clear depth", "disable scissor_test"]
         if offset:
             out += ["polygon_offset 1.5 4", "enable polygon_offset_fill"]
