@@ -247,7 +247,8 @@ static const fx_format all_formats[] = {
     FX_A8, FX_LA88, FX_P4, FX_P8, (fx_format)31, (fx_format)40, (fx_format)47, (fx_format)49,
     (fx_format)71, (fx_format)0x7FFFFFFF};
 static const fx_format tex_formats[] = {FX_RGBA8888, FX_RGB565, FX_RGBA4444, FX_RGBA5551,
-                                        FX_L8, FX_A8, FX_LA88, FX_P4, FX_P8};
+                                        FX_L8, FX_A8, FX_LA88, FX_P4, FX_P8, FX_DEPTH16,
+                                        FX_DEPTH24};
 
 static fx_format rformat(rd *r, const fx_format *set, size_t n)
 {
@@ -555,8 +556,18 @@ static uint32_t model_texel_bits(fx_format f)
     case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551: case FX_LA88: return 16;
     case FX_L8: case FX_A8: case FX_P8: return 8;
     case FX_P4: return 4;
+    case FX_DEPTH16: return FX_CFG_DEPTH_TEXTURE ? 16 : 0;
+    case FX_DEPTH24: return FX_CFG_DEPTH_TEXTURE ? 32 : 0;
     default: return 0;
     }
+}
+/* Depth levels are read as words: their texels must be aligned to them (X20). */
+static int model_tex_aligned(fx_format f, const void *p)
+{
+    uint32_t word = model_texel_bits(f) / 8u;
+    if ((f != FX_DEPTH16 && f != FX_DEPTH24) || word == 0)
+        return 1;
+    return (uintptr_t)p % word == 0;
 }
 static uint32_t model_tex_bytes(fx_format f, uint32_t w, uint32_t h, uint32_t level)
 {
@@ -1034,7 +1045,7 @@ static int do_op(rd *r, int op)
         if (!g) break;
         make_readonly(g);
         memcpy(&before, &W.tex[k], sizeof before);
-        if (null_tex || null_mem) want = FX_INVALID_VALUE;
+        if (null_tex || null_mem || !model_tex_aligned(f, g->data)) want = FX_INVALID_VALUE;
         else if (!model_texel_bits(f)) want = FX_INVALID_ENUM;
         else if (need == 0 || bytes < need) want = FX_INVALID_VALUE;
         else want = FX_NO_ERROR;
@@ -1066,7 +1077,7 @@ static int do_op(rd *r, int op)
             if (!g) break;
             make_readonly(g);
             if (t->levels == 0 || level == 0 || level != t->levels || level >= FX_MAX_LEVELS ||
-                done_chain || bytes < need)
+                done_chain || bytes < need || !model_tex_aligned((fx_format)t->format, g->data))
                 want = FX_INVALID_VALUE;
             else
                 want = FX_NO_ERROR;
