@@ -51,7 +51,7 @@ void fx_peel_copy(fx_context *ctx)
     for (row = box.y; row < box.y + box.h; row++)
         memcpy((uint8_t *)ctx->peel.data + (uint32_t)row * ctx->peel.stride + skip,
                (const uint8_t *)ctx->depth.data + (uint32_t)row * ctx->depth.stride + skip,
-               bytes);
+               (size_t)bytes);   /* at most FX_MAX_SIZE * 4 bytes, within a 16-bit size_t */
 #else
     if (ctx != NULL)
         fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */

@@ -392,13 +392,13 @@ static int64_t fx_hold32(int64_t v)
  * 2^31 taken a quarter at a time, so nothing leaves int64. */
 uint32_t fx_depth_ref(const fx_tri *t, uint32_t unit, int32_t x, int32_t y, uint32_t max)
 {
-    const int32_t half = 1 << (FX_VTX_FRAC - 1);
+    const int32_t one = (int32_t)1 << FX_VTX_FRAC, half = one / 2;
     int32_t dx[3], dy[3];
     int64_t e[3], sum, num = 0, den = 0;
     uint32_t k, sh;
     for (k = 0; k < 3; k++) {
-        dx[k] = fx_shr32(t->v[k]->x - (x * (1 << FX_VTX_FRAC) + half), 4);
-        dy[k] = fx_shr32(t->v[k]->y - (y * (1 << FX_VTX_FRAC) + half), 4);
+        dx[k] = fx_shr32(t->v[k]->x - (x * one + half), 4);
+        dy[k] = fx_shr32(t->v[k]->y - (y * one + half), 4);
     }
     for (k = 0; k < 3; k++) {
         uint32_t a = (k + 1u) % 3u, b = (k + 2u) % 3u;
@@ -409,13 +409,13 @@ uint32_t fx_depth_ref(const fx_tri *t, uint32_t unit, int32_t x, int32_t y, uint
         return 0;
     sh = fx_shift_to_30_bits(sum < 0 ? -sum : sum);
     for (k = 0; k < 3; k++)   /* covered pixels lie inside up to rounding: |e_k| ~ sum */
-        e[k] = fx_hold32(fx_shr64(sum < 0 ? -e[k] : e[k], sh)) * t->q[k];
+        e[k] = fx_hold32(fx_shr64(sum < 0 ? -e[k] : e[k], (unsigned)sh)) * t->q[k];
     sum = e[0] + e[1] + e[2];
     if (sum <= 0)
         return 0;
     sh = fx_shift_to_30_bits(sum);
     for (k = 0; k < 3; k++) {
-        int64_t b = fx_hold32(fx_shr64(e[k], sh));
+        int64_t b = fx_hold32(fx_shr64(e[k], (unsigned)sh));
         num += fx_shr64(b * t->v[k]->tex[unit][2], 2);
         den += fx_shr64(b * t->v[k]->tex[unit][3], 2);
     }
