@@ -81,6 +81,9 @@ typedef struct fx_raster {
     fx_format color_format;
     uint8_t depth_bits;         /* 0 none, 16, 24 */
     uint8_t depth_test, depth_func, depth_write;
+    uint8_t peel_test, peel_func;   /* the peel test (FX_DEPTH_PEEL_TEST) and its function */
+    const uint8_t *peel;            /* the peel buffer: the depth buffer's format */
+    uint32_t peel_stride;
     uint8_t color_mask;
     uint8_t smooth, cull, cull_face, front_ccw, offset;
     uint8_t alpha_used;         /* the fragment's alpha reaches a test, blend or the buffer */
@@ -88,6 +91,7 @@ typedef struct fx_raster {
     uint8_t alpha_test, stencil_test, blend, logic_op, fog;
     uint8_t texturing;          /* bit u: unit u samples (enabled and complete) */
     uint8_t tex_lod;            /* bit u: unit u needs its level of detail */
+    uint8_t tex_compare;        /* bit u: unit u compares a depth texture (FX_CFG_DEPTH_TEXTURE) */
     uint8_t tex_base[FX_TEXTURE_UNITS];
     fx_fixed offset_factor, offset_units;
     const fx_state *st;         /* the context's state, unchanged during a draw */

@@ -58,6 +58,10 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
 {
     if (r->alpha_test && !fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref))
         return;
+#if FX_CFG_DEPTH_TEXTURE
+    if (r->peel_test && !fx_peel_pass(r, row, x, z, r->depth_bits))
+        return;
+#endif
     if (r->stencil_test) {
         if (!fx_stencil_depth(r, row, x, z, r->depth_test ? r->depth + row * r->depth_stride : NULL,
                               r->depth_test ? r->depth_bits : 0u, back))
@@ -83,10 +87,26 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
                           r->color_mask);
 }
 
+#if FX_CFG_DEPTH_TEXTURE
+/* The comparison references of the units that sample a compared depth texture
+ * (r->tex_compare) at pixel (x, y); the others' are never read.  Out of line: its
+ * frame is off the sampling path's stack. */
+static FX_NOINLINE void fx_depth_refs(const fx_raster *r, int32_t x, int32_t y, uint32_t *ref)
+{
+    uint32_t unit;
+    for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
+        if (r->tex_compare & (1u << unit))
+            ref[unit] = fx_depth_ref(&r->work->tri, unit, x, y,
+                                     r->st->unit[unit].tex.format == FX_DEPTH16 ? FX_DEPTH16_MAX : FX_DEPTH24_MAX);
+}
+#endif
+
 /* Texturing and fog of one fragment: the primary colour c (8.16) through each enabled
- * unit's environment, then fog, rounded once to 8 bits. */
+ * unit's environment (ref: the compared depth textures' references), then fog, rounded
+ * once to 8 bits. */
 static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
-                     const uint32_t *v, const int32_t *lod, int32_t fog, uint8_t rgba[4])
+                     const uint32_t *v, const int32_t *lod, const uint32_t *ref, int32_t fog,
+                     uint8_t rgba[4])
 {
     fx_env_inputs in;
     uint32_t k, unit;
@@ -98,14 +118,14 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texture_sample(&r->st->unit[unit].tex, (int32_t)u[unit], (int32_t)v[unit],
-                              lod[unit], in.texel[unit]);
+                              lod[unit], ref[unit], in.texel[unit]);
         else
             in.texel[unit][0] = in.texel[unit][1] = in.texel[unit][2] = in.texel[unit][3] = 0;
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texenv_apply(&r->st->unit[unit], unit, r->tex_base[unit], &in);
 #else
-    (void)r; (void)unit; (void)u; (void)v; (void)lod;
+    (void)r; (void)unit; (void)u; (void)v; (void)lod; (void)ref;
 #endif
 #if FX_CFG_FOG
     if (r->fog)
@@ -136,6 +156,7 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
     /* z and texel coordinates step in unsigned arithmetic: the step after the last
      * pixel may leave their range. */
     uint32_t z = (uint32_t)run->z, u[FX_TEXTURE_UNITS], v[FX_TEXTURE_UNITS];
+    uint32_t ref[FX_TEXTURE_UNITS] = {0};
     int32_t c[4], lod[FX_TEXTURE_UNITS], fog = run->fog, i, k;
     uint8_t rgba[4];
     for (k = 0; k < 4; k++)
@@ -147,6 +168,10 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
     }
     uint32_t q = run->q;
     for (i = 0; i < run->n; i++) {
+#if FX_CFG_DEPTH_TEXTURE
+        if (r->tex_compare)
+            fx_depth_refs(r, run->x + i, run->y, ref);
+#endif
         if (run->persp) {
             /* the values of this pixel: the stepped ones over q */
             int32_t pc[4];
@@ -157,11 +182,11 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
                 pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
             }
             if (r->texturing || r->fog)
-                fx_shade(r, pc, pu, pv, lod, fog, rgba);
+                fx_shade(r, pc, pu, pv, lod, ref, fog, rgba);
             else
                 fx_rgba8_of(pc, rgba);
         } else if (r->texturing || r->fog) {
-            fx_shade(r, c, u, v, lod, fog, rgba);
+            fx_shade(r, c, u, v, lod, ref, fog, rgba);
         } else {
             fx_rgba8_of(c, rgba);
         }

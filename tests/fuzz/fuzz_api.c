@@ -154,7 +154,7 @@ static const fx_enum set_caps[] = {
     FX_STENCIL_TEST, FX_BLEND, FX_COLOR_LOGIC_OP, FX_TEXTURE_2D, FX_FOG, FX_TEXTURE_GEN_S,
     FX_TEXTURE_GEN_T, FX_TEXTURE_GEN_R, FX_TEXTURE_GEN_Q, FX_CLIP_PLANE0, FX_CLIP_PLANE1,
     FX_LIGHTING, FX_LIGHT0, FX_LIGHT1, FX_LIGHT7, FX_COLOR_MATERIAL, FX_NORMALIZE,
-    FX_RESCALE_NORMAL, FX_LINE_STIPPLE,
+    FX_RESCALE_NORMAL, FX_LINE_STIPPLE, FX_DEPTH_PEEL_TEST,
 };
 static const fx_enum set_func[] = {FX_NEVER, FX_LESS, FX_EQUAL, FX_LEQUAL, FX_GREATER,
                                    FX_NOTEQUAL, FX_GEQUAL, FX_ALWAYS};
@@ -249,7 +249,8 @@ static const fx_format all_formats[] = {
     FX_A8, FX_LA88, FX_P4, FX_P8, FX_I8, (fx_format)31, (fx_format)40, (fx_format)47, (fx_format)49,
     (fx_format)72, (fx_format)0x7FFFFFFF};
 static const fx_format tex_formats[] = {FX_RGBA8888, FX_RGB565, FX_RGBA4444, FX_RGBA5551,
-                                        FX_L8, FX_A8, FX_LA88, FX_P4, FX_P8, FX_I8};
+                                        FX_L8, FX_A8, FX_LA88, FX_P4, FX_P8, FX_I8, FX_DEPTH16,
+                                        FX_DEPTH24};
 
 static fx_format rformat(rd *r, const fx_format *set, size_t n)
 {
@@ -557,8 +558,18 @@ static uint32_t model_texel_bits(fx_format f)
     case FX_RGB565: case FX_RGBA4444: case FX_RGBA5551: case FX_LA88: return 16;
     case FX_L8: case FX_A8: case FX_P8: case FX_I8: return 8;
     case FX_P4: return 4;
+    case FX_DEPTH16: return FX_CFG_DEPTH_TEXTURE ? 16 : 0;
+    case FX_DEPTH24: return FX_CFG_DEPTH_TEXTURE ? 32 : 0;
     default: return 0;
     }
+}
+/* Depth levels are read as words: their texels must be aligned to them (X20). */
+static int model_tex_aligned(fx_format f, const void *p)
+{
+    uint32_t word = model_texel_bits(f) / 8u;
+    if ((f != FX_DEPTH16 && f != FX_DEPTH24) || word == 0)
+        return 1;
+    return (uintptr_t)p % word == 0;
 }
 static uint32_t model_tex_bytes(fx_format f, uint32_t w, uint32_t h, uint32_t level)
 {
@@ -606,7 +617,7 @@ enum {
     OP_TRANSLATE, OP_SCALE, OP_ROTATE, OP_FRUSTUM, OP_ORTHO, OP_GET_MATRIX, OP_PIXEL_ORTHO,
     OP_CLIP_PLANE, OP_VERTEX_ARRAY, OP_COLOR_ARRAY, OP_COLOR, OP_DRAW_ARRAYS,
     OP_DRAW_ELEMENTS, OP_DRAW_WINDOW, OP_DRAW_WINDOW2, OP_NULL_CTX, OP_SIZE_HELPERS,
-    OP_DEPTH_SORT, OP_LIGHTING, OP_PRIM_STATE, OP_COUNT
+    OP_DEPTH_SORT, OP_LIGHTING, OP_PRIM_STATE, OP_PEEL_FUNC, OP_COUNT
 };
 
 /* Ops a band-mode frame may hold (fuzz_equiv): no attachments, buffer swaps, frames,
@@ -882,6 +893,11 @@ static int do_op(rd *r, int op)
         fx_depth_func(ctx, e);
         expect(is_in(e, set_func) ? FX_NO_ERROR : FX_INVALID_ENUM, clear, "fx_depth_func");
         break;
+    case OP_PEEL_FUNC:
+        e = renum(r, set_func);
+        fx_peel_func(ctx, e);
+        expect(is_in(e, set_func) ? FX_NO_ERROR : FX_INVALID_ENUM, clear, "fx_peel_func");
+        break;
     case OP_DEPTH_MASK:
         fx_depth_mask(ctx, (int)(int8_t)r8(r));
         break;
@@ -1040,7 +1056,7 @@ static int do_op(rd *r, int op)
         if (!g) break;
         make_readonly(g);
         memcpy(&before, &W.tex[k], sizeof before);
-        if (null_tex || null_mem) want = FX_INVALID_VALUE;
+        if (null_tex || null_mem || !model_tex_aligned(f, g->data)) want = FX_INVALID_VALUE;
         else if (!model_texel_bits(f)) want = FX_INVALID_ENUM;
         else if (need == 0 || bytes < need) want = FX_INVALID_VALUE;
         else want = FX_NO_ERROR;
@@ -1072,7 +1088,7 @@ static int do_op(rd *r, int op)
             if (!g) break;
             make_readonly(g);
             if (t->levels == 0 || level == 0 || level != t->levels || level >= FX_MAX_LEVELS ||
-                done_chain || bytes < need)
+                done_chain || bytes < need || !model_tex_aligned((fx_format)t->format, g->data))
                 want = FX_INVALID_VALUE;
             else
                 want = FX_NO_ERROR;
@@ -1165,7 +1181,7 @@ static int do_op(rd *r, int op)
          * bad palette format or a short palette (never another valid format or palette
          * format: those describe different memory, which fixel cannot check) */
         case 9: {
-            static const uint8_t not_tex[] = {0, FX_XRGB8888, FX_DEPTH16, FX_DEPTH24,
+            static const uint8_t not_tex[] = {0, FX_XRGB8888,
                                               FX_STENCIL1, FX_STENCIL8, FX_ACCUM16, 255};
             copy.format = not_tex[r8(r) % N(not_tex)];
             bad = 1;
@@ -1617,6 +1633,8 @@ static int do_op(rd *r, int op)
         fx_enable(NULL, FX_BLEND); fx_disable(NULL, FX_BLEND); fx_viewport(NULL, 0, 0, 1, 1);
         fx_depth_range(NULL, 0, FX_ONE); fx_scissor(NULL, 0, 0, 1, 1);
         fx_clear_color(NULL, 0, 0, 0, 0); fx_clear_depth(NULL, 0); fx_clear(NULL, FX_COLOR_BUFFER_BIT);
+        fx_peel_func(NULL, FX_LESS); fx_peel_copy(NULL);
+        fx_copy_depth(NULL, 0, 0, 1, 1, FX_DEPTH16, NULL);
         fx_depth_func(NULL, FX_LESS); fx_depth_mask(NULL, 1); fx_color_mask(NULL, 1, 1, 1, 1);
         fx_shade_model(NULL, FX_FLAT); fx_cull_face(NULL, FX_BACK); fx_front_face(NULL, FX_CW);
         fx_polygon_offset(NULL, 0, 0); fx_dirty_rect(NULL, &rect); fx_dirty_reset(NULL);
