@@ -134,6 +134,7 @@
 #endif
 #ifndef FX_CFG_ATTRIB
 #define FX_CFG_ATTRIB 1
+#endif
 #ifndef FX_CFG_DEPTH_TEXTURE
 #define FX_CFG_DEPTH_TEXTURE 1
 #endif
