@@ -54,8 +54,11 @@ EMB_FLASH_TARGET  := m4f
 # The size profile's gate.  Issue 15 asks 32768 and the core does not meet it (42517
 # bytes on 5a0b64f: the full-precision plane set-up, per-pixel perspective and the
 # matrix stacks' extra precision; docs/embedded.md section 3 has the breakdown): the
-# gate stands at the measured size and a little room, so any growth fails it.
-EMB_FLASH_BUDGET  ?= 43008
+# gate stands at the measured size and a little room, so any growth fails it.  Raised
+# from 43008 in the fifth session, which added 0.9 KB at -Os on purpose (the range
+# proof, the stencil-only span, perspective colour in the fast spans) and 0.3 KB of the
+# always-built parts of points, lines and depth textures (43258 bytes measured).
+EMB_FLASH_BUDGET  ?= 44032
 
 # The two flash profiles (docs/embedded.md section 3): "size" is what every
 # microcontroller build uses (-Os, the RGB565_BE panel set of fast spans), "speed" the
@@ -65,11 +68,12 @@ EMB_FLASH_BUDGET  ?= 43008
 # The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
 # has no room for), points and lines (FX_CFG_LINES 0), the attribute groups
 # (FX_CFG_ATTRIB 0) and the depth textures and peel buffer (FX_CFG_DEPTH_TEXTURE 0: 1.8 KB
-# at -Os, docs/embedded.md section 3); the speed profile keeps lighting, points and lines
-# and the depth textures, and leaves the attribute groups out too (glPushAttrib is GL 1.x,
-# which no firmware builds: gl13.c).
+# at -Os, docs/embedded.md section 3); the speed profile keeps lighting and leaves out
+# the attribute groups (glPushAttrib is GL 1.x, which no firmware builds: gl13.c) and
+# points, lines and depth textures (the row spans fill the rest of its 65536 bytes: with
+# lines and depth textures it measured 70412).
 EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0 -DFX_CFG_LINES=0 -DFX_CFG_ATTRIB=0 -DFX_CFG_DEPTH_TEXTURE=0
-EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1 -DFX_CFG_ATTRIB=0
+EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1 -DFX_CFG_ATTRIB=0 -DFX_CFG_LINES=0 -DFX_CFG_DEPTH_TEXTURE=0
 EMB_CORE_OPT_mcu   := $(EMB_PROFILE_size) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_speed := $(EMB_PROFILE_speed) -ffunction-sections -fdata-sections
 EMB_CORE_OPT_linux := -O2 -ffunction-sections -fdata-sections
