@@ -302,8 +302,10 @@ static void fx_replay_band(fx_context *ctx)
             memcpy(&op, p, sizeof op);
             if (h.type == FX_REC_CLEAR)
                 fx_clear(ctx, op.arg);
+#if FX_CFG_DEPTH_TEXTURE
             else if (h.type == FX_REC_PEEL_COPY)
                 fx_peel_copy(ctx);
+#endif
             else
                 fx_accum(ctx, (fx_enum)op.arg, op.value);
         }

@@ -46,7 +46,9 @@ void fx_init(fx_context *ctx)
     ctx->state.depth_far = FX_ONE;
     ctx->state.clear_depth = ((uint32_t)1 << 24) - 1u;
     ctx->state.depth_func = 1; /* LESS */
+#if FX_CFG_DEPTH_TEXTURE
     ctx->state.peel_func = 4;  /* GREATER: behind the layer peeled */
+#endif
     ctx->state.depth_write = 1;
     ctx->state.color_mask = 0xF;
     ctx->state.shade_smooth = 1;
@@ -110,7 +112,9 @@ static const fx_buffer *fx_any_attached(const fx_context *ctx, fx_enum skip)
     if (skip != FX_DEPTH && ctx->depth.data) return &ctx->depth;
     if (skip != FX_STENCIL && ctx->stencil.data) return &ctx->stencil;
     if (skip != FX_ACCUM && ctx->accum.data) return &ctx->accum;
+#if FX_CFG_DEPTH_TEXTURE
     if (skip != FX_DEPTH_PEEL && ctx->peel.data) return &ctx->peel;
+#endif
     return NULL;
 }
 
@@ -121,7 +125,9 @@ static int fx_format_fits(fx_enum attachment, fx_format f)
     case FX_COLOR_FRONT:
         return fx_is_color_format(f);
     case FX_DEPTH:
+#if FX_CFG_DEPTH_TEXTURE
     case FX_DEPTH_PEEL:
+#endif
         return f == FX_DEPTH16 || f == FX_DEPTH24;
     case FX_STENCIL:
         return fx_stencil_planes(f) != 0;
@@ -375,13 +381,14 @@ void fx_depth_func(fx_context *ctx, fx_enum func)
 
 void fx_peel_func(fx_context *ctx, fx_enum func)
 {
+#if FX_CFG_DEPTH_TEXTURE
     if (ctx == NULL)
         return;
-    if (!FX_CFG_DEPTH_TEXTURE) {
-        fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */
-        return;
-    }
     fx_set_func(ctx, func, &ctx->state.peel_func);
+#else
+    (void)func;
+    fx_peel_copy(ctx);   /* not built: the same FX_INVALID_OPERATION */
+#endif
 }
 
 void fx_depth_mask(fx_context *ctx, int write)

@@ -58,9 +58,9 @@ void fx_peel_copy(fx_context *ctx)
 #endif
 }
 
+#if FX_CFG_DEPTH_TEXTURE
 int fx_peel_prepare(const fx_context *ctx, fx_raster *r)
 {
-#if FX_CFG_DEPTH_TEXTURE
     if (!(ctx->state.enables & FX_EN_PEEL_TEST) || !r->depth_test || ctx->peel.data == NULL)
         return 1;
     if (!fx_peel_ready(ctx))
@@ -69,12 +69,9 @@ int fx_peel_prepare(const fx_context *ctx, fx_raster *r)
     r->peel = (const uint8_t *)ctx->peel.data;
     r->peel_stride = ctx->peel.stride;
     r->peel_func = ctx->state.peel_func;
-#else
-    (void)ctx;
-    (void)r;
-#endif
     return 1;
 }
+#endif
 
 #if FX_CFG_DEPTH_TEXTURE
 /* d of a `from`-bit buffer in `to` bits (16 or 24), rounded: d (2^to - 1) / (2^from - 1). */
@@ -133,7 +130,6 @@ void fx_copy_depth(fx_context *ctx, int32_t x, int32_t y, uint16_t width, uint16
     }
 #else
     (void)x; (void)y; (void)width; (void)height; (void)format; (void)texels;
-    if (ctx != NULL)
-        fx_set_error(ctx, FX_INVALID_OPERATION);   /* the feature is not built */
+    fx_peel_copy(ctx);   /* not built: the same FX_INVALID_OPERATION */
 #endif
 }

@@ -136,8 +136,10 @@ static void fx_texturing_prepare(fx_raster *r, const fx_state *s)
         if (t->min_filter != t->mag_filter)
             r->tex_lod = (uint8_t)(r->tex_lod | (1u << u));
         r->tex_base[u] = fx_texture_base(t);
+#if FX_CFG_DEPTH_TEXTURE
         if (t->compare)
             r->tex_compare = (uint8_t)(r->tex_compare | (1u << u));
+#endif
     }
 #else
     (void)r;
@@ -222,7 +224,7 @@ int fx_raster_begin(fx_context *ctx, fx_raster *r, int with_viewport)
         return 0;
     }
     r->key = fx_raster_key(r);
-    /* the peel test is the general span's only */
-    fx_pick_span(r, r->key, ctx->force_general_spans || r->peel_test);
+    /* the peel test is the general span's only (never on without FX_CFG_DEPTH_TEXTURE) */
+    fx_pick_span(r, r->key, ctx->force_general_spans || (FX_CFG_DEPTH_TEXTURE && r->peel_test));
     return 1;
 }

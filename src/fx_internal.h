@@ -99,8 +99,12 @@ void fx_blend(const fx_state *st, const uint8_t s[4], const uint8_t d[4], uint8_
 
 int fx_texture_complete(const fx_texture *t);
 /* 0 if texels are not aligned as the format's texel fetch reads them (depth formats:
- * their 16- or 32-bit word). */
+ * their 16- or 32-bit word; without FX_CFG_DEPTH_TEXTURE every format is bytes). */
+#if FX_CFG_DEPTH_TEXTURE
 int fx_texel_aligned(fx_format f, const void *texels);
+#else
+#define fx_texel_aligned(f, texels) 1
+#endif
 uint8_t fx_texture_base(const fx_texture *t);
 /* Samples t at u, v (texels of level 0, FX_UV_FRAC bits) with level of detail lod
  * (FX_LOD_FRAC bits) by its filters and wraps; out in 8.8.  ref: a compared depth
@@ -177,7 +181,11 @@ uint32_t fx_depth_clear_value(uint8_t bits, uint32_t z24);
 /* The peel test of a draw onto r (peel_test, peel, peel_func): on while FX_DEPTH_PEEL_TEST
  * and the depth test are and a peel buffer is attached; 0 (the draw is refused) when
  * its format is not the depth buffer's. */
+#if FX_CFG_DEPTH_TEXTURE
 int fx_peel_prepare(const fx_context *ctx, fx_raster *r);
+#else
+#define fx_peel_prepare(ctx, r) 1
+#endif
 
 /* Converts FX_Z units (24-bit scale) to the units of a depth buffer of `bits` bits,
  * still with FX_Z_FRAC fraction bits: z * (2^bits - 1) / (2^24 - 1). */

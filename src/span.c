@@ -86,6 +86,13 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
                           r->color_mask);
 }
 
+/* A unit's comparison reference: none without depth textures (ref is then NULL). */
+#if FX_CFG_DEPTH_TEXTURE
+#define FX_REF_OF(ref, unit) ((ref)[unit])
+#else
+#define FX_REF_OF(ref, unit) ((void)(ref), 0u)
+#endif
+
 #if FX_CFG_DEPTH_TEXTURE
 /* The comparison references of the units that sample a compared depth texture
  * (r->tex_compare) at pixel (x, y); the others' are never read.  Out of line: its
@@ -117,7 +124,7 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texture_sample(&r->st->unit[unit].tex, (int32_t)u[unit], (int32_t)v[unit],
-                              lod[unit], ref[unit], in.texel[unit]);
+                              lod[unit], FX_REF_OF(ref, unit), in.texel[unit]);
         else
             in.texel[unit][0] = in.texel[unit][1] = in.texel[unit][2] = in.texel[unit][3] = 0;
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
@@ -144,7 +151,11 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
     /* z and texel coordinates step in unsigned arithmetic: the step after the last
      * pixel may leave their range. */
     uint32_t z = (uint32_t)run->z, u[FX_TEXTURE_UNITS], v[FX_TEXTURE_UNITS];
+#if FX_CFG_DEPTH_TEXTURE
     uint32_t ref[FX_TEXTURE_UNITS] = {0};
+#else
+    const uint32_t *ref = NULL;
+#endif
     int32_t c[4], lod[FX_TEXTURE_UNITS], fog = run->fog, i, k;
     uint8_t rgba[4];
     for (k = 0; k < 4; k++)

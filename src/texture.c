@@ -50,15 +50,16 @@ uint32_t fx_texture_bytes(fx_format format, uint16_t width, uint16_t height, uin
            fx_level_size(height, level);
 }
 
+#if FX_CFG_DEPTH_TEXTURE
 /* Depth texels are read as 16- or 32-bit words: a depth level must be aligned to its
  * word (rows are whole words, tightly packed). */
 int fx_texel_aligned(fx_format f, const void *texels)
 {
-    uint32_t word = fx_texel_bits(f) / 8u;
-    if ((f != FX_DEPTH16 && f != FX_DEPTH24) || word == 0)
+    if (f != FX_DEPTH16 && f != FX_DEPTH24)
         return 1;
-    return ((uintptr_t)texels % word) == 0;
+    return ((uintptr_t)texels % (fx_texel_bits(f) / 8u)) == 0;
 }
+#endif
 
 fx_error fx_texture_init(fx_texture *tex, fx_format format, uint16_t width, uint16_t height,
                          const void *texels, uint32_t bytes)
@@ -189,8 +190,8 @@ fx_error fx_texture_depth_mode(fx_texture *tex, fx_enum mode)
     tex->depth_mode = (uint8_t)((int32_t)mode - (int32_t)FX_LUMINANCE);
     return FX_NO_ERROR;
 #else
-    (void)tex; (void)mode;
-    return FX_INVALID_OPERATION;
+    (void)mode;
+    return fx_texture_compare(tex, FX_COMPARE_NONE, FX_NEVER);   /* FX_INVALID_OPERATION */
 #endif
 }
 
