@@ -15,14 +15,14 @@ include(CMakePackageConfigHelpers)
 # measured by make embedded (docs/embedded.md section 3).  ON leaves fixel.h's default (1);
 # OFF compiles the library with -DFX_CFG_<X>=0.  The options change only the library's
 # objects (the context's layout does not depend on them), so consumers need no define.
-set(FX_CFG_STENCIL ON CACHE BOOL "stencil planes and test (OFF saves about 1.8 KB)")
+set(FX_CFG_STENCIL ON CACHE BOOL "stencil planes and test (OFF saves about 2.0 KB)")
 set(FX_CFG_FOG ON CACHE BOOL "fog (OFF saves about 0.9 KB)")
 set(FX_CFG_ACCUM ON CACHE BOOL "the accumulation buffer (OFF saves about 1.3 KB)")
 set(FX_CFG_BAND ON CACHE BOOL "band rendering (OFF saves about 1.4 KB)")
 set(FX_CFG_TEXTURE ON CACHE BOOL "textures, texture environments, COMBINE, texgen (OFF saves about 8 KB)")
 set(FX_CFG_BLEND ON CACHE BOOL "blending and logic op (OFF saves about 0.8 KB)")
 set(FX_CFG_LIGHTING ON CACHE BOOL "per-vertex lighting, normals, SPHERE_MAP texgen (flash: docs/lighting.md)")
-set(FX_CFG_DEPTH_TEXTURE ON CACHE BOOL "depth textures with compare, the peel buffer, fx_copy_depth (OFF saves about 1.8 KB)")
+set(FX_CFG_DEPTH_TEXTURE ON CACHE BOOL "depth textures with compare, the peel buffer, fx_copy_depth (OFF saves about 2.0 KB)")
 set(FX_CFG_FAST_SPANS "" CACHE STRING
     "specialised spans: 2 every format (47 KB at -Os), 1 the RGB565_BE panel set (7.8 KB), 0 none (1.4 KB); empty: fixel.h's default (1 with -Os, else 2)")
 set_property(CACHE FX_CFG_FAST_SPANS PROPERTY STRINGS "" 0 1 2)

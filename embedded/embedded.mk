@@ -63,7 +63,7 @@ EMB_FLASH_BUDGET  ?= 43008
 # 102 KB at -O2: for hosts).  Both are gates on Cortex-M4: flash within
 # EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
 # The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
-# has no room for) and the depth textures and peel buffer (FX_CFG_DEPTH_TEXTURE 0: 1.8 KB
+# has no room for) and the depth textures and peel buffer (FX_CFG_DEPTH_TEXTURE 0: 2.0 KB
 # at -Os, docs/embedded.md section 3); the speed profile keeps both.
 EMB_PROFILE_size  := -Os -DFX_CFG_FAST_SPANS=1 -DFX_CFG_LIGHTING=0 -DFX_CFG_DEPTH_TEXTURE=0
 EMB_PROFILE_speed := -O2 -DFX_CFG_FAST_SPANS=1

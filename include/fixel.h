@@ -80,7 +80,7 @@
  *                       FX_INVALID_ENUM, the compare calls return FX_INVALID_OPERATION,
  *                       fx_attach(FX_DEPTH_PEEL), fx_peel_func and fx_peel_copy set it
  *                       and FX_DEPTH_PEEL_TEST is an invalid enum.  Flash on Cortex-M4:
- *                       1.8 KB at -Os (docs/embedded.md section 3); the size profile of
+ *                       2.0 KB at -Os (docs/embedded.md section 3); the size profile of
  *                       `make embedded` builds with 0 (its 43008-byte gate has no room),
  *                       the speed profile with 1.  Per fragment of a compared depth
  *                       texture: one 64-bit division (r / q)

@@ -257,8 +257,10 @@ def set_tolerances():
     soft = ("softpipe: {fs} px over 1 LSB, along the shadow edges where softpipe's comparison of "
             "a {b}-bit map differs from llvmpipe's (floor {fl0} px, the same pixels); fixel is "
             "within {fl} px of llvmpipe.")
-    for f, b, no_off, off, lin in (("mp_shadow_map", 24, (25, 25, 2), (1, 0, 1), (1877, 0, 1874)),
-                                   ("mp_shadow_map_d16", 16, (602, 110, 492), (750, 2, 752),
+    # no_offset: the larger of the figures on cb25c69 and merged with b2ec3c3's rasterizer
+    # (25 / 27 px; 602 / 604 px): acne moves with any change of the map's depths
+    for f, b, no_off, off, lin in (("mp_shadow_map", 24, (27, 27, 2), (1, 0, 1), (1877, 0, 1874)),
+                                   ("mp_shadow_map_d16", 16, (604, 110, 492), (750, 2, 752),
                                     (2462, 5, 2459))):
         fs, fl, fl0 = no_off
         tol(f + ":no_offset", *(["note " + l for l in wrap(acne.format(fs=fs, fl=fl, fl0=fl0))] +
