@@ -67,7 +67,7 @@ EMB_FLASH_BUDGET  ?= 44032
 # EMB_FLASH_BUDGET and EMB_SPEED_FLASH_BUDGET, stack within EMB_STACK_BUDGET.
 # The size profile leaves lighting out (FX_CFG_LIGHTING 0: 6.7 KB at -Os, which the gate
 # has no room for), points and lines (FX_CFG_LINES 0), the attribute groups
-# (FX_CFG_ATTRIB 0) and the depth textures and peel buffer (FX_CFG_DEPTH_TEXTURE 0: 1.8 KB
+# (FX_CFG_ATTRIB 0) and the depth textures and peel buffer (FX_CFG_DEPTH_TEXTURE 0: 2.0 KB
 # at -Os, docs/embedded.md section 3); the speed profile keeps lighting and leaves out
 # the attribute groups (glPushAttrib is GL 1.x, which no firmware builds: gl13.c) and
 # points, lines and depth textures (the row spans fill the rest of its 65536 bytes: with
