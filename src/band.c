@@ -17,10 +17,7 @@
 #include <string.h>
 #include "fx_internal.h"
 
-#define FX_REC_STATE 1
-/* FX_REC_CLEAR 2, FX_REC_ACCUM 3 and FX_REC_PEEL_COPY 5 are in fx_internal.h */
-#define FX_REC_TRI 4
-#define FX_REC_PRIM 5
+/* The record types are listed once, in fx_internal.h (FX_REC_STATE ..). */
 
 #define FX_REC_FULL 1u          /* TRI: whole fx_vtx records */
 #define FX_REC_VIEWPORT 2u      /* TRI: clip to the viewport (transformed geometry) */

@@ -57,9 +57,14 @@ int fx_window_box(const fx_context *ctx, const fx_buffer *b, fx_rect *box);
 #define FX_REC_RECORDING 1
 #define FX_REC_REPLAYING 2
 int fx_record_op(fx_context *ctx, uint8_t type, uint32_t arg, fx_fixed value);
+/* The record types, one list (points and lines and the peel copy once took the same
+ * number, and a band replayed a peel copy as a point): */
+#define FX_REC_STATE 1
 #define FX_REC_CLEAR 2
 #define FX_REC_ACCUM 3
-#define FX_REC_PEEL_COPY 5
+#define FX_REC_TRI 4
+#define FX_REC_PRIM 5
+#define FX_REC_PEEL_COPY 6
 
 /* Grows a dirty box by memory columns [x0, x1) and rows [row0, row1). */
 void fx_dirty_add(fx_rect *dirty, int32_t x0, int32_t row0, int32_t x1, int32_t row1);
