@@ -19,15 +19,15 @@
  * User planes (attr != 0) take d from that attribute: the eye-space distance, which is
  * affine in the clip-space interpolation parameter like every attribute.  The guard band
  * (w_scale 0) is a window range, the same for every viewport (plane_distance). */
-typedef struct clip_plane {
+typedef struct fx_clip_bound {
     uint8_t coord;
     int8_t sign;
     uint8_t w_scale;
     uint8_t bias;
     uint8_t attr;
-} clip_plane;
+} fx_clip_bound;
 
-static const clip_plane planes[FX_CLIP_PLANES] = {
+static const fx_clip_bound fx_planes[FX_CLIP_PLANES] = {
     { 2, 1, 1, 0, 0 },                  /* near: z >= -w */
     { 2, -1, 1, 0, 0 },                 /* far: z <= w */
     { 3, 0, 1, FX_CLIP_W_MIN, 0 },      /* w >= FX_CLIP_W_MIN: the divide by w is safe */
@@ -37,7 +37,7 @@ static const clip_plane planes[FX_CLIP_PLANES] = {
     { 1, -1, 0, 0, 0 },                 /* window y <= FX_GUARD_PIXELS */
 };
 
-static const clip_plane user_plane_table[FX_USER_CLIP_PLANES] = {
+static const fx_clip_bound fx_user_plane_table[FX_USER_CLIP_PLANES] = {
     { 0, 0, 0, 0, FX_ATTR_UCLIP },
     { 0, 0, 0, 0, FX_ATTR_UCLIP + 1 },
 };
@@ -48,7 +48,7 @@ static const clip_plane user_plane_table[FX_USER_CLIP_PLANES] = {
  * lies inside with 2048 pixels to spare (|o| <= 2^20, 2 b <= 2^20, G = 2.5 * 2^20), so
  * no triangle with its vertices in the band is cut and its edges stay exactly those of
  * its vertices. */
-static int64_t plane_distance(const clip_plane *pl, const int32_t p[4], const fx_viewmap *m)
+static int64_t fx_plane_distance(const fx_clip_bound *pl, const int32_t p[4], const fx_viewmap *m)
 {
     if (pl->w_scale == 0) {
         int64_t b = (int64_t)(pl->coord ? m->h : m->w) * 128;
@@ -61,12 +61,12 @@ static int64_t plane_distance(const clip_plane *pl, const int32_t p[4], const fx
 
 /* Bit k set: v is outside frustum plane k; bit FX_CLIP_PLANES + k: outside enabled user
  * plane k. */
-static uint16_t outcode(const fx_clip_vertex *v, const fx_viewmap *m)
+static uint16_t fx_outcode(const fx_clip_vertex *v, const fx_viewmap *m)
 {
     uint16_t code = 0;
     uint8_t k;
     for (k = 0; k < FX_CLIP_PLANES; k++)
-        if (plane_distance(&planes[k], &v->a[FX_ATTR_POS], m) < 0)
+        if (fx_plane_distance(&fx_planes[k], &v->a[FX_ATTR_POS], m) < 0)
             code = (uint16_t)(code | (1u << k));
     for (k = 0; k < FX_USER_CLIP_PLANES; k++)
         if ((m->user_planes & (1u << k)) && v->a[FX_ATTR_UCLIP + k] < 0)
@@ -78,7 +78,7 @@ static uint16_t outcode(const fx_clip_vertex *v, const fx_viewmap *m)
  * [0, FX_BARY_ONE] (each is a rounded interpolation between two such weights), so the
  * three products sum below 3 * 2^61; the exact sum is rounded once.  The original
  * vertices come back exactly. */
-static void bary_attrs(const fx_clip_vertex tri[3], const fx_bary *b, uint8_t first,
+static void fx_bary_attrs(const fx_clip_vertex tri[3], const fx_bary *b, uint8_t first,
                        uint8_t count, int32_t *out)
 {
     uint8_t j;
@@ -89,21 +89,21 @@ static void bary_attrs(const fx_clip_vertex tri[3], const fx_bary *b, uint8_t fi
     }
 }
 
-static int64_t bary_distance(const fx_clip_vertex tri[3], const clip_plane *pl,
+static int64_t fx_bary_distance(const fx_clip_vertex tri[3], const fx_clip_bound *pl,
                              const fx_bary *b, const fx_viewmap *m)
 {
     int32_t p[4];
     if (pl->attr != 0) {
-        bary_attrs(tri, b, pl->attr, 1, p);
+        fx_bary_attrs(tri, b, pl->attr, 1, p);
         return p[0];
     }
-    bary_attrs(tri, b, FX_ATTR_POS, 4, p);
-    return plane_distance(pl, p, m);
+    fx_bary_attrs(tri, b, FX_ATTR_POS, 4, p);
+    return fx_plane_distance(pl, p, m);
 }
 
 /* Appends b to the polygon unless it is full (only rounding-only crossings can get
  * there, see FX_CLIP_MAX_VERTS); returns the new count. */
-static uint8_t emit(fx_bary *poly, uint8_t n, const fx_bary *b)
+static uint8_t fx_emit(fx_bary *poly, uint8_t n, const fx_bary *b)
 {
     if (n >= FX_CLIP_MAX_VERTS) return n;
     poly[n] = *b;
@@ -115,7 +115,7 @@ static uint8_t emit(fx_bary *poly, uint8_t n, const fx_bary *b)
  * towards the outside one.  Both terms are halved until the divisor is below 2^33, so
  * d_in << 30 fits: only guard-band distances (up to 2^54) need it, and there t keeps
  * 30 bits. */
-static uint8_t emit_crossing(fx_bary *poly, uint8_t n, const fx_bary *in, int64_t d_in,
+static uint8_t fx_emit_crossing(fx_bary *poly, uint8_t n, const fx_bary *in, int64_t d_in,
                              const fx_bary *out, int64_t d_out)
 {
     fx_bary cut;
@@ -130,25 +130,25 @@ static uint8_t emit_crossing(fx_bary *poly, uint8_t n, const fx_bary *in, int64_
         int64_t step = t * ((int64_t)out->b[k] - in->b[k]);
         cut.b[k] = in->b[k] + (int32_t)fx_shr64(step + (FX_BARY_ONE / 2), 30);
     }
-    return emit(poly, n, &cut);
+    return fx_emit(poly, n, &cut);
 }
 
 /* One Sutherland-Hodgman pass: the n-vertex polygon `in` against plane pl into `out`.
  * A vertex on the plane counts as inside and adds no crossing, so no duplicates appear.
  * Returns the new count. */
-static uint8_t clip_pass(const fx_clip_vertex tri[3], const clip_plane *pl, const fx_bary *in,
+static uint8_t fx_clip_pass(const fx_clip_vertex tri[3], const fx_clip_bound *pl, const fx_bary *in,
                          uint8_t n, fx_bary *out, const fx_viewmap *map)
 {
-    int64_t d_first = bary_distance(tri, pl, &in[0], map);
+    int64_t d_first = fx_bary_distance(tri, pl, &in[0], map);
     int64_t d_cur = d_first;
     uint8_t m = 0, k;
     for (k = 0; k < n; k++) {
         uint8_t next = (uint8_t)(k + 1u < n ? k + 1u : 0u);
-        int64_t d_next = next != 0 ? bary_distance(tri, pl, &in[next], map) : d_first;
-        if (d_cur >= 0) m = emit(out, m, &in[k]);
-        if (d_cur > 0 && d_next < 0) m = emit_crossing(out, m, &in[k], d_cur, &in[next], d_next);
+        int64_t d_next = next != 0 ? fx_bary_distance(tri, pl, &in[next], map) : d_first;
+        if (d_cur >= 0) m = fx_emit(out, m, &in[k]);
+        if (d_cur > 0 && d_next < 0) m = fx_emit_crossing(out, m, &in[k], d_cur, &in[next], d_next);
         else if (d_cur < 0 && d_next > 0)
-            m = emit_crossing(out, m, &in[next], d_next, &in[k], d_cur);
+            m = fx_emit_crossing(out, m, &in[next], d_next, &in[k], d_cur);
         d_cur = d_next;
     }
     return m;
@@ -156,12 +156,12 @@ static uint8_t clip_pass(const fx_clip_vertex tri[3], const clip_plane *pl, cons
 
 /* Plane k of the clipping order (the frustum's, then the user planes), NULL for a user
  * plane not enabled. */
-static const clip_plane *plane_at(const fx_viewmap *map, uint8_t k)
+static const fx_clip_bound *fx_clip_plane_at(const fx_viewmap *map, uint8_t k)
 {
     if (k < FX_CLIP_PLANES)
-        return &planes[k];
+        return &fx_planes[k];
     if (map->user_planes & (1u << (k - FX_CLIP_PLANES)))
-        return &user_plane_table[k - FX_CLIP_PLANES];
+        return &fx_user_plane_table[k - FX_CLIP_PLANES];
     return NULL;
 }
 
@@ -175,10 +175,10 @@ uint8_t fx_clip_polygon(const fx_clip_vertex tri[3], fx_bary poly[FX_CLIP_MAX_VE
     scratch[1].b[1] = FX_BARY_ONE;
     scratch[2].b[2] = FX_BARY_ONE;
     for (k = 0; k < FX_CLIP_PLANES + FX_USER_CLIP_PLANES; k++) {
-        const clip_plane *pl = plane_at(map, k);
+        const fx_clip_bound *pl = fx_clip_plane_at(map, k);
         if (pl == NULL)
             continue;
-        n = clip_pass(tri, pl, in, n, out, map);
+        n = fx_clip_pass(tri, pl, in, n, out, map);
         if (n < 3) return 0;
         swap = in;
         in = out;
@@ -208,7 +208,7 @@ void fx_viewmap_init(fx_viewmap *map, const fx_state *state)
  * +-2^46 (guard-band vertices need 2^44), so times 2^15 it stays below 2^62.  The
  * result is held to the guard band, which only vertices moved off it by the rounding
  * of an intersection can leave. */
-static int32_t map_axis(int32_t o, int64_t n, int64_t w, int32_t size)
+static int32_t fx_map_axis(int32_t o, int64_t n, int64_t w, int32_t size)
 {
     const int64_t lim = (int64_t)FX_GUARD_PIXELS << FX_VTX_FRAC;
     const int64_t big = (int64_t)1 << 46;
@@ -223,7 +223,7 @@ static int32_t map_axis(int32_t o, int64_t n, int64_t w, int32_t size)
  * 2^32: z + w held to +-2^31 (inside the near and far planes it is below 2 w), times
  * |f - n| <= 2^16 and 2^15 stays below 2^63; clamped to [0, 1], then scaled by
  * FX_Z_MAX < 2^31, again below 2^63. */
-static int32_t map_depth(const fx_viewmap *m, int64_t zw, int64_t w)
+static int32_t fx_map_depth(const fx_viewmap *m, int64_t zw, int64_t w)
 {
     const int64_t one = (int64_t)1 << 32;
     int64_t span, frac;
@@ -253,15 +253,15 @@ void fx_window_xyz(const fx_viewmap *map, const int64_t c[4], int32_t out[3])
         if (j < 3) v[j] = v[j] < -big ? -big : (v[j] > big ? big : v[j]);
     }
     for (j = 0; j < 2; j++)
-        out[j] = map_axis(j ? map->y0 : map->x0, v[j] + v[3], v[3], j ? map->h : map->w);
-    out[2] = map_depth(map, v[2] + v[3], v[3]);
+        out[j] = fx_map_axis(j ? map->y0 : map->x0, v[j] + v[3], v[3], j ? map->h : map->w);
+    out[2] = fx_map_depth(map, v[2] + v[3], v[3]);
 }
 
 /* Clip-space vertex v to window coordinates, colour taken from `colour`; x, y, z from
  * the precise clip position c when given, else from v's position with w below
  * FX_CLIP_W_MIN (rounding of a cut on that plane) raised to it; w as given (the
  * triangle's scale), at least 1. */
-static void map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
+static void fx_map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
                        const fx_clip_vertex *colour, const int64_t *c, int64_t w, fx_vtx *out)
 {
     const int32_t *p = &v->a[FX_ATTR_POS];
@@ -281,7 +281,7 @@ static void map_vertex(const fx_viewmap *m, const fx_clip_vertex *v,
 /* The scale of a triangle's w: FX_W_FRAC - s fraction bits, s the smallest shift that
  * brings the largest original w below 2^30 (every w of its clipped polygon is a convex
  * combination of those); S15.16 (s = 14) without precise positions. */
-static unsigned w_shift(const fx_win_pos *win)
+static unsigned fx_w_shift(const fx_win_pos *win)
 {
     int64_t big = 0;
     unsigned s = 0;
@@ -294,7 +294,7 @@ static unsigned w_shift(const fx_win_pos *win)
 }
 
 /* v / 2^s rounded (half up); s < 0 multiplies. */
-static int64_t round_shift(int64_t v, int s)
+static int64_t fx_round_shift(int64_t v, int s)
 {
     if (s <= 0) return v * ((int64_t)1 << -s);
     return fx_shr64(v + ((int64_t)1 << (s - 1)), (unsigned)s);
@@ -306,7 +306,7 @@ static int64_t round_shift(int64_t v, int s)
  * only on them, so a cut on an edge two triangles share comes out the same in both),
  * weighed like every attribute (below 3 * 2^61) and mapped; an original vertex is mapped
  * from its own position. */
-static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
+static void fx_clip_to_window_at(const fx_viewmap *map, const fx_clip_vertex tri[3],
                            const fx_bary *b, int flat, const fx_win_pos *win, unsigned ws,
                            fx_vtx *out)
 {
@@ -315,8 +315,8 @@ static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
     const int64_t *pc = NULL;
     unsigned sc = 0;
     uint8_t k, j;
-    bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
-    w = round_shift(v.a[FX_ATTR_POS + 3], (int)ws - (FX_W_FRAC - 16));
+    fx_bary_attrs(tri, b, 0, FX_ATTR_COUNT, v.a);
+    w = fx_round_shift(v.a[FX_ATTR_POS + 3], (int)ws - (FX_W_FRAC - 16));
     for (k = 0; k < 3 && win != NULL; k++)
         for (j = 0; j < 4 && b->b[k] != 0; j++) {
             int64_t a = win[k].c[j] < 0 ? -win[k].c[j] : win[k].c[j];
@@ -327,47 +327,47 @@ static void clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3],
         for (k = 0; k < 3; k++) c[j] += (int64_t)b->b[k] * fx_shr64(win[k].c[j], sc);
     if (c[3] > 0) {
         pc = c;
-        w = round_shift(c[3], FX_W_FRAC - (int)sc + (int)ws);
+        w = fx_round_shift(c[3], FX_W_FRAC - (int)sc + (int)ws);
     }
     for (k = 0; k < 3 && win != NULL; k++)
         if (b->b[k] == FX_BARY_ONE) {       /* an original vertex: its own position */
             pc = win[k].c;
-            w = round_shift(pc[3], (int)ws);
+            w = fx_round_shift(pc[3], (int)ws);
         }
-    map_vertex(map, &v, flat ? &tri[2] : &v, pc, w, out);
+    fx_map_vertex(map, &v, flat ? &tri[2] : &v, pc, w, out);
 }
 
 void fx_clip_to_window(const fx_viewmap *map, const fx_clip_vertex tri[3], const fx_bary *b,
                        int flat, fx_vtx *out)
 {
-    clip_to_window(map, tri, b, flat, NULL, FX_W_FRAC - 16, out);
+    fx_clip_to_window_at(map, tri, b, flat, NULL, FX_W_FRAC - 16, out);
 }
 
 /* ---- to the rasterizer ------------------------------------------------------------- */
 
-static void raster_unclipped(const fx_raster *r, const fx_viewmap *m,
+static void fx_raster_unclipped(const fx_raster *r, const fx_viewmap *m,
                              const fx_clip_vertex tri[3], const fx_win_pos *win, fx_vtx v[3])
 {
-    unsigned ws = w_shift(win);
+    unsigned ws = fx_w_shift(win);
     uint8_t k;
     for (k = 0; k < 3; k++)
-        map_vertex(m, &tri[k], &tri[k], win ? win[k].c : NULL,
-                   win ? round_shift(win[k].c[3], (int)ws) : tri[k].a[FX_ATTR_POS + 3], &v[k]);
+        fx_map_vertex(m, &tri[k], &tri[k], win ? win[k].c : NULL,
+                   win ? fx_round_shift(win[k].c[3], (int)ws) : tri[k].a[FX_ATTR_POS + 3], &v[k]);
     fx_submit_triangle(r, &v[0], &v[1], &v[2]);
 }
 
 /* The polygon as a fan from its first vertex, in its winding, through window vertices
  * v[3].  Slots 1 and 2 alternate as the fan's previous and current vertex. */
-static void raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_vertex tri[3],
+static void fx_raster_fan(const fx_raster *r, const fx_viewmap *m, const fx_clip_vertex tri[3],
                        const fx_bary *poly, uint8_t n, const fx_win_pos *win, fx_vtx v[3])
 {
     int flat = !r->smooth;
-    unsigned ws = w_shift(win);
+    unsigned ws = fx_w_shift(win);
     uint8_t k, prev = 1, cur = 2;
-    clip_to_window(m, tri, &poly[0], flat, win, ws, &v[0]);
-    clip_to_window(m, tri, &poly[1], flat, win, ws, &v[1]);
+    fx_clip_to_window_at(m, tri, &poly[0], flat, win, ws, &v[0]);
+    fx_clip_to_window_at(m, tri, &poly[1], flat, win, ws, &v[1]);
     for (k = 2; k < n; k++) {
-        clip_to_window(m, tri, &poly[k], flat, win, ws, &v[cur]);
+        fx_clip_to_window_at(m, tri, &poly[k], flat, win, ws, &v[cur]);
         fx_submit_triangle(r, &v[0], &v[prev], &v[cur]);
         prev = cur;
         cur = (uint8_t)(3u - cur);
@@ -383,17 +383,17 @@ void fx_clip_triangle_at(const fx_raster *r, const fx_viewmap *map,
     fx_bary *poly = r->work->poly;
     fx_bary *scratch_poly = r->work->clip_scratch.poly;
     fx_vtx *window = r->work->clip_scratch.window;
-    uint16_t c0 = outcode(&tri[0], map);
-    uint16_t c1 = outcode(&tri[1], map);
-    uint16_t c2 = outcode(&tri[2], map);
+    uint16_t c0 = fx_outcode(&tri[0], map);
+    uint16_t c1 = fx_outcode(&tri[1], map);
+    uint16_t c2 = fx_outcode(&tri[2], map);
     uint8_t n;
     if ((c0 & c1 & c2) != 0) return;
     if ((c0 | c1 | c2) == 0) {
-        raster_unclipped(r, map, tri, win, window);
+        fx_raster_unclipped(r, map, tri, win, window);
         return;
     }
     n = fx_clip_polygon(tri, poly, scratch_poly, map);
-    if (n >= 3) raster_fan(r, map, tri, poly, n, win, window);
+    if (n >= 3) fx_raster_fan(r, map, tri, poly, n, win, window);
 }
 
 void fx_clip_triangle(const fx_raster *r, const fx_viewmap *map, const fx_clip_vertex tri[3])
@@ -410,8 +410,8 @@ uint32_t fx_clip_line_at(const fx_raster *r, const fx_viewmap *map, const fx_cli
 {
     fx_bary end[2], cut;
     fx_vtx *window = r->work->clip_scratch.window;
-    unsigned ws = w_shift(win);
-    uint16_t c0 = outcode(&v[0], map), c1 = outcode(&v[1], map);
+    unsigned ws = fx_w_shift(win);
+    uint16_t c0 = fx_outcode(&v[0], map), c1 = fx_outcode(&v[1], map);
     uint8_t k;
     if ((c0 & c1) != 0)
         return stipple;
@@ -419,24 +419,24 @@ uint32_t fx_clip_line_at(const fx_raster *r, const fx_viewmap *map, const fx_cli
     end[0].b[0] = FX_BARY_ONE;
     end[1].b[1] = FX_BARY_ONE;
     for (k = 0; (c0 | c1) != 0 && k < FX_CLIP_PLANES + FX_USER_CLIP_PLANES; k++) {
-        const clip_plane *pl = plane_at(map, k);
+        const fx_clip_bound *pl = fx_clip_plane_at(map, k);
         int64_t d0, d1;
         if (pl == NULL)
             continue;
-        d0 = bary_distance(v, pl, &end[0], map);
-        d1 = bary_distance(v, pl, &end[1], map);
+        d0 = fx_bary_distance(v, pl, &end[0], map);
+        d1 = fx_bary_distance(v, pl, &end[1], map);
         if ((d0 < 0 && d1 <= 0) || (d1 < 0 && d0 <= 0))
             return stipple;     /* outside, or touching the plane at one point */
         if (d0 < 0) {
-            (void)emit_crossing(&cut, 0, &end[1], d1, &end[0], d0);
+            (void)fx_emit_crossing(&cut, 0, &end[1], d1, &end[0], d0);
             end[0] = cut;
         } else if (d1 < 0) {
-            (void)emit_crossing(&cut, 0, &end[0], d0, &end[1], d1);
+            (void)fx_emit_crossing(&cut, 0, &end[0], d0, &end[1], d1);
             end[1] = cut;
         }
     }
-    clip_to_window(map, v, &end[0], !r->smooth, win, ws, &window[0]);
-    clip_to_window(map, v, &end[1], !r->smooth, win, ws, &window[1]);
+    fx_clip_to_window_at(map, v, &end[0], !r->smooth, win, ws, &window[0]);
+    fx_clip_to_window_at(map, v, &end[1], !r->smooth, win, ws, &window[1]);
     return fx_raster_line(r, &window[0], &window[1], stipple);
 }
 
@@ -448,12 +448,12 @@ void fx_clip_point_at(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
     const int32_t *p = &v[0].a[FX_ATTR_POS];
     fx_vtx *window = r->work->clip_scratch.window;
     uint8_t k;
-    if (outcode(&v[0], map) != 0)
+    if (fx_outcode(&v[0], map) != 0)
         return;
     for (k = 0; k < 2; k++)
         if (p[k] > p[3] || p[k] < -p[3])
             return;
-    map_vertex(map, &v[0], &v[0], win[0].c, round_shift(win[0].c[3], (int)w_shift(win)),
+    fx_map_vertex(map, &v[0], &v[0], win[0].c, fx_round_shift(win[0].c[3], (int)fx_w_shift(win)),
                &window[0]);
     fx_raster_point(r, &window[0]);
 }

@@ -39,6 +39,14 @@ void fx_set_error(fx_context *ctx, fx_error err);
 /* A call of a feature this build leaves out (FX_CFG_*): FX_INVALID_OPERATION. */
 void fx_not_built(fx_context *ctx);
 
+/* The component type of an attribute array (fx_array.type; vertex.c, texcoord.c,
+ * light.c), none while the array is off. */
+#define FX_ARRAY_NONE 0
+#define FX_ARRAY_FIXED 1
+#define FX_ARRAY_SHORT 2
+#define FX_ARRAY_UBYTE 3
+#define FX_ARRAY_BYTE 4
+
 /* 1 if a colour buffer to draw into is attached, else sets FX_INVALID_OPERATION. */
 int fx_have_target(fx_context *ctx);
 

@@ -8,11 +8,6 @@
 
 #if FX_CFG_LIGHTING
 
-/* fx_array.type of a normal array (vertex.c and texcoord.c share 1 and 2) */
-#define ARRAY_FIXED 1
-#define ARRAY_SHORT 2
-#define ARRAY_BYTE 4
-
 /* fx_lighting.color_material_mode */
 #define CM_AMBIENT 0
 #define CM_DIFFUSE 1
@@ -43,7 +38,7 @@ static unsigned fx_bits64(uint64_t v)
     return v >> 32 ? 32u + fx_bits32((uint32_t)(v >> 32)) : fx_bits32((uint32_t)v);
 }
 
-static uint64_t fx_abs64(int64_t v)
+static uint64_t fx_magnitude64(int64_t v)
 {
     return v < 0 ? 0u - (uint64_t)v : (uint64_t)v;
 }
@@ -60,7 +55,7 @@ static uint64_t fx_unit_length(const int64_t v[3], int32_t out[3])
     int shift;
     unsigned k;
     for (k = 0; k < 3; k++)
-        if (fx_abs64(v[k]) > top) top = fx_abs64(v[k]);
+        if (fx_magnitude64(v[k]) > top) top = fx_magnitude64(v[k]);
     if (top == 0) {
         out[0] = out[1] = out[2] = 0;
         return 0;
@@ -428,9 +423,9 @@ void fx_normal_array(fx_context *ctx, fx_enum type, int32_t stride, uint32_t cou
     fx_array *a;
     uint8_t t, bytes;
     if (ctx == NULL) return;
-    if (type == FX_FIXED_TYPE) { t = ARRAY_FIXED; bytes = 4; }
-    else if (type == FX_SHORT) { t = ARRAY_SHORT; bytes = 2; }
-    else if (type == FX_BYTE) { t = ARRAY_BYTE; bytes = 1; }
+    if (type == FX_FIXED_TYPE) { t = FX_ARRAY_FIXED; bytes = 4; }
+    else if (type == FX_SHORT) { t = FX_ARRAY_SHORT; bytes = 2; }
+    else if (type == FX_BYTE) { t = FX_ARRAY_BYTE; bytes = 1; }
     else {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
@@ -460,7 +455,7 @@ static void fx_set_normal_matrix(fx_light_work *w, const int64_t v[9], int exp)
     int shift;
     unsigned k;
     for (k = 0; k < 9; k++)
-        if (fx_abs64(v[k]) > top) top = fx_abs64(v[k]);
+        if (fx_magnitude64(v[k]) > top) top = fx_magnitude64(v[k]);
     shift = top == 0 ? 0 : (int)fx_bits64(top) - 30;
     for (k = 0; k < 9; k++)
         w->normal_matrix[k] = (int32_t)(shift >= 0 ? fx_shr64(v[k], (unsigned)shift)
@@ -490,7 +485,7 @@ static void fx_normal_matrix(const fx_context *ctx, fx_light_work *w)
         uint64_t col_top = 0;
         int s;
         for (i = 0; i < 3; i++)
-            if (fx_abs64(m[4 * j + i]) > col_top) col_top = fx_abs64(m[4 * j + i]);
+            if (fx_magnitude64(m[4 * j + i]) > col_top) col_top = fx_magnitude64(m[4 * j + i]);
         s = (int)fx_bits64(col_top) - 30;
         for (i = 0; i < 3; i++)
             a[i][j] = s >= 0 ? fx_shr32(m[4 * j + i], (unsigned)s)
@@ -501,7 +496,7 @@ static void fx_normal_matrix(const fx_context *ctx, fx_light_work *w)
         for (j = 0; j < 3; j++) {
             unsigned i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
             cof[3 * i + j] = a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1];
-            if (fx_abs64(cof[3 * i + j]) > top) top = fx_abs64(cof[3 * i + j]);
+            if (fx_magnitude64(cof[3 * i + j]) > top) top = fx_magnitude64(cof[3 * i + j]);
         }
     cs = (int)fx_bits64(top) > 31 ? (int)fx_bits64(top) - 31 : 0;
     for (j = 0; j < 3; j++)
@@ -512,7 +507,7 @@ static void fx_normal_matrix(const fx_context *ctx, fx_light_work *w)
         fx_set_normal_matrix(w, v, 0);
         return;
     }
-    dshift = (int)fx_bits64(fx_abs64(det)) - 31;
+    dshift = (int)fx_bits64(fx_magnitude64(det)) - 31;
     det = dshift >= 0 ? fx_shr64(det, (unsigned)dshift) : det * ((int64_t)1 << -dshift);
     up = 61 - (int)fx_bits64(top);
     for (j = 0; j < 3; j++)
@@ -603,9 +598,9 @@ static void fx_fetch_normal(const fx_context *ctx, uint32_t element, fx_fixed n[
         return;
     }
     src = (const uint8_t *)a->pointer + (size_t)element * (size_t)a->stride;
-    if (a->type == ARRAY_FIXED) {
+    if (a->type == FX_ARRAY_FIXED) {
         memcpy(n, src, 3 * sizeof n[0]);
-    } else if (a->type == ARRAY_SHORT) {
+    } else if (a->type == FX_ARRAY_SHORT) {
         int16_t s[3];
         memcpy(s, src, sizeof s);
         for (k = 0; k < 3; k++) n[k] = fx_sat32((int64_t)s[k] * a->scale);
@@ -631,7 +626,7 @@ void fx_eye_normal(const fx_context *ctx, uint32_t element, int32_t out[3])
     for (i = 0; i < 3; i++) {
         const int32_t *row = &w->normal_matrix[3 * i];
         e[i] = (int64_t)row[0] * n[0] + (int64_t)row[1] * n[1] + (int64_t)row[2] * n[2];
-        if (fx_abs64(e[i]) > top) top = fx_abs64(e[i]);
+        if (fx_magnitude64(e[i]) > top) top = fx_magnitude64(e[i]);
     }
     if (ctx->lighting.normalize) {
         fx_unit_vector(e, out);

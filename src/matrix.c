@@ -24,7 +24,7 @@ static const uint32_t fx_quarter_sine[SINE_STEPS + 1] = {
      992008094u, 1027506862u, 1053110176u, 1068571464u, 1073741824u,
 };
 
-static const fx_fixed fx_identity[16] = {
+static const fx_fixed fx_identity_matrix[16] = {
     FX_ONE, 0, 0, 0,
     0, FX_ONE, 0, 0,
     0, 0, FX_ONE, 0,
@@ -425,14 +425,14 @@ void fx_active_texture(fx_context *ctx, uint8_t unit)
 static void fx_load_fixed(fx_context *ctx, const fx_fixed m[16])
 {
     fx_stack_view s = fx_stack_of_mode(ctx, ctx->matrix_mode);
-    memcpy(s.m[*s.top], m, sizeof fx_identity);
+    memcpy(s.m[*s.top], m, sizeof fx_identity_matrix);
     memset(s.sh[*s.top], 0, sizeof s.sh[0]);
 }
 
 void fx_load_identity(fx_context *ctx)
 {
     if (ctx == NULL) return;
-    fx_load_fixed(ctx, fx_identity);
+    fx_load_fixed(ctx, fx_identity_matrix);
 }
 
 void fx_load_matrix(fx_context *ctx, const fx_fixed m[16])

@@ -7,9 +7,6 @@
 
 #if FX_CFG_TEXTURE
 
-#define ARRAY_FIXED 1
-#define ARRAY_SHORT 2
-
 void fx_texcoord_array(fx_context *ctx, uint8_t unit, uint8_t size, fx_enum type,
                        int32_t stride, uint32_t count, fx_fixed scale, const void *pointer)
 {
@@ -31,7 +28,7 @@ void fx_texcoord_array(fx_context *ctx, uint8_t unit, uint8_t size, fx_enum type
     a->pointer = pointer;
     a->count = count;
     a->size = size;
-    a->type = type == FX_SHORT ? ARRAY_SHORT : ARRAY_FIXED;
+    a->type = type == FX_SHORT ? FX_ARRAY_SHORT : FX_ARRAY_FIXED;
     a->stride = stride != 0 ? stride : (int32_t)size * (type == FX_SHORT ? 2 : 4);
     a->scale = scale;
 }
@@ -215,7 +212,7 @@ void fx_vertex_texcoord(const fx_context *ctx, uint32_t u, uint32_t element,
         tc[1] = 0;
         tc[2] = 0;
         tc[3] = FX_ONE;
-        if (a->type == ARRAY_SHORT) {
+        if (a->type == FX_ARRAY_SHORT) {
             int16_t sv[4];
             memcpy(sv, src, (size_t)a->size * sizeof sv[0]);
             for (k = 0; k < a->size; k++)

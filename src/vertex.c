@@ -5,15 +5,9 @@
 #include "fx_internal.h"
 #include "fx_xform.h"
 
-/* fx_array.type */
-#define ARRAY_NONE 0
-#define ARRAY_FIXED 1
-#define ARRAY_SHORT 2
-#define ARRAY_UBYTE 3
-
 /* One draw: where its vertices come from (pre-transformed window vertices, or the
  * arrays through element indices or from `first` on) and where they go. */
-typedef struct vertex_source {
+typedef struct fx_vertex_source {
     const fx_context *ctx;
     const fx_raster *raster;
     const fx_window_vertex *window;
@@ -22,25 +16,25 @@ typedef struct vertex_source {
     uint32_t first;
     fx_viewmap map;
     fx_light_work *light;       /* array draws: normals and lighting (light.c) */
-} vertex_source;
+} fx_vertex_source;
 
 /* ---- arrays and the current colour --------------------------------------------------- */
 
-static uint8_t component_bytes(uint8_t type)
+static uint8_t fx_component_bytes(uint8_t type)
 {
-    return type == ARRAY_SHORT ? 2 : (type == ARRAY_UBYTE ? 1 : 4);
+    return type == FX_ARRAY_SHORT ? 2 : (type == FX_ARRAY_UBYTE ? 1 : 4);
 }
 
 /* Stores an array; a zero stride is resolved to the packed size here, so fetches need
  * not check for it. */
-static void set_array(fx_array *a, uint8_t size, uint8_t type, int32_t stride, uint32_t count,
+static void fx_set_array(fx_array *a, uint8_t size, uint8_t type, int32_t stride, uint32_t count,
                       fx_fixed scale, const void *pointer)
 {
     memset(a, 0, sizeof *a);
     if (pointer == NULL) return;
     a->pointer = pointer;
     a->count = count;
-    a->stride = stride != 0 ? stride : (int32_t)size * component_bytes(type);
+    a->stride = stride != 0 ? stride : (int32_t)size * fx_component_bytes(type);
     a->scale = scale;
     a->size = size;
     a->type = type;
@@ -51,8 +45,8 @@ void fx_vertex_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride
 {
     uint8_t array_type;
     if (ctx == NULL) return;
-    if (type == FX_FIXED_TYPE) array_type = ARRAY_FIXED;
-    else if (type == FX_SHORT) array_type = ARRAY_SHORT;
+    if (type == FX_FIXED_TYPE) array_type = FX_ARRAY_FIXED;
+    else if (type == FX_SHORT) array_type = FX_ARRAY_SHORT;
     else {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
@@ -61,7 +55,7 @@ void fx_vertex_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    set_array(&ctx->vertex_array, size, array_type, stride, count, scale, pointer);
+    fx_set_array(&ctx->vertex_array, size, array_type, stride, count, scale, pointer);
 }
 
 void fx_color_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride,
@@ -69,8 +63,8 @@ void fx_color_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride,
 {
     uint8_t array_type;
     if (ctx == NULL) return;
-    if (type == FX_UNSIGNED_BYTE) array_type = ARRAY_UBYTE;
-    else if (type == FX_FIXED_TYPE) array_type = ARRAY_FIXED;
+    if (type == FX_UNSIGNED_BYTE) array_type = FX_ARRAY_UBYTE;
+    else if (type == FX_FIXED_TYPE) array_type = FX_ARRAY_FIXED;
     else {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
@@ -79,7 +73,7 @@ void fx_color_array(fx_context *ctx, uint8_t size, fx_enum type, int32_t stride,
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    set_array(&ctx->color_array, size, array_type, stride, count, 0, pointer);
+    fx_set_array(&ctx->color_array, size, array_type, stride, count, 0, pointer);
 }
 
 void fx_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
@@ -93,20 +87,20 @@ void fx_color(fx_context *ctx, fx_fixed r, fx_fixed g, fx_fixed b, fx_fixed a)
 
 /* ---- fetching and transforming one vertex -------------------------------------------- */
 
-static const uint8_t *element_address(const fx_array *a, uint32_t element)
+static const uint8_t *fx_element_address(const fx_array *a, uint32_t element)
 {
     return (const uint8_t *)a->pointer + (size_t)element * (size_t)a->stride;
 }
 
 /* Object position of an element; missing z is 0 and missing w is 1, as GL.  Components
  * are copied out with memcpy since the caller's data need not be aligned. */
-static void fetch_position(const fx_array *a, uint32_t element, fx_fixed p[4])
+static void fx_fetch_position(const fx_array *a, uint32_t element, fx_fixed p[4])
 {
-    const uint8_t *src = element_address(a, element);
+    const uint8_t *src = fx_element_address(a, element);
     uint8_t k;
     p[2] = 0;
     p[3] = FX_ONE;
-    if (a->type == ARRAY_SHORT) {
+    if (a->type == FX_ARRAY_SHORT) {
         int16_t s[4];
         memcpy(s, src, (size_t)a->size * sizeof s[0]);
         for (k = 0; k < a->size; k++) p[k] = fx_sat32((int64_t)s[k] * a->scale);
@@ -117,16 +111,16 @@ static void fetch_position(const fx_array *a, uint32_t element, fx_fixed p[4])
 
 /* Vertex colour in [0, FX_C_MAX]: fixed colours keep their 16 fraction bits
  * (clamp(c) * 255 is exactly 8.16), bytes and the current colour are shifted up. */
-static void fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4])
+static void fx_fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4])
 {
     const fx_array *a = &ctx->color_array;
     uint8_t k;
-    if (a->type == ARRAY_FIXED) {
+    if (a->type == FX_ARRAY_FIXED) {
         fx_fixed c[4];
-        memcpy(c, element_address(a, element), sizeof c);
+        memcpy(c, fx_element_address(a, element), sizeof c);
         for (k = 0; k < 4; k++) rgba[k] = fx_clamp32(c[k], 0, FX_ONE) * 255;
     } else {
-        const uint8_t *bytes = a->type == ARRAY_UBYTE ? element_address(a, element)
+        const uint8_t *bytes = a->type == FX_ARRAY_UBYTE ? fx_element_address(a, element)
                                                       : ctx->current_rgba;
         for (k = 0; k < 4; k++) rgba[k] = (int32_t)bytes[k] << FX_C_FRAC;
     }
@@ -137,7 +131,7 @@ static void fetch_color(const fx_context *ctx, uint32_t element, int32_t rgba[4]
  * object (the draw's product, kept in the modelview stack), whose precise value (win)
  * the clipper maps: both from the object position, so a panel's ortho or a near frustum
  * keeps its precision to the window. */
-static void load_vertex(const vertex_source *src, uint32_t element, uint32_t corner,
+static void fx_load_vertex(const fx_vertex_source *src, uint32_t element, uint32_t corner,
                         fx_clip_vertex *out, fx_win_pos *win)
 {
     fx_light_work *light = src->light;
@@ -147,7 +141,7 @@ static void load_vertex(const vertex_source *src, uint32_t element, uint32_t cor
     const fx_matrix_stack *mv = &ctx->modelview;
     uint32_t u;
     int frac;
-    fetch_position(&ctx->vertex_array, element, object);
+    fx_fetch_position(&ctx->vertex_array, element, object);
     fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], object, eye, NULL);
     frac = fx_pmat_apply(mv->mvp, mv->mvp_shift, object, &out->a[FX_ATTR_POS], clip);
     /* the clip position with FX_W_FRAC bits (the precise one has 16 to 56, and below
@@ -155,7 +149,7 @@ static void load_vertex(const vertex_source *src, uint32_t element, uint32_t cor
     for (u = 0; u < 4; u++)
         win->c[u] = frac >= FX_W_FRAC ? fx_shr64(clip[u], (unsigned)(frac - FX_W_FRAC))
                                       : clip[u] * ((int64_t)1 << (FX_W_FRAC - frac));
-    fetch_color(ctx, element, &out->a[FX_ATTR_RGBA]);
+    fx_fetch_color(ctx, element, &out->a[FX_ATTR_RGBA]);
     if (light->normals) {
         fx_eye_normal(ctx, element, light->normal[corner]);
         memcpy(light->eye[corner], eye, sizeof eye);
@@ -170,7 +164,7 @@ static void load_vertex(const vertex_source *src, uint32_t element, uint32_t cor
     }
 }
 
-static uint32_t read_index(const uint8_t *indices, uint8_t index_bytes, uint32_t i)
+static uint32_t fx_read_index(const uint8_t *indices, uint8_t index_bytes, uint32_t i)
 {
     uint16_t v;
     if (index_bytes == 1) return indices[i];
@@ -179,15 +173,15 @@ static uint32_t read_index(const uint8_t *indices, uint8_t index_bytes, uint32_t
 }
 
 /* Array element of the draw's i-th vertex. */
-static uint32_t source_element(const vertex_source *src, uint32_t i)
+static uint32_t fx_source_element(const fx_vertex_source *src, uint32_t i)
 {
-    if (src->indices != NULL) return read_index(src->indices, src->index_bytes, i);
+    if (src->indices != NULL) return fx_read_index(src->indices, src->index_bytes, i);
     return src->first + i;
 }
 
 /* Window vertex to rasterizer vertex: x, y as given (S15.16 is FX_VTX_FRAC), z scaled
  * to the depth units, rounded (validated: |x|, |y| <= 2^29, z in [0, FX_ONE]). */
-static void window_to_vtx(const fx_window_vertex *v, int textured, fx_vtx *out)
+static void fx_window_to_vtx(const fx_window_vertex *v, int textured, fx_vtx *out)
 {
     uint8_t k;
     out->x = v->x;
@@ -202,41 +196,41 @@ static void window_to_vtx(const fx_window_vertex *v, int textured, fx_vtx *out)
 
 /* ---- primitive assembly -------------------------------------------------------------- */
 
-static void draw_window_triangle(const vertex_source *src, uint32_t i0, uint32_t i1,
+static void fx_draw_window_triangle(const fx_vertex_source *src, uint32_t i0, uint32_t i1,
                                  uint32_t i2)
 {
     fx_vtx *v = src->raster->work->clip_scratch.window;
     int textured = src->raster->texturing != 0;
-    window_to_vtx(&src->window[i0], textured, &v[0]);
-    window_to_vtx(&src->window[i1], textured, &v[1]);
-    window_to_vtx(&src->window[i2], textured, &v[2]);
+    fx_window_to_vtx(&src->window[i0], textured, &v[0]);
+    fx_window_to_vtx(&src->window[i1], textured, &v[1]);
+    fx_window_to_vtx(&src->window[i2], textured, &v[2]);
     fx_submit_triangle(src->raster, &v[0], &v[1], &v[2]);
 }
 
-static void draw_array_triangle(const vertex_source *src, uint32_t i0, uint32_t i1,
+static void fx_draw_array_triangle(const fx_vertex_source *src, uint32_t i0, uint32_t i1,
                                 uint32_t i2)
 {
     fx_clip_vertex *tri = src->raster->work->clip;
     fx_win_pos *win = src->raster->work->clip_win;   /* 96 bytes off the stack */
-    load_vertex(src, source_element(src, i0), 0, &tri[0], &win[0]);
-    load_vertex(src, source_element(src, i1), 1, &tri[1], &win[1]);
-    load_vertex(src, source_element(src, i2), 2, &tri[2], &win[2]);
+    fx_load_vertex(src, fx_source_element(src, i0), 0, &tri[0], &win[0]);
+    fx_load_vertex(src, fx_source_element(src, i1), 1, &tri[1], &win[1]);
+    fx_load_vertex(src, fx_source_element(src, i2), 2, &tri[2], &win[2]);
     if (src->light->lighting) fx_light_triangle(src->ctx, tri);
     fx_clip_triangle_at(src->raster, &src->map, tri, win);
 }
 
 /* One triangle of the draw, its vertices given by draw position, the last provoking. */
-static void draw_triangle(const vertex_source *src, uint32_t i0, uint32_t i1, uint32_t i2)
+static void fx_draw_triangle(const fx_vertex_source *src, uint32_t i0, uint32_t i1, uint32_t i2)
 {
-    if (src->window != NULL) draw_window_triangle(src, i0, i1, i2);
-    else draw_array_triangle(src, i0, i1, i2);
+    if (src->window != NULL) fx_draw_window_triangle(src, i0, i1, i2);
+    else fx_draw_array_triangle(src, i0, i1, i2);
 }
 
 #if FX_CFG_LINES
 /* Corner `from` of the work triangle copied to `to` (clip vertex, precise position, and
  * lighting's eye position and normal), so the triangle helpers take a line or a point
  * (fx_light_triangle finds a degenerate triangle facing front). */
-static void copy_corner(const vertex_source *src, uint32_t from, uint32_t to)
+static void fx_copy_corner(const fx_vertex_source *src, uint32_t from, uint32_t to)
 {
     fx_work *w = src->raster->work;
     w->clip[to] = w->clip[from];
@@ -248,101 +242,101 @@ static void copy_corner(const vertex_source *src, uint32_t from, uint32_t to)
 }
 
 /* Vertex i of the draw into corner `corner` of the work triangle, lit when `lit`. */
-static void load_corner(const vertex_source *src, uint32_t i, uint32_t corner)
+static void fx_load_corner(const fx_vertex_source *src, uint32_t i, uint32_t corner)
 {
     fx_work *w = src->raster->work;
-    load_vertex(src, source_element(src, i), corner, &w->clip[corner], &w->clip_win[corner]);
+    fx_load_vertex(src, fx_source_element(src, i), corner, &w->clip[corner], &w->clip_win[corner]);
 }
 
 /* The segment from draw position i0 to i1 from stipple counter `stipple`; returns the
  * counter after it. */
-static uint32_t draw_line(const vertex_source *src, uint32_t i0, uint32_t i1, uint32_t stipple)
+static uint32_t fx_draw_line(const fx_vertex_source *src, uint32_t i0, uint32_t i1, uint32_t stipple)
 {
     fx_work *w = src->raster->work;
     if (src->window != NULL) {
         fx_vtx *v = w->clip_scratch.window;
         int textured = src->raster->texturing != 0;
-        window_to_vtx(&src->window[i0], textured, &v[0]);
-        window_to_vtx(&src->window[i1], textured, &v[1]);
+        fx_window_to_vtx(&src->window[i0], textured, &v[0]);
+        fx_window_to_vtx(&src->window[i1], textured, &v[1]);
         return fx_raster_line(src->raster, &v[0], &v[1], stipple);
     }
-    load_corner(src, i0, 0);
-    load_corner(src, i1, 1);
-    copy_corner(src, 1, 2);
+    fx_load_corner(src, i0, 0);
+    fx_load_corner(src, i1, 1);
+    fx_copy_corner(src, 1, 2);
     if (src->light->lighting) fx_light_triangle(src->ctx, w->clip);
     return fx_clip_line_at(src->raster, &src->map, w->clip, w->clip_win, stipple);
 }
 
-static void draw_point(const vertex_source *src, uint32_t i)
+static void fx_draw_point(const fx_vertex_source *src, uint32_t i)
 {
     fx_work *w = src->raster->work;
     if (src->window != NULL) {
         fx_vtx *v = w->clip_scratch.window;
-        window_to_vtx(&src->window[i], src->raster->texturing != 0, &v[0]);
+        fx_window_to_vtx(&src->window[i], src->raster->texturing != 0, &v[0]);
         fx_raster_point(src->raster, &v[0]);
         return;
     }
-    load_corner(src, i, 0);
-    copy_corner(src, 0, 1);
-    copy_corner(src, 0, 2);
+    fx_load_corner(src, i, 0);
+    fx_copy_corner(src, 0, 1);
+    fx_copy_corner(src, 0, 2);
     if (src->light->lighting) fx_light_triangle(src->ctx, w->clip);
     fx_clip_point_at(src->raster, &src->map, w->clip, w->clip_win);
 }
 
 /* Points and lines in GL order: the stipple counter starts again at each FX_LINES
  * segment and runs on through a strip or loop. */
-static void draw_points_lines(const vertex_source *src, fx_enum mode, uint32_t count)
+static void fx_draw_points_lines(const fx_vertex_source *src, fx_enum mode, uint32_t count)
 {
     uint32_t i, stipple = 0;
     if (mode == FX_POINTS) {
-        for (i = 0; i < count; i++) draw_point(src, i);
+        for (i = 0; i < count; i++) fx_draw_point(src, i);
     } else if (mode == FX_LINES) {
-        for (i = 0; count - i >= 2u; i += 2u) (void)draw_line(src, i, i + 1u, 0);
+        for (i = 0; count - i >= 2u; i += 2u) (void)fx_draw_line(src, i, i + 1u, 0);
     } else {
-        for (i = 0; i + 1u < count; i++) stipple = draw_line(src, i, i + 1u, stipple);
-        if (mode == FX_LINE_LOOP && count >= 2u) (void)draw_line(src, count - 1u, 0, stipple);
+        for (i = 0; i + 1u < count; i++) stipple = fx_draw_line(src, i, i + 1u, stipple);
+        if (mode == FX_LINE_LOOP && count >= 2u) (void)fx_draw_line(src, count - 1u, 0, stipple);
     }
 }
 #endif
 
 /* Walks the triangles of `count` vertices in GL order.  Odd strip triangles swap their
  * first two vertices so all keep one winding while vertex i + 2 stays last (provoking). */
-static void draw_primitives(const vertex_source *src, fx_enum mode, uint32_t count)
+static void fx_draw_primitives(const fx_vertex_source *src, fx_enum mode, uint32_t count)
 {
     uint32_t i;
     if (mode == FX_TRIANGLES) {
-        for (i = 0; count - i >= 3u; i += 3u) draw_triangle(src, i, i + 1u, i + 2u);
+        for (i = 0; count - i >= 3u; i += 3u) fx_draw_triangle(src, i, i + 1u, i + 2u);
     } else if (mode == FX_TRIANGLE_STRIP) {
         for (i = 0; i + 2u < count; i++) {
-            if (i & 1u) draw_triangle(src, i + 1u, i, i + 2u);
-            else draw_triangle(src, i, i + 1u, i + 2u);
+            if (i & 1u) fx_draw_triangle(src, i + 1u, i, i + 2u);
+            else fx_draw_triangle(src, i, i + 1u, i + 2u);
         }
     } else if (mode == FX_TRIANGLE_FAN) {
-        for (i = 0; i + 2u < count; i++) draw_triangle(src, 0, i + 1u, i + 2u);
+        for (i = 0; i + 2u < count; i++) fx_draw_triangle(src, 0, i + 1u, i + 2u);
     } else {
 #if FX_CFG_LINES
-        draw_points_lines(src, mode, count);
+        fx_draw_points_lines(src, mode, count);
 #endif
     }
 }
 
 /* ---- validation and the draw calls --------------------------------------------------- */
 
-static int valid_mode(fx_enum mode)
+static int fx_valid_mode(fx_enum mode)
 {
     return mode == FX_TRIANGLES || mode == FX_TRIANGLE_STRIP || mode == FX_TRIANGLE_FAN ||
            (FX_CFG_LINES && mode >= FX_POINTS && mode <= FX_LINE_LOOP);
 }
 
 /* Number of elements every enabled array can supply; 0 without a vertex array. */
-static uint32_t element_limit(const fx_context *ctx)
+static uint32_t fx_element_limit(const fx_context *ctx)
 {
-    uint32_t limit = ctx->vertex_array.type != ARRAY_NONE ? ctx->vertex_array.count : 0;
+    uint32_t limit = ctx->vertex_array.type != FX_ARRAY_NONE ? ctx->vertex_array.count : 0;
     uint32_t u;
-    if (ctx->color_array.type != ARRAY_NONE && ctx->color_array.count < limit)
+    if (ctx->color_array.type != FX_ARRAY_NONE && ctx->color_array.count < limit)
         limit = ctx->color_array.count;
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
-        if (ctx->texcoord_array[u].type != ARRAY_NONE && ctx->texcoord_array[u].count < limit)
+        if (ctx->texcoord_array[u].type != FX_ARRAY_NONE && ctx->texcoord_array[u].count < limit)
             limit = ctx->texcoord_array[u].count;
     if (fx_light_array_count(ctx) < limit) limit = fx_light_array_count(ctx);
     return limit;
@@ -352,7 +346,7 @@ static uint32_t element_limit(const fx_context *ctx)
  * the viewport unless the vertices are window coordinates) and the viewport mapping.
  * Returns 0 if nothing is to be drawn: no target (error set by fx_raster_begin) or a
  * viewport without area. */
-static int begin_draw(fx_context *ctx, vertex_source *src, fx_raster *raster)
+static int fx_begin_draw(fx_context *ctx, fx_vertex_source *src, fx_raster *raster)
 {
     int transformed = src->window == NULL;
     if (!fx_raster_begin(ctx, raster, transformed)) return 0;
@@ -375,69 +369,69 @@ static int begin_draw(fx_context *ctx, vertex_source *src, fx_raster *raster)
     return 1;
 }
 
-static void source_init(vertex_source *src)
+static void fx_source_init(fx_vertex_source *src)
 {
     memset(src, 0, sizeof *src);
 }
 
 void fx_draw_arrays(fx_context *ctx, fx_enum mode, uint32_t first, uint32_t count)
 {
-    vertex_source src;
+    fx_vertex_source src;
     fx_raster *raster;
     uint32_t limit;
     if (ctx == NULL) return;
-    if (!valid_mode(mode)) {
+    if (!fx_valid_mode(mode)) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
-    limit = element_limit(ctx);
-    if (ctx->vertex_array.type == ARRAY_NONE || count > limit || first > limit - count) {
+    limit = fx_element_limit(ctx);
+    if (ctx->vertex_array.type == FX_ARRAY_NONE || count > limit || first > limit - count) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    source_init(&src);
+    fx_source_init(&src);
     src.first = first;
     raster = &ctx->work.raster;
-    if (begin_draw(ctx, &src, raster)) draw_primitives(&src, mode, count);
+    if (fx_begin_draw(ctx, &src, raster)) fx_draw_primitives(&src, mode, count);
 }
 
 /* 1 if every one of the `count` indices is below limit. */
-static int indices_valid(const uint8_t *indices, uint8_t index_bytes, uint32_t count,
+static int fx_indices_valid(const uint8_t *indices, uint8_t index_bytes, uint32_t count,
                          uint32_t limit)
 {
     uint32_t i;
     for (i = 0; i < count; i++)
-        if (read_index(indices, index_bytes, i) >= limit) return 0;
+        if (fx_read_index(indices, index_bytes, i) >= limit) return 0;
     return 1;
 }
 
 void fx_draw_elements(fx_context *ctx, fx_enum mode, uint32_t count, fx_enum type,
                       const void *indices)
 {
-    vertex_source src;
+    fx_vertex_source src;
     fx_raster *raster;
     uint8_t index_bytes;
     if (ctx == NULL) return;
     if (type == FX_UNSIGNED_BYTE) index_bytes = 1;
     else if (type == FX_UNSIGNED_SHORT) index_bytes = 2;
     else index_bytes = 0;
-    if (!valid_mode(mode) || index_bytes == 0) {
+    if (!fx_valid_mode(mode) || index_bytes == 0) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
-    if (ctx->vertex_array.type == ARRAY_NONE || indices == NULL
-        || !indices_valid(indices, index_bytes, count, element_limit(ctx))) {
+    if (ctx->vertex_array.type == FX_ARRAY_NONE || indices == NULL
+        || !fx_indices_valid(indices, index_bytes, count, fx_element_limit(ctx))) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }
-    source_init(&src);
+    fx_source_init(&src);
     src.indices = indices;
     src.index_bytes = index_bytes;
     raster = &ctx->work.raster;
-    if (begin_draw(ctx, &src, raster)) draw_primitives(&src, mode, count);
+    if (fx_begin_draw(ctx, &src, raster)) fx_draw_primitives(&src, mode, count);
 }
 
-static int window_vertex_valid(const fx_window_vertex *v)
+static int fx_window_vertex_valid(const fx_window_vertex *v)
 {
     const fx_fixed limit = FX_FIXED(FX_MAX_WINDOW_COORD);
     return v->x >= -limit && v->x <= limit && v->y >= -limit && v->y <= limit && v->z >= 0
@@ -447,11 +441,11 @@ static int window_vertex_valid(const fx_window_vertex *v)
 void fx_draw_window(fx_context *ctx, fx_enum mode, const fx_window_vertex *vertices,
                     uint32_t count)
 {
-    vertex_source src;
+    fx_vertex_source src;
     fx_raster *raster;
     uint32_t i;
     if (ctx == NULL) return;
-    if (!valid_mode(mode)) {
+    if (!fx_valid_mode(mode)) {
         fx_set_error(ctx, FX_INVALID_ENUM);
         return;
     }
@@ -460,28 +454,28 @@ void fx_draw_window(fx_context *ctx, fx_enum mode, const fx_window_vertex *verti
         return;
     }
     for (i = 0; i < count; i++) {
-        if (!window_vertex_valid(&vertices[i])) {
+        if (!fx_window_vertex_valid(&vertices[i])) {
             fx_set_error(ctx, FX_INVALID_VALUE);
             return;
         }
     }
-    source_init(&src);
+    fx_source_init(&src);
     src.window = vertices;
     raster = &ctx->work.raster;
-    if (begin_draw(ctx, &src, raster)) draw_primitives(&src, mode, count);
+    if (fx_begin_draw(ctx, &src, raster)) fx_draw_primitives(&src, mode, count);
 }
 
 /* ---- depth sort for transparency --------------------------------------------------- */
 
 /* Eye-space z of triangle t's centroid (the sum of its three z, which sorts alike). */
-static int64_t triangle_eye_z(const fx_context *ctx, const uint16_t *idx)
+static int64_t fx_triangle_eye_z(const fx_context *ctx, const uint16_t *idx)
 {
     const fx_matrix_stack *mv = &ctx->modelview;
     int64_t z = 0;
     uint32_t k;
     for (k = 0; k < 3; k++) {
         fx_fixed p[4], eye[4];
-        fetch_position(&ctx->vertex_array, idx[k], p);
+        fx_fetch_position(&ctx->vertex_array, idx[k], p);
         fx_pmat_apply(mv->m[mv->top], mv->shift[mv->top], p, eye, NULL);
         z += eye[2];
     }
@@ -493,7 +487,7 @@ void fx_depth_sort(fx_context *ctx, uint16_t *indices, uint32_t triangles, int32
     uint32_t i, k;
     if (ctx == NULL)
         return;
-    if (indices == NULL || keys == NULL || ctx->vertex_array.type == ARRAY_NONE ||
+    if (indices == NULL || keys == NULL || ctx->vertex_array.type == FX_ARRAY_NONE ||
         triangles > UINT32_MAX / 3u) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
@@ -506,7 +500,7 @@ void fx_depth_sort(fx_context *ctx, uint16_t *indices, uint32_t triangles, int32
     /* the key is the centroid's eye z, the sum of three int32 over 3 (truncated, which
      * keeps the order): it fits int32 wherever the vertices are */
     for (i = 0; i < triangles; i++)
-        keys[i] = (int32_t)(triangle_eye_z(ctx, indices + 3u * i) / 3);
+        keys[i] = (int32_t)(fx_triangle_eye_z(ctx, indices + 3u * i) / 3);
     /* binary insertion: stable, in place, no recursion; the farthest (most negative
      * eye z, GL looks down -z) first */
     for (i = 1; i < triangles; i++) {
