@@ -385,5 +385,5 @@ int main(void)
     test_pcf();
     test_perspective_r();
     test_copy_depth();
-    CHECK_END("test_peel");
+    return CHECK_END(__FILE__);
 }
