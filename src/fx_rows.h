@@ -117,9 +117,9 @@ static FX_ALWAYS_INLINE void fx_row_leave(fx_tri *t)
     fx_walk_step(&t->right);
 }
 
-/* span.c: the rows [row0, row1) of triangle t as fx_scan_rows draws them (shortw the
- * short edge's walk, set up anew at row rowm), for the cases fx_span_rows_take says it
- * takes. */
+/* span.c, where FX_ROW_SPANS (fx_span.h): the rows [row0, row1) of triangle t as
+ * fx_scan_rows draws them (shortw the short edge's walk, set up anew at row rowm), for
+ * the cases fx_span_rows_take says it takes. */
 int fx_span_rows_take(const fx_raster *r, const fx_tri *t);
 void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
                   int32_t row1);

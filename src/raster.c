@@ -914,12 +914,17 @@ static FX_ALWAYS_INLINE void fx_scan_rows(const fx_raster *r, fx_tri *t, fx_walk
 static void fx_scan(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
                     int32_t row1)
 {
-    if (r->span_kind == FX_SPAN_FILL)
+    if (r->span_kind == FX_SPAN_FILL) {
         fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_FILL);
-    else if (fx_span_rows_take(r, t))
+        return;
+    }
+#if FX_ROW_SPANS
+    if (fx_span_rows_take(r, t)) {
         fx_span_rows(r, t, shortw, row0, rowm, row1);
-    else
-        fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_ANY);
+        return;
+    }
+#endif
+    fx_scan_rows(r, t, shortw, row0, rowm, row1, FX_ROWS_ANY);
 }
 
 static int32_t fx_min3(int32_t a, int32_t b, int32_t c)

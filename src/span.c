@@ -546,19 +546,6 @@ void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, 
     default: fx_rows_of_format(r, t, shortw, row0, rowm, row1, FX_RGB565_BE); break;
     }
 }
-#else
-int fx_span_rows_take(const fx_raster *r, const fx_tri *t)
-{
-    (void)r;
-    (void)t;
-    return 0;
-}
-
-void fx_span_rows(const fx_raster *r, fx_tri *t, fx_walk *shortw, int32_t row0, int32_t rowm,
-                  int32_t row1)
-{
-    (void)r; (void)t; (void)shortw; (void)row0; (void)rowm; (void)row1;
-}
 #endif
 
 void fx_span(const fx_raster *r, const fx_frag_run *run)
