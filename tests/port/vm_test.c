@@ -277,10 +277,14 @@ int main(int argc, char **argv)
             a = now_s();
             CHECK_MSG(fxp_flush_band(&d, &band, 64, 32) == 0, "%s", fxp_display_error(&d));
             b = now_s();
+            /* handed to the sender thread, not sent in the call: how much of the transfer
+             * overlaps is a timing figure (printed below), never asserted (TCG scheduling
+             * on a loaded CI machine decides it) */
+            CHECK_EQ(d.pending, 1);
             CHECK_MSG(fxp_display_wait(&d) == 0, "%s", fxp_display_error(&d));
             c2 = now_s();
+            CHECK_EQ(d.pending, 0);
             CHECK_EQ(d.stats.pixel_bytes, 240 * 32 * 2);
-            CHECK(c2 - b > 4 * (b - a));   /* most of the transfer ran after the call returned */
             printf("vm-test: 240x32 band: fxp_flush_band returned after %.1f ms, the transfer "
                    "ended %.1f ms later (sender thread)\n", (b - a) * 1e3, (c2 - b) * 1e3);
         }
