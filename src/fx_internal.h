@@ -94,11 +94,6 @@ int32_t fx_func_index(fx_enum func);             /* FX_NEVER..FX_ALWAYS -> 0..7,
 
 
 void fx_stencil_prepare(const fx_context *ctx, fx_stencil_draw *out);
-uint32_t fx_stencil_read(const fx_stencil_buf *b, uint32_t row, int32_t x);
-void fx_stencil_write(const fx_stencil_buf *b, uint32_t row, int32_t x, uint32_t v,
-                      uint32_t write_mask);
-int fx_stencil_pass(const struct fx_stencil_face *f, uint32_t v);
-uint32_t fx_stencil_apply(uint8_t op, uint32_t v, uint32_t ref, uint32_t max);
 void fx_stencil_clear(const fx_context *ctx, const fx_rect *box);
 void fx_accum_clear(const fx_context *ctx, const fx_rect *box);
 void fx_blend(const fx_state *st, const uint8_t s[4], const uint8_t d[4], uint8_t out[4]);

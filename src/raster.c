@@ -144,7 +144,13 @@ static FX_SPEED_INLINE int64_t fx_grad(int64_t n, uint32_t r, int32_t sh)
     uint64_t hi = (m >> 32) * r, lo = (m & 0xFFFFFFFFu) * r;   /* m r = hi 2^32 + lo */
     if (sh >= 32) {
         uint64_t top = hi + (lo >> 32);
-        q = sh - 32 >= 63 ? 0u : top >> (sh - 32);
+        uint32_t th = (uint32_t)(top >> 32), tl = (uint32_t)top, s = (uint32_t)(sh - 32);
+        if (s == 0)
+            q = top;
+        else if (s < 32)   /* in 32-bit halves: GCC shifts 64 bits by any s generically */
+            q = (uint64_t)(th >> s) << 32 | (tl >> s | th << (32 - s));
+        else
+            q = s >= 63 ? 0u : top >> s;
     } else if ((hi >> (14 + sh)) != 0) {
         q = (uint64_t)FX_GRAD_MAX;
     } else {
@@ -197,21 +203,41 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
     return 1;
 }
 
-/* Plane k through a0, a1, a2 (|a1 - a0|, |a2 - a0| < 2^32, |a| < 2^46). */
-static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0, int64_t a1,
-                          int64_t a2)
+/* Plane k through a0 and the numerators nx, ny of its gradients (times the area):
+ * |n| < 2^62, |a0| < 2^46. */
+static FX_SPEED_INLINE void fx_plane_set(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0,
+                                         int64_t nx, int64_t ny)
 {
     fx_plane *p = &t->plane[k];
-    int64_t da1 = a1 - a0, da2 = a2 - a0;
     int64_t at_ref;
-    p->gx = fx_grad(da1 * g->dy2 - da2 * g->dy1, g->recip, g->sh);
-    p->gy = fx_grad(da2 * g->dx1 - da1 * g->dx2, g->recip, g->sh);
+    p->gx = fx_grad(nx, g->recip, g->sh);
+    p->gy = fx_grad(ny, g->recip, g->sh);
     /* |g o| < 2^61 each */
     at_ref = a0 * ((int64_t)1 << FX_PLANE_FRAC) + fx_shr64(p->gx * g->ox + p->gy * g->oy, FX_VTX_FRAC);
     p->base = at_ref;
     /* |gx| <= 2^46 rounds to within +-2^30: every step fits int32 */
     p->step = fx_clamp64(fx_plane_round(p->gx), -((int32_t)1 << 30), (int32_t)1 << 30);
     t->planes |= 1u << k;
+}
+
+/* Plane k through a0, a1, a2 (|a1 - a0|, |a2 - a0| < 2^32, |a| < 2^46). */
+static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0, int64_t a1,
+                          int64_t a2)
+{
+    int64_t da1 = a1 - a0, da2 = a2 - a0;
+    fx_plane_set(t, g, k, a0, da1 * g->dy2 - da2 * g->dy1, da2 * g->dx1 - da1 * g->dx2);
+}
+
+/* The same for 32-bit values on the value planes' geometry (deltas below 2^23:
+ * FX_DELTA_BITS): (a1 - a0) dy2 - (a2 - a0) dy1 regrouped as a1 dy2 - a2 dy1 -
+ * a0 (dy2 - dy1), so every product is 32 by 32 bits (each below 2^55, the sums below
+ * 2^57): the same numerators without 64-bit multiplications. */
+static void fx_plane_init32(fx_tri *t, const fx_plane_geom *g, uint32_t k, int32_t a0, int32_t a1,
+                            int32_t a2)
+{
+    int64_t nx = (int64_t)a1 * g->dy2 - (int64_t)a2 * g->dy1 - (int64_t)a0 * (g->dy2 - g->dy1);
+    int64_t ny = (int64_t)a2 * g->dx1 - (int64_t)a1 * g->dx2 - (int64_t)a0 * (g->dx1 - g->dx2);
+    fx_plane_set(t, g, k, a0, nx, ny);
 }
 
 /* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
@@ -296,10 +322,10 @@ static int fx_value_planes(fx_tri *t, const fx_plane_geom *g)
     if (r->texturing && !fx_vertex_texels(t))
         return 0;
     if (t->persp)
-        fx_plane_init(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
+        fx_plane_init32(t, g, FX_PL_Q, t->q[0], t->q[1], t->q[2]);
     for (c = 0; c < t->colours; c++) {
         if (!t->persp) {   /* the common case without the copies */
-            fx_plane_init(t, g, FX_PL_C + c, t->rgba[0][c], t->rgba[1][c], t->rgba[2][c]);
+            fx_plane_init32(t, g, FX_PL_C + c, t->rgba[0][c], t->rgba[1][c], t->rgba[2][c]);
             continue;
         }
         a[0] = t->rgba[0][c];
@@ -350,11 +376,11 @@ static FX_NOINLINE void fx_tri_setup(fx_tri *t, const fx_vtx *v[3], const int32_
     for (k = 0; k < 3; k++)
         t->q[k] = t->affine ? (int32_t)1 << 30 : (int32_t)(((int64_t)wmin << 30) / v[k]->w);
     if (r->depth_test) {
-        int64_t z[3];
+        int32_t z[3];
         for (k = 0; k < 3; k++)
             z[k] = fx_depth_units(r->depth_bits,
                                   zoff != 0 ? (int32_t)fx_offset_z(v[k]->z, zoff) : v[k]->z);
-        fx_plane_init(t, g, FX_PL_Z, z[0], z[1], z[2]);
+        fx_plane_init32(t, g, FX_PL_Z, z[0], z[1], z[2]);
     }
     if (r->span_kind == FX_SPAN_FILL) {   /* a constant colour: no plane is needed */
         uint8_t rgba[4];

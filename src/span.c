@@ -6,6 +6,7 @@
  */
 #include <string.h>
 #include "fx_span.h"
+#include "fx_stencil.h"
 #include "fx_pixel.h"
 #include "fx_depth.h"
 #include "fx_rows.h"
@@ -20,36 +21,30 @@ static FX_ALWAYS_INLINE void fx_rgba8_of(const int32_t c[4], uint8_t out[4])
     out[3] = (uint8_t)((uint32_t)(c[3] + 0x8000) >> 16);
 }
 
-/* Stencil test, depth test (drow NULL and depth_bits 0 without one) and the stencil
- * operation their outcome selects, for one fragment; 1 if it lives on. */
-static FX_ALWAYS_INLINE int fx_stencil_depth(const fx_raster *r, uint32_t row, int32_t x,
-                                             uint32_t z, uint8_t *drow, uint32_t depth_bits,
-                                             int back)
-{
 #if FX_CFG_STENCIL
-    const struct fx_stencil_face *sf = &r->sd.face[back];
-    uint32_t sv = fx_stencil_read(&r->stencil, row, x);
+/* Stencil test, depth test (drow NULL and depth_bits 0 without one, else by depth_func
+ * with depth_write) and the stencil operation their outcome selects, for the fragment
+ * at pixel x of the run s; 1 if it lives on. */
+static FX_ALWAYS_INLINE int fx_stencil_depth(const fx_stencil_run *s, int32_t x, uint32_t z,
+                                             uint8_t *drow, uint32_t depth_bits,
+                                             uint8_t depth_func, uint8_t depth_write)
+{
+    uint32_t sv = fx_stencil_read(s, x);
     uint8_t op;
     int live = 0;
-    if (!fx_stencil_pass(sf, sv))
-        op = sf->sfail;
-    else if (depth_bits != 0 && !fx_depth_stage(r, drow, x, z, depth_bits))
-        op = sf->dpfail;
+    if (!fx_stencil_pass(&s->f, sv))
+        op = s->f.sfail;
+    else if (depth_bits != 0 && !fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write))
+        op = s->f.dpfail;
     else {
-        op = sf->dppass;
+        op = s->f.dppass;
         live = 1;
     }
-    if (op != 0)
-        fx_stencil_write(&r->stencil, row, x, fx_stencil_apply(op, sv, sf->ref, r->sd.max),
-                         sf->write_mask);
+    if (op != FX_SOP_KEEP)
+        fx_stencil_write(s, x, fx_stencil_apply(op, sv, s->f.ref, s->max), s->f.write_mask);
     return live;
-#else
-    /* without stencil (FX_CFG_STENCIL 0) the test never runs: only depth remains */
-    (void)row;
-    (void)back;
-    return depth_bits == 0 || fx_depth_stage(r, drow, x, z, depth_bits);
-#endif
 }
+#endif
 
 /* One fragment through alpha test, stencil, depth, blend, logic op and colour mask,
  * in GL order.  row is the fragment's memory row. */
@@ -62,11 +57,16 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
     if (r->peel_test && !fx_peel_pass(r, row, x, z, r->depth_bits))
         return;
 #endif
+#if FX_CFG_STENCIL
     if (r->stencil_test) {
-        if (!fx_stencil_depth(r, row, x, z, r->depth_test ? r->depth + row * r->depth_stride : NULL,
-                              r->depth_test ? r->depth_bits : 0u, back))
+        fx_stencil_run s;
+        fx_stencil_run_init(&s, r, row, back);
+        if (!fx_stencil_depth(&s, x, z, r->depth_test ? r->depth + row * r->depth_stride : NULL,
+                              r->depth_test ? r->depth_bits : 0u, r->depth_func, r->depth_write))
             return;
-    } else if (r->depth_test &&
+    } else
+#endif
+    if (r->depth_test &&
                !fx_depth_stage(r, r->depth + row * r->depth_stride, x, z, r->depth_bits)) {
         return;
     }
@@ -144,15 +144,32 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
         rgba[k] = (uint8_t)((in.previous[k] + 128u) >> 8);
 }
 
-/* The reciprocal of a pixel's q (fx_frag_run.persp), and the colours times q divided by
- * it into pc, held to [0, 1] (centres off the exact triangle), or copied (flat): one copy
- * for the general span and the fast spans that divide. */
+/* The reciprocal of a pixel's q (fx_frag_run.persp), and the first `channels` colours
+ * times q divided by it into pc, held to [0, 1] (centres off the exact triangle): one
+ * copy for the general span and, inlined with the channels they read (3 where alpha
+ * goes nowhere), the fast spans that divide. */
+static FX_ALWAYS_INLINE uint32_t fx_persp_divide(const int32_t c[4], uint32_t q, uint32_t channels,
+                                                 int32_t pc[4])
+{
+    uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+    /* written out: as a loop GCC keeps it rolled */
+    pc[0] = fx_clamp32(fx_persp_value(c[0], rq), 0, FX_C_MAX);
+    pc[1] = fx_clamp32(fx_persp_value(c[1], rq), 0, FX_C_MAX);
+    pc[2] = fx_clamp32(fx_persp_value(c[2], rq), 0, FX_C_MAX);
+    if (channels == 4)
+        pc[3] = fx_clamp32(fx_persp_value(c[3], rq), 0, FX_C_MAX);
+    return rq;
+}
+
+/* fx_persp_divide's four colours, or copied (flat): the general span's. */
 static uint32_t fx_persp_colours(const int32_t c[4], uint32_t q, int smooth, int32_t pc[4])
 {
-    uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q), k;
+    uint32_t k;
+    if (smooth)
+        return fx_persp_divide(c, q, 4, pc);
     for (k = 0; k < 4; k++)
-        pc[k] = smooth ? fx_clamp32(fx_persp_value(c[k], rq), 0, FX_C_MAX) : c[k];
-    return rq;
+        pc[k] = c[k];
+    return fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
 }
 
 /* Handles every state.  Out of line: fx_span, through which the specialised spans are
@@ -277,6 +294,13 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
     uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
     uint32_t q = persp_ok ? run->q : 0u, dq = persp_ok ? run->dq : 0u;
     uint8_t rgba[4];
+#if FX_CFG_STENCIL
+    fx_stencil_run srun;
+    if (stencil)
+        fx_stencil_run_init(&srun, r, row, run->back);
+    else   /* never read: set, so no compiler thinks it might be */
+        memset(&srun, 0, sizeof srun);
+#endif
     /* written out: as a loop GCC copies them through the stack */
     c[0] = cin[0];
     c[1] = cin[1];
@@ -291,7 +315,9 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
         const int32_t *col = c;
         int32_t pc[4];
         if (persp) {
-            (void)fx_persp_colours(c, q, 1, pc);
+            /* alpha is read where it is blended, tested or stored */
+            (void)fx_persp_divide(c, q, blend || extras || fx_bytes_per_pixel(f) != 2u ? 4u : 3u,
+                                  pc);
             col = pc;
         }
         if (extras) {
@@ -304,10 +330,15 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
                 fx_rgba8_of(c, rgba);
             live = !r->alpha_test || fx_compare(r->st->alpha_func, rgba[3], r->st->alpha_ref);
         }
-        if (live)
-            live = stencil ? fx_stencil_depth(r, row, x, z, drow, depth_bits, run->back)
-                           : (depth_bits == 0 ||
-                              fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write));
+        if (live) {
+#if FX_CFG_STENCIL
+            if (stencil)
+                live = fx_stencil_depth(&srun, x, z, drow, depth_bits, depth_func, depth_write);
+            else
+#endif
+                live = depth_bits == 0 ||
+                       fx_depth_test(drow, x, z, depth_bits, depth_func, depth_write);
+        }
         if (blend == FX_BLEND_NO_COLOR) {
             /* stencil and depth only */
         } else if (live && !extras && !blend && fx_bytes_per_pixel(f) == 2u) {

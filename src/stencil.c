@@ -1,10 +1,7 @@
-/* Stencil test and operations on packed bit planes (GL 1.5 4.1.5, GL 2.0 two-sided).
- *
- * An N-plane buffer stores plane p of memory row y at data + (p * height + y) * stride,
- * one bit per pixel, bit (x & 7) of byte (x >> 3).  A value is read and written plane by
- * plane, touching only the one bit of the pixel in each plane. */
+/* Stencil state and clear on packed bit planes (GL 1.5 4.1.5, GL 2.0 two-sided); the
+ * per-fragment test and operations, and the planes' layout, are in fx_stencil.h. */
 #include <string.h>
-#include "fx_internal.h"
+#include "fx_stencil.h"
 
 #if FX_CFG_STENCIL
 
@@ -28,14 +25,14 @@ static uint32_t fx_stencil_max(const fx_context *ctx)
 static int32_t fx_stencil_op_index(fx_enum op)
 {
     switch (op) {
-    case FX_KEEP: return 0;
-    case FX_ZERO: return 1;
-    case FX_REPLACE: return 2;
-    case FX_INCR: return 3;
-    case FX_DECR: return 4;
-    case FX_INVERT: return 5;
-    case FX_INCR_WRAP: return 6;
-    case FX_DECR_WRAP: return 7;
+    case FX_KEEP: return FX_SOP_KEEP;
+    case FX_ZERO: return FX_SOP_ZERO;
+    case FX_REPLACE: return FX_SOP_REPLACE;
+    case FX_INCR: return FX_SOP_INCR;
+    case FX_DECR: return FX_SOP_DECR;
+    case FX_INVERT: return FX_SOP_INVERT;
+    case FX_INCR_WRAP: return FX_SOP_INCR_WRAP;
+    case FX_DECR_WRAP: return FX_SOP_DECR_WRAP;
     default: return -1;
     }
 }
@@ -112,49 +109,6 @@ void fx_stencil_prepare(const fx_context *ctx, fx_stencil_draw *out)
         out->face[i].write_mask = (uint8_t)(f->write_mask & max);
     }
     out->max = (uint8_t)max;
-}
-
-uint32_t fx_stencil_read(const fx_stencil_buf *b, uint32_t row, int32_t x)
-{
-    const uint8_t *p = b->data + row * b->stride + ((uint32_t)x >> 3);
-    uint32_t bit = (uint32_t)x & 7u, v = 0, i;
-    for (i = 0; i < b->planes; i++, p += b->plane_bytes)
-        v |= (((uint32_t)*p >> bit) & 1u) << i;
-    return v;
-}
-
-void fx_stencil_write(const fx_stencil_buf *b, uint32_t row, int32_t x, uint32_t v,
-                      uint32_t write_mask)
-{
-    uint8_t *p = b->data + row * b->stride + ((uint32_t)x >> 3);
-    uint32_t bit = (uint32_t)x & 7u, i;
-    for (i = 0; i < b->planes; i++, p += b->plane_bytes) {
-        if (write_mask & (1u << i)) {
-            if (v & (1u << i))
-                *p = (uint8_t)(*p | (1u << bit));
-            else
-                *p = (uint8_t)(*p & ~(1u << bit));
-        }
-    }
-}
-
-int fx_stencil_pass(const struct fx_stencil_face *f, uint32_t v)
-{
-    return fx_compare(f->func, (uint32_t)f->ref & f->value_mask, v & f->value_mask);
-}
-
-uint32_t fx_stencil_apply(uint8_t op, uint32_t v, uint32_t ref, uint32_t max)
-{
-    switch (op) {
-    case 0: return v;
-    case 1: return 0;
-    case 2: return ref;
-    case 3: return v < max ? v + 1u : max;
-    case 4: return v > 0 ? v - 1u : 0;
-    case 5: return ~v & max;
-    case 6: return (v + 1u) & max;
-    default: return (v - 1u) & max;
-    }
 }
 
 /* Sets bits x0 .. x1 - 1 of a packed row to `fill` (0x00 or 0xFF): partial bytes at

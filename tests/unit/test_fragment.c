@@ -5,6 +5,7 @@
 #include <string.h>
 #include "fixel.h"
 #include "fx_internal.h"
+#include "fx_stencil.h"
 #include "../check.h"
 
 #define W 37   /* not a multiple of 8: rows end inside a byte */
@@ -30,12 +31,12 @@ static fx_vtx vtx(int32_t x, int32_t y)
 
 static uint32_t read_stencil(const fx_context *ctx, int px, int py)
 {
-    fx_stencil_buf b;
-    b.data = (uint8_t *)ctx->stencil.data;
-    b.stride = ctx->stencil.stride;
-    b.plane_bytes = ctx->stencil.stride * ctx->stencil.height;
-    b.planes = (uint8_t)fx_stencil_planes(ctx->stencil.format);
-    return fx_stencil_read(&b, (uint32_t)(H - 1 - py), px);
+    fx_stencil_run s;
+    memset(&s, 0, sizeof s);
+    s.row = (uint8_t *)ctx->stencil.data + (uint32_t)(H - 1 - py) * ctx->stencil.stride;
+    s.plane_bytes = ctx->stencil.stride * ctx->stencil.height;
+    s.planes = fx_stencil_planes(ctx->stencil.format);
+    return fx_stencil_read(&s, px);
 }
 
 static int model_pass(int func, uint32_t ref, uint32_t mask, uint32_t v)
@@ -148,10 +149,10 @@ static void test_stencil_arithmetic(void)
         }
     }
     CHECK_EQ(bad, 0);
-    CHECK_EQ(fx_stencil_apply(5, 2, 0, 3), 1);     /* INVERT on 2 bits */
-    CHECK_EQ(fx_stencil_apply(3, 1, 0, 1), 1);     /* INCR saturates at 1 plane */
-    CHECK_EQ(fx_stencil_apply(6, 15, 0, 15), 0);   /* INCR_WRAP on 4 bits */
-    CHECK_EQ(fx_stencil_apply(7, 0, 0, 255), 255); /* DECR_WRAP on 8 bits */
+    CHECK_EQ(fx_stencil_apply(FX_SOP_INVERT, 2, 0, 3), 1);        /* on 2 bits */
+    CHECK_EQ(fx_stencil_apply(FX_SOP_INCR, 1, 0, 1), 1);          /* saturates at 1 plane */
+    CHECK_EQ(fx_stencil_apply(FX_SOP_INCR_WRAP, 15, 0, 15), 0);   /* on 4 bits */
+    CHECK_EQ(fx_stencil_apply(FX_SOP_DECR_WRAP, 0, 0, 255), 255); /* on 8 bits */
 }
 
 static void blend1(fx_context *ctx, const uint8_t s[4], const uint8_t d[4], uint8_t out[4])
