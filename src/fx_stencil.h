@@ -26,7 +26,7 @@ typedef struct fx_stencil_run {
 static FX_SPEED_INLINE void fx_stencil_run_init(fx_stencil_run *s, const fx_raster *r, uint32_t row,
                                                 int back)
 {
-    s->row = r->stencil.data + row * r->stencil.stride;
+    s->row = r->stencil.data == NULL ? NULL : r->stencil.data + row * r->stencil.stride;
     s->plane_bytes = r->stencil.plane_bytes;
     s->planes = r->stencil.planes;
     s->max = r->sd.max;

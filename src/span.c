@@ -298,8 +298,8 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
     fx_stencil_run srun;
     if (stencil)
         fx_stencil_run_init(&srun, r, row, run->back);
-    else   /* never read: set, so no compiler thinks it might be */
-        memset(&srun, 0, sizeof srun);
+    else   /* never read: set, so no compiler thinks it might be (dead stores, dropped) */
+        fx_stencil_run_init(&srun, r, 0, 0);
 #endif
     /* written out: as a loop GCC copies them through the stack */
     c[0] = cin[0];
