@@ -103,8 +103,9 @@
  *        77 KB at -O2 (with the row spans, src/fx_span.h FX_ROW_SPANS): for hosts and
  *        large flash
  *     1  the RGB565_BE panel set: opaque and SRC_ALPHA blend with and without D16, D16
- *        with stencil, stencil-only with D16, RGB565 textures (default with -Os):
- *        6.9 KB at -Os, 11.3 KB at -O2 (with the row spans)
+ *        with stencil, stencil-only with D16, SRC_ALPHA blend through the stencil,
+ *        RGB565 textures (default with -Os):
+ *        7.8 KB at -Os, 12.9 KB at -O2 (with the row spans)
  *     0  none: every state but constant-colour fills takes the general span (slower,
  *        identical bytes): 1.6 KB at -Os
  */

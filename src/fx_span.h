@@ -62,8 +62,9 @@
  * X(case name, depth bits, blend class, stencil test, extras).  depth bits 0: no depth
  * test; extras: the alpha test or fog on, with depth, stencil and blend read at run time
  * (one instance per format).  The size builds (FX_CFG_FAST_SPANS 1) keep the 2D and
- * 16-bit depth cases without additive blending, and the stencil-only pass with D16
- * (shadow volumes, mirror masks). */
+ * 16-bit depth cases without additive blending, the stencil-only pass with D16
+ * (shadow volumes, mirror masks) and SRC_ALPHA blending through the stencil with no
+ * depth test (a mirror's tint, decals). */
 #if FX_CFG_FAST_SPANS == 1
 #define FX_FAST_PLAIN_CASES(X) \
     X(FX_FAST_OPAQUE, 0, FX_BLEND_NONE, 0, 0) \
@@ -87,14 +88,16 @@
 #if FX_CFG_STENCIL && FX_CFG_FAST_SPANS == 1
 #define FX_FAST_STENCIL_CASES(X) \
     X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0) \
-    X(FX_FAST_D16_STENCIL_ONLY, 16, FX_BLEND_NO_COLOR, 1, 0)
+    X(FX_FAST_D16_STENCIL_ONLY, 16, FX_BLEND_NO_COLOR, 1, 0) \
+    X(FX_FAST_STENCIL_BLEND, 0, FX_BLEND_ALPHA, 1, 0)
 #elif FX_CFG_STENCIL
 #define FX_FAST_STENCIL_CASES(X) \
     X(FX_FAST_D16_STENCIL, 16, FX_BLEND_NONE, 1, 0) \
     X(FX_FAST_D24_STENCIL, 24, FX_BLEND_NONE, 1, 0) \
     X(FX_FAST_STENCIL_ONLY, 0, FX_BLEND_NO_COLOR, 1, 0) \
     X(FX_FAST_D16_STENCIL_ONLY, 16, FX_BLEND_NO_COLOR, 1, 0) \
-    X(FX_FAST_D24_STENCIL_ONLY, 24, FX_BLEND_NO_COLOR, 1, 0)
+    X(FX_FAST_D24_STENCIL_ONLY, 24, FX_BLEND_NO_COLOR, 1, 0) \
+    X(FX_FAST_STENCIL_BLEND, 0, FX_BLEND_ALPHA, 1, 0)
 #else
 #define FX_FAST_STENCIL_CASES(X)
 #endif

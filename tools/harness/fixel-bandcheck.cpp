@@ -131,11 +131,11 @@ bool check_file(const std::string &path, const std::vector<int> &heights) {
 }
 
 // The specialised spans of a FX_CFG_FAST_SPANS 2 build, as the span table in
-// src/fx_span.h lists them: the fill (kind 1); per colour format the 17 cases of
+// src/fx_span.h lists them: the fill (kind 1); per colour format the 18 cases of
 // FX_FAST_CASES (kind 2) and the 4 of FX_TEXTURED_CASES (kind 3).  (kind, case,
 // format), format -1: any.  A chosen span outside this list fails the check (the
 // table grew: this list must follow it).
-const int fast_cases = 17, textured_cases = 4;
+const int fast_cases = 18, textured_cases = 4;
 std::vector<std::tuple<int, int, int>> specialised_spans() {
     std::vector<std::tuple<int, int, int>> all = {std::make_tuple(1, 0, -1)};
     const int formats[4] = {FX_RGB565, FX_RGB565_BE, FX_RGBA8888, FX_XRGB8888};

@@ -8,8 +8,8 @@ Per colour format (rgb565 rgb565be rgba8888 xrgb8888) and depth buffer (none, 16
 bits): smooth opaque, SRC_ALPHA blending and additive blending (the depth test on when
 there is a depth buffer), stencil with depth, a depth pre-pass with the colour mask off
 (depth files), a stencil-only pass with the colour mask off (every file), and in the
-files without depth the textured spans: RGBA8888 and RGB565 textures, NEAREST and
-LINEAR, MODULATE.
+files without depth SRC_ALPHA blending through the stencil and the textured spans:
+RGBA8888 and RGB565 textures, NEAREST and LINEAR, MODULATE.
 Run from the project root:  tools/passgen/gen_span.py [--out tests/passes]
 """
 import argparse
@@ -144,6 +144,19 @@ def write(outdir, fmt, depth):
     L += [l.replace("v 1.0625 1.125", "v 5.0625 1.125") for l in tri_pair(0.125, 0.875, 1)]
     L += ["disable stencil_test", "disable depth_test"]
     if not depth:
+        L += ["", "pass stencil_blend",
+              "note The stencil marked where the first pair covers (colour mask off), then",
+              "note SRC_ALPHA blending through stencil EQUAL 1 with no depth test: the fast",
+              "note blend-through-stencil span (a mirror's tint; blending once: rule 9)."]
+        L += tolerance(fmt, "alpha")
+        L += background() + ["shade_model smooth", "enable stencil_test",
+                             "stencil_func always 1 1", "stencil_op keep keep replace",
+                             "color_mask 0 0 0 0"]
+        L += tri_pair(0.25, 0.5, 1)
+        L += ["color_mask 1 1 1 1", "stencil_func equal 1 1", "stencil_op keep keep keep",
+              "enable blend", "blend_func src_alpha one_minus_src_alpha"]
+        L += [l.replace("v 1.0625 1.125", "v 5.0625 1.125") for l in tri_pair(0.125, 0.875, 0.625)]
+        L += ["disable blend", "disable stencil_test"]
         for tex in ("t8888", "t565"):
             for filt in ("nearest", "linear"):
                 L += ["", "pass tex_%s_%s" % (tex[1:], filt),
