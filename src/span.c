@@ -314,12 +314,28 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
         int live = 1;
         const int32_t *col = c;
         int32_t pc[4];
-        if (persp) {
-            /* alpha is read where it is blended, tested or stored */
-            (void)fx_persp_divide(c, q, blend || extras || fx_bytes_per_pixel(f) != 2u ? 4u : 3u,
-                                  pc);
+        /* alpha is read where it is blended, tested or stored */
+        const uint32_t channels = blend || extras || fx_bytes_per_pixel(f) != 2u ? 4u : 3u;
+#if FX_ROW_SPANS
+        if (persp_ok) {
+            /* the divided colour by value, so it stays in registers (at -Os GCC then
+             * spills the other instances' loops: measured, M4 b 35.2 -> 38.3) */
+            if (persp) {
+                (void)fx_persp_divide(c, q, channels, pc);
+            } else {
+                pc[0] = c[0];
+                pc[1] = c[1];
+                pc[2] = c[2];
+                pc[3] = c[3];
+            }
             col = pc;
         }
+#else
+        if (persp) {
+            (void)fx_persp_divide(c, q, channels, pc);
+            col = pc;
+        }
+#endif
         if (extras) {
             /* the colour first: the alpha test rejects before depth and stencil */
 #if FX_FAST_FOG
