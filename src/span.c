@@ -393,7 +393,11 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
     }
 }
 
-/* A run's pixels. */
+/* fx_span_fast_loop's persp_ok for runs known to be divided per pixel */
+#define FX_PERSP_ALWAYS 2u
+
+/* A run's pixels; persp_ok 1: the run may be divided per pixel (run->persp says),
+ * FX_PERSP_ALWAYS: it is. */
 static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag_run *run,
                                                fx_format f, uint32_t depth_bits, uint32_t blend,
                                                uint32_t stencil, uint32_t extras, uint32_t func,
@@ -403,17 +407,26 @@ static FX_ALWAYS_INLINE void fx_span_fast_loop(const fx_raster *r, const fx_frag
     uint8_t *crow = r->color + row * r->color_stride;
     uint8_t *drow = depth_bits ? r->depth + row * r->depth_stride : NULL;
     fx_fast_pixels(r, run, crow, drow, row, run->x, run->x + run->n, (uint32_t)run->z,
-                   (uint32_t)run->dz, run->c, run->dc, persp_ok ? run->persp : 0u, f,
-                   depth_bits, blend, stencil, extras, func, write, persp_ok);
+                   (uint32_t)run->dz, run->c, run->dc,
+                   persp_ok == FX_PERSP_ALWAYS ? 1u : persp_ok ? run->persp : 0u, f,
+                   depth_bits, blend, stencil, extras, func, write, persp_ok != 0);
 }
 
 /* The template's instances: the plain depth cases also get the two usual depth tests,
  * LESS and LEQUAL with writes, with the comparison folded into the loop, for runs not
- * divided per pixel. */
+ * divided per pixel; and in the speed builds LESS with writes for the runs divided per
+ * pixel (every pixel of a perspective 3D scene's smooth triangles). */
 static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run *run, fx_format f,
                                           uint32_t depth_bits, uint32_t blend, uint32_t stencil,
                                           uint32_t extras)
 {
+#if FX_ROW_SPANS
+    if (FX_FAST_PERSP(depth_bits, blend, extras) && !stencil && run->persp && r->depth_write &&
+        r->depth_func == FX_CMP_LESS) {
+        fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1, FX_PERSP_ALWAYS);
+        return;
+    }
+#endif
     if (depth_bits != 0 && !stencil && !extras && r->depth_write && !run->persp) {
         if (r->depth_func == FX_CMP_LESS) {
             fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1, 0);
