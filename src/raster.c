@@ -1027,9 +1027,8 @@ static int fx_plane_within(const fx_tri *t, uint32_t k, const int32_t dx[3], con
 {
     const fx_plane *p = &t->plane[k];
     const int64_t lim = (int64_t)1 << 38;
-    int64_t v, vmin, vmax;
+    int64_t v0, v1, v2, above, below;
     int32_t gx, gy;
-    uint32_t i;
     if ((uint64_t)(p->gx + lim) >= (uint64_t)(2 * lim) ||
         (uint64_t)(p->gy + lim) >= (uint64_t)(2 * lim))   /* g outside [-2^38, 2^38) */
         return 0;
@@ -1037,15 +1036,15 @@ static int fx_plane_within(const fx_tri *t, uint32_t k, const int32_t dx[3], con
     gy = (int32_t)fx_shr64(p->gy, FX_SUBPIXEL_BITS);
     FX_HIDE_RANGE(gx);   /* else GCC keeps them in 64 bits and multiplies 64 by 64 */
     FX_HIDE_RANGE(gy);
-    vmin = vmax = (int64_t)gx * dx[0] + (int64_t)gy * dy[0];
-    for (i = 1; i < 3; i++) {
-        v = (int64_t)gx * dx[i] + (int64_t)gy * dy[i];
-        if (v < vmin) vmin = v;
-        if (v > vmax) vmax = v;
-    }
-    /* both differences non-negative: their OR's sign bit clear */
-    return ((p->base + vmin - margin - ((int64_t)lo << FX_PLANE_FRAC)) |
-            (((int64_t)hi << FX_PLANE_FRAC) - p->base - vmax - margin)) >= 0;
+    v0 = (int64_t)gx * dx[0] + (int64_t)gy * dy[0];
+    v1 = (int64_t)gx * dx[1] + (int64_t)gy * dy[1];
+    v2 = (int64_t)gx * dx[2] + (int64_t)gy * dy[2];
+    /* the room above lo and below hi at the reference, less the margin (|v| < 2^58) */
+    above = p->base - margin - ((int64_t)lo << FX_PLANE_FRAC);
+    below = ((int64_t)hi << FX_PLANE_FRAC) - p->base - margin;
+    /* every vertex's two rooms non-negative: the OR of all six has its sign bit clear */
+    return ((above + v0) | (below - v0) | (above + v1) | (below - v1) | (above + v2) |
+            (below - v2)) >= 0;
 }
 
 /* A linear triangle (snapped vertices X, Y) whose colour planes stay in [0, 1] and
