@@ -144,32 +144,44 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
         rgba[k] = (uint8_t)((in.previous[k] + 128u) >> 8);
 }
 
-/* The reciprocal of a pixel's q (fx_frag_run.persp), and the first `channels` colours
- * times q divided by it into pc, held to [0, 1] (centres off the exact triangle): one
- * copy for the general span and, inlined with the channels they read (3 where alpha
- * goes nowhere), the fast spans that divide. */
-static FX_ALWAYS_INLINE uint32_t fx_persp_divide(const int32_t c[4], uint32_t q, uint32_t channels,
-                                                 int32_t pc[4])
+/* The byte fx_rgba8_of gives of colour v held to [0, 1] first, for any v:
+ * floor((v + 2^15) / 2^16) saturated, taken as (floor(v / 2) + 2^14) / 2^15 (the floors
+ * nest) so that no addition overflows. */
+static FX_ALWAYS_INLINE uint8_t fx_byte_of(int32_t v)
+{
+    return (uint8_t)fx_clamp32(fx_shr32(fx_shr32(v, 1) + 0x4000, 15), 0, 255);
+}
+
+/* The colours of fx_persp_colours as the fast spans store them, straight to bytes: one
+ * saturation instead of a clamp and a rounding, the same bytes.  Out of line at -Os,
+ * where inlined it costs the other loops of its span function their registers (M4 b
+ * 35.2 -> 38.5). */
+#if FX_ROW_SPANS
+#define FX_PERSP_BYTES_INLINE FX_ALWAYS_INLINE
+#else
+#define FX_PERSP_BYTES_INLINE FX_NOINLINE
+#endif
+static FX_PERSP_BYTES_INLINE void fx_persp_bytes(const int32_t c[4], uint32_t q, uint32_t channels,
+                                            uint8_t rgba[4])
 {
     uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
     /* written out: as a loop GCC keeps it rolled */
-    pc[0] = fx_clamp32(fx_persp_value(c[0], rq), 0, FX_C_MAX);
-    pc[1] = fx_clamp32(fx_persp_value(c[1], rq), 0, FX_C_MAX);
-    pc[2] = fx_clamp32(fx_persp_value(c[2], rq), 0, FX_C_MAX);
+    rgba[0] = fx_byte_of(fx_persp_value(c[0], rq));
+    rgba[1] = fx_byte_of(fx_persp_value(c[1], rq));
+    rgba[2] = fx_byte_of(fx_persp_value(c[2], rq));
     if (channels == 4)
-        pc[3] = fx_clamp32(fx_persp_value(c[3], rq), 0, FX_C_MAX);
-    return rq;
+        rgba[3] = fx_byte_of(fx_persp_value(c[3], rq));
 }
 
-/* fx_persp_divide's four colours, or copied (flat): the general span's. */
+/* The reciprocal of a pixel's q (fx_frag_run.persp), and the colours times q divided by
+ * it into pc, held to [0, 1] (centres off the exact triangle), or copied (flat): the
+ * general span's (the fast spans take bytes straight away: fx_persp_bytes). */
 static uint32_t fx_persp_colours(const int32_t c[4], uint32_t q, int smooth, int32_t pc[4])
 {
-    uint32_t k;
-    if (smooth)
-        return fx_persp_divide(c, q, 4, pc);
+    uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q), k;
     for (k = 0; k < 4; k++)
-        pc[k] = c[k];
-    return fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+        pc[k] = smooth ? fx_clamp32(fx_persp_value(c[k], rq), 0, FX_C_MAX) : c[k];
+    return rq;
 }
 
 /* Handles every state.  Out of line: fx_span, through which the specialised spans are
@@ -312,30 +324,8 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
     dc[3] = dcin[3];
     for (; x < end; x++) {
         int live = 1;
-        const int32_t *col = c;
-        int32_t pc[4];
-        /* alpha is read where it is blended, tested or stored */
-        const uint32_t channels = blend || extras || fx_bytes_per_pixel(f) != 2u ? 4u : 3u;
-#if FX_ROW_SPANS
-        if (persp_ok) {
-            /* the divided colour by value, so it stays in registers (at -Os GCC then
-             * spills the other instances' loops: measured, M4 b 35.2 -> 38.3) */
-            if (persp) {
-                (void)fx_persp_divide(c, q, channels, pc);
-            } else {
-                pc[0] = c[0];
-                pc[1] = c[1];
-                pc[2] = c[2];
-                pc[3] = c[3];
-            }
-            col = pc;
-        }
-#else
-        if (persp) {
-            (void)fx_persp_divide(c, q, channels, pc);
-            col = pc;
-        }
-#endif
+        if (persp)   /* no blending, no extras (FX_FAST_PERSP): alpha only where stored */
+            fx_persp_bytes(c, q, fx_bytes_per_pixel(f) != 2u ? 4u : 3u, rgba);
         if (extras) {
             /* the colour first: the alpha test rejects before depth and stencil */
 #if FX_FAST_FOG
@@ -358,10 +348,10 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
         if (blend == FX_BLEND_NO_COLOR) {
             /* stencil and depth only */
         } else if (live && !extras && !blend && fx_bytes_per_pixel(f) == 2u) {
-            fx_store565(f, crow + 2 * x, fx_pack565_c(col));
+            fx_store565(f, crow + 2 * x, persp ? fx_pack565(rgba) : fx_pack565_c(c));
         } else if (live) {
-            if (!extras)
-                fx_rgba8_of(col, rgba);
+            if (!extras && !persp)
+                fx_rgba8_of(c, rgba);
             if (blend) {
                 uint8_t dst[4];
                 fx_pixel_load(f, crow, x, dst);
