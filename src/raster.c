@@ -929,7 +929,7 @@ static FX_ALWAYS_INLINE void fx_scan_rows(const fx_raster *r, fx_tri *t, fx_walk
 {
     int32_t y, x0, x1;
     for (y = row0; y < row1; y++) {
-        if (!fx_row_enter(r, t, shortw, y, row0, rowm, mode != FX_ROWS_FILL, &x0, &x1))
+        if (!fx_row_enter(r, t, shortw, y, rowm, &x0, &x1))
             return;
         if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1, mode);

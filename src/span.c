@@ -57,7 +57,9 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
     if (r->peel_test && !fx_peel_pass(r, row, x, z, r->depth_bits))
         return;
 #endif
-#if FX_CFG_STENCIL
+#if !FX_CFG_STENCIL
+    (void)back;
+#else
     if (r->stencil_test) {
         fx_stencil_run s;
         fx_stencil_run_init(&s, r, row, back);
@@ -67,7 +69,7 @@ static void fx_fragment(const fx_raster *r, uint32_t row, int32_t x, uint32_t z,
     } else
 #endif
     if (r->depth_test &&
-               !fx_depth_stage(r, r->depth + row * r->depth_stride, x, z, r->depth_bits)) {
+        !fx_depth_stage(r, r->depth + row * r->depth_stride, x, z, r->depth_bits)) {
         return;
     }
 #if FX_CFG_BLEND
@@ -306,7 +308,10 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
     uint8_t depth_write = func == FX_CMP_RUNTIME ? r->depth_write : (uint8_t)write;
     uint32_t q = persp_ok ? run->q : 0u, dq = persp_ok ? run->dq : 0u;
     uint8_t rgba[4];
-#if FX_CFG_STENCIL
+#if !FX_CFG_STENCIL
+    (void)row;
+    (void)stencil;
+#else
     fx_stencil_run srun;
     if (stencil)
         fx_stencil_run_init(&srun, r, row, run->back);
@@ -510,17 +515,17 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
     dc[3] = colours == 4 ? t->plane[FX_PL_C + 3].step : 0;
     for (y = row0; y < row1; y++, row--, crow -= r->color_stride) {
         int32_t x0, x1, z = 0;
-        if (!fx_row_enter(r, t, shortw, y, row0, rowm, 1, &x0, &x1))
+        if (!fx_row_enter(r, t, shortw, y, rowm, &x0, &x1))
             return;
         if (x0 < x1) {
             if (depth_bits)
-                z = (int32_t)fx_plane_at(t, FX_PL_Z, x0);
+                z = (int32_t)fx_plane_value(t, FX_PL_Z, x0, y);
             if (colours) {
-                c[0] = (int32_t)fx_plane_at(t, FX_PL_C, x0);
-                c[1] = (int32_t)fx_plane_at(t, FX_PL_C + 1, x0);
-                c[2] = (int32_t)fx_plane_at(t, FX_PL_C + 2, x0);
+                c[0] = (int32_t)fx_plane_value(t, FX_PL_C, x0, y);
+                c[1] = (int32_t)fx_plane_value(t, FX_PL_C + 1, x0, y);
+                c[2] = (int32_t)fx_plane_value(t, FX_PL_C + 2, x0, y);
                 if (colours == 4)
-                    c[3] = (int32_t)fx_plane_at(t, FX_PL_C + 3, x0);
+                    c[3] = (int32_t)fx_plane_value(t, FX_PL_C + 3, x0, y);
             }
             fx_fast_pixels(r, run, crow, drow, row, x0, x1, (uint32_t)z, (uint32_t)dz, c, dc, 0u,
                            f, depth_bits, blend, 0, 0, func, func != FX_CMP_RUNTIME, 0);
