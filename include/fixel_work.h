@@ -173,9 +173,13 @@ typedef struct fx_walk {
 /* An attribute plane: the value at pixel i of window row j is base + gx (i - ri) +
  * gy (j - rj) (FX_PLANE_FRAC extra fraction bits), step its gx in the attribute's units.
  * Every value is an exact integer function of the triangle and the pixel, so cutting
- * spans into runs or frames into bands changes nothing (src/fx_rows.h evaluates it). */
+ * spans into runs or frames into bands changes nothing.  edge is the value at pixel
+ * fx_tri.ex of the current row, carried from row to row by exact additions (the same
+ * integer as the formula gives, without its two products per span). */
 typedef struct fx_plane {
     int64_t base, gx, gy;
+    int64_t edge;
+    int64_t inc;       /* gy + gx fx_tri.edge_q: the edge value's change for that move */
     int32_t step;
 } fx_plane;
 
@@ -199,7 +203,8 @@ typedef struct fx_tri {
     const int32_t *rgba[3];  /* per vertex, or all the provoking vertex's (flat) */
     fx_plane plane[FX_PL_COUNT];
     int32_t ri, rj;    /* the planes' reference pixel */
-    int32_t y;         /* the current row (fx_row_enter) */
+    int32_t ex;        /* the pixel of the current row the planes' edge values are at */
+    int32_t edge_q;    /* the move from row to row the planes' inc are for */
     uint32_t planes;   /* bit k: plane k is set up */
     uint8_t fill[4];   /* the fill span's pixel, in the colour format's bytes */
     /* set-up scratch, here rather than on the stack (docs/embedded.md): */

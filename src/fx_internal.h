@@ -472,6 +472,17 @@ static FX_ALWAYS_INLINE unsigned fx_bits32(uint32_t v)
 #endif
 }
 
+/* The target multiplies 32 by 32 bits into 64 in an instruction or two: every 32-bit
+ * core fixel targets but ARMv6-M (Cortex-M0/M0+), whose 64-bit products are library
+ * calls.  Where it does, a row's plane values by their formula (two products) cost less
+ * than values carried from row to row (loads, adds and stores); where not, the reverse
+ * (docs/raster.md). */
+#if defined(__ARM_ARCH_6M__)
+#define FX_LONG_MULTIPLY 0
+#else
+#define FX_LONG_MULTIPLY 1
+#endif
+
 /* GCC 12 proves some int32 factors >= 0 and then multiplies signed by unsigned (UMULL
  * and MLA: three instructions on ARMv7-M where SMULL is one); an empty asm hides the
  * range from it, the value unchanged. */

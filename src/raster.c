@@ -235,9 +235,13 @@ static void fx_plane_init(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t
 static void fx_plane_init32(fx_tri *t, const fx_plane_geom *g, uint32_t k, int32_t a0, int32_t a1,
                             int32_t a2)
 {
+#if !FX_LONG_MULTIPLY   /* four library products of the deltas cost less than six */
+    fx_plane_init(t, g, k, a0, a1, a2);
+#else
     int64_t nx = (int64_t)a1 * g->dy2 - (int64_t)a2 * g->dy1 - (int64_t)a0 * (g->dy2 - g->dy1);
     int64_t ny = (int64_t)a2 * g->dx1 - (int64_t)a1 * g->dx2 - (int64_t)a0 * (g->dx1 - g->dx2);
     fx_plane_set(t, g, k, a0, nx, ny);
+#endif
 }
 
 /* Texel coordinates of unit u at a vertex, FX_UV_FRAC bits: s / q times the size. */
@@ -929,7 +933,7 @@ static FX_ALWAYS_INLINE void fx_scan_rows(const fx_raster *r, fx_tri *t, fx_walk
 {
     int32_t y, x0, x1;
     for (y = row0; y < row1; y++) {
-        if (!fx_row_enter(r, t, shortw, y, rowm, &x0, &x1))
+        if (!fx_row_enter(r, t, shortw, y, row0, rowm, mode != FX_ROWS_FILL, &x0, &x1))
             return;
         if (x0 < x1)
             fx_emit_span(r, t, y, x0, x1, mode);

@@ -515,18 +515,24 @@ static FX_ALWAYS_INLINE void fx_rows_fast(const fx_raster *r, fx_tri *t, fx_walk
     dc[3] = colours == 4 ? t->plane[FX_PL_C + 3].step : 0;
     for (y = row0; y < row1; y++, row--, crow -= r->color_stride) {
         int32_t x0, x1, z = 0;
-        if (!fx_row_enter(r, t, shortw, y, rowm, &x0, &x1))
+        if (!fx_row_enter(r, t, shortw, y, row0, rowm, !FX_LONG_MULTIPLY, &x0, &x1))
             return;
         if (x0 < x1) {
+#if FX_LONG_MULTIPLY   /* the values by their formula: no edge values to carry */
+#define FX_ROW_VALUE(k) fx_plane_value(t, k, x0, y)
+#else
+#define FX_ROW_VALUE(k) fx_plane_at(t, k, x0)
+#endif
             if (depth_bits)
-                z = (int32_t)fx_plane_value(t, FX_PL_Z, x0, y);
+                z = (int32_t)FX_ROW_VALUE(FX_PL_Z);
             if (colours) {
-                c[0] = (int32_t)fx_plane_value(t, FX_PL_C, x0, y);
-                c[1] = (int32_t)fx_plane_value(t, FX_PL_C + 1, x0, y);
-                c[2] = (int32_t)fx_plane_value(t, FX_PL_C + 2, x0, y);
+                c[0] = (int32_t)FX_ROW_VALUE(FX_PL_C);
+                c[1] = (int32_t)FX_ROW_VALUE(FX_PL_C + 1);
+                c[2] = (int32_t)FX_ROW_VALUE(FX_PL_C + 2);
                 if (colours == 4)
-                    c[3] = (int32_t)fx_plane_value(t, FX_PL_C + 3, x0, y);
+                    c[3] = (int32_t)FX_ROW_VALUE(FX_PL_C + 3);
             }
+#undef FX_ROW_VALUE
             fx_fast_pixels(r, run, crow, drow, row, x0, x1, (uint32_t)z, (uint32_t)dz, c, dc, 0u,
                            f, depth_bits, blend, 0, 0, func, func != FX_CMP_RUNTIME, 0);
         }
