@@ -33,12 +33,21 @@ static FX_SPEED_INLINE void fx_stencil_run_init(fx_stencil_run *s, const fx_rast
     s->f = r->sd.face[back];
 }
 
+/* The first two planes written out (the usual mirror and shadow-volume buffers have one
+ * or two), the rest by a loop; a stencil test runs only with a buffer attached, whose
+ * format has at least one plane (fx_attach). */
 static FX_SPEED_INLINE uint32_t fx_stencil_read(const fx_stencil_run *s, int32_t x)
 {
     const uint8_t *p = s->row + ((uint32_t)x >> 3);
-    uint32_t bit = (uint32_t)x & 7u, v = 0, i;
-    for (i = 0; i < s->planes; i++, p += s->plane_bytes)
-        v |= (((uint32_t)*p >> bit) & 1u) << i;
+    uint32_t bit = (uint32_t)x & 7u, v = ((uint32_t)*p >> bit) & 1u, i;
+    if (s->planes > 1) {
+        p += s->plane_bytes;
+        v |= (((uint32_t)*p >> bit) & 1u) << 1;
+        for (i = 2; i < s->planes; i++) {
+            p += s->plane_bytes;
+            v |= (((uint32_t)*p >> bit) & 1u) << i;
+        }
+    }
     return v;
 }
 
