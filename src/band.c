@@ -247,9 +247,12 @@ void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
 }
 
 #if FX_CFG_LINES
-void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple,
-                    int32_t half)
+void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple)
 {
+    /* the pixels it reaches beyond its vertices along y: half its width or size (<= 64
+     * pixels: FX_MAX_LINE_WIDTH, FX_MAX_POINT_SIZE), in 1/256 pixel */
+    int32_t half = (int32_t)(b != NULL ? r->st->line_width : r->st->point_size) *
+                   ((1 << FX_SUBPIXEL_BITS) / 2);
     fx_rec_prim p;
     size_t bytes = sizeof p - (b != NULL ? 0u : sizeof p.v[0]);   /* a point: one vertex */
     uint8_t flags = (uint8_t)((b != NULL ? FX_REC_LINE : 0u) | (r->with_viewport ? FX_REC_VIEWPORT : 0u));
@@ -490,10 +493,9 @@ void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
 }
 
 #if FX_CFG_LINES
-void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple,
-                    int32_t half)
+void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple)
 {
-    (void)r; (void)a; (void)b; (void)stipple; (void)half;
+    (void)r; (void)a; (void)b; (void)stipple;
 }
 #endif
 

@@ -437,7 +437,7 @@ uint32_t fx_clip_line_at(const fx_raster *r, const fx_viewmap *map, const fx_cli
     }
     fx_clip_to_window_at(map, v, &end[0], !r->smooth, win, ws, &window[0]);
     fx_clip_to_window_at(map, v, &end[1], !r->smooth, win, ws, &window[1]);
-    return fx_raster_line(r, &window[0], &window[1], stipple);
+    return fx_submit_line(r, &window[0], &window[1], stipple);
 }
 
 /* A point is kept whole or dropped: its vertex inside the view volume (|x|, |y|, |z| <=
@@ -455,6 +455,6 @@ void fx_clip_point_at(const fx_raster *r, const fx_viewmap *map, const fx_clip_v
             return;
     fx_map_vertex(map, &v[0], &v[0], win[0].c, fx_round_shift(win[0].c[3], (int)fx_w_shift(win)),
                &window[0]);
-    fx_raster_point(r, &window[0]);
+    fx_submit_point(r, &window[0]);
 }
 #endif

@@ -1,7 +1,8 @@
 /* Draw set-up: the context's state mapped once per draw onto the raster (fx_raster), the
  * state key built and the span chosen from the span table (fx_span.h).  The flow of a
- * draw: vertex.c -> clip.c -> raster.c (band.c records instead while a frame is being
- * recorded) -> span.c / span_tex.c -> the fragment stages. */
+ * draw: vertex.c -> clip.c -> fx_submit_* here (band.c records while a frame is being
+ * recorded, else raster.c / prim.c rasterise) -> span.c / span_tex.c -> the fragment
+ * stages. */
 #include <string.h>
 #include "fx_span.h"
 
@@ -250,3 +251,25 @@ void fx_submit_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, 
     else
         fx_raster_triangle(r, v0, v1, v2);
 }
+
+#if FX_CFG_LINES
+uint32_t fx_submit_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple)
+{
+    int32_t columns;
+    if (!r->rec)
+        return fx_raster_line(r, a, b, stipple);
+    columns = fx_line_columns(r, a, b);
+    if (columns == FX_NO_LINE)
+        return stipple;
+    fx_record_prim(r, a, b, stipple);
+    return stipple + (uint32_t)columns;
+}
+
+void fx_submit_point(const fx_raster *r, const fx_vtx *v)
+{
+    if (r->rec)
+        fx_record_prim(r, v, NULL, 0);
+    else
+        fx_raster_point(r, v);
+}
+#endif

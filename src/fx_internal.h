@@ -188,17 +188,17 @@ int fx_record_state(fx_context *ctx);
 /* Appends a triangle for replay. */
 void fx_record_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2);
 
-/* Band mode: appends a point (b NULL) or the line a -> b with its stipple counter at a,
- * `half` the pixels it reaches beyond its vertices along y (1/256 pixel). */
-void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple,
-                    int32_t half);
+/* Band mode: appends a point (b NULL) or the line a -> b with its stipple counter at a. */
+void fx_record_prim(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple);
 
 /* Points and lines (prim.c, FX_CFG_LINES; the rules: fixel.h, fx_draw_arrays).  The line
  * a -> b (flat colour from b) from stipple counter `stipple`: returns the counter after
  * its width-1 fragments, counted whether or not the clip rectangle keeps them, so a
- * strip's counter is the same in every band.  Both record instead while a frame is
- * recorded. */
+ * strip's counter is the same in every band.  fx_line_columns: that count alone (the
+ * line set up, nothing drawn), FX_NO_LINE when a and b snap to one point. */
+#define FX_NO_LINE (-1)
 uint32_t fx_raster_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple);
+int32_t fx_line_columns(const fx_raster *r, const fx_vtx *a, const fx_vtx *b);
 void fx_raster_point(const fx_raster *r, const fx_vtx *v);
 
 /* raster.c's texel helpers, shared with prim.c: texel coordinate of unit u at a vertex
@@ -213,10 +213,13 @@ int32_t fx_lod(int64_t u, int64_t v, int64_t ux, int64_t vx, int64_t uy, int64_t
  * order (the last one provokes flat colour). */
 void fx_raster_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2);
 
-/* draw.c: where a draw's triangles leave the geometry stages (clip.c, and vertex.c for
- * window-coordinate draws): recorded while a frame is being recorded, else rasterised.
- * The one place band mode takes triangles; band.c's replay rasterises them. */
+/* draw.c: where a draw's triangles, lines and points leave the geometry stages (clip.c,
+ * and vertex.c for window-coordinate draws): recorded while a frame is being recorded,
+ * else rasterised.  The one place band mode takes geometry; band.c's replay rasterises
+ * it.  fx_submit_line returns the stipple counter after the line, as fx_raster_line. */
 void fx_submit_triangle(const fx_raster *r, const fx_vtx *v0, const fx_vtx *v1, const fx_vtx *v2);
+uint32_t fx_submit_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple);
+void fx_submit_point(const fx_raster *r, const fx_vtx *v);
 
 /* The value a clear to z24 (24-bit scale) stores in a `bits`-bit depth buffer: the same
  * rounding a fragment at that depth gets, so EQUAL after a clear works. */

@@ -1,7 +1,8 @@
 /* Points and lines (GL 1.5 3.3, 3.4, not antialiased): window vertices to fragment runs
  * for the same spans triangles use (fx_span), one run per row of a point and per pixel
  * of a line.  The rules are include/fixel.h's (fx_draw_arrays); vertex.c assembles the
- * primitives, clip.c clips them, band.c records them.
+ * primitives, clip.c clips them, draw.c's fx_submit_line / fx_submit_point hand them here
+ * (or to band.c's recorder while a frame is recorded).
  *
  * A line is walked in its own frame: the major axis (x, or y for a y-major line),
  * mirrored when it runs towards smaller coordinates so that a < b, and the minor axis.
@@ -217,6 +218,12 @@ static void fx_line_fragment(const fx_raster *r, const fx_vtx *a, const fx_vtx *
     fx_box_add(r->work->line.box, x, y);
 }
 
+int32_t fx_line_columns(const fx_raster *r, const fx_vtx *a, const fx_vtx *b)
+{
+    fx_line *l = &r->work->line;
+    return fx_line_setup(l, a, b) ? l->count : FX_NO_LINE;
+}
+
 uint32_t fx_raster_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, uint32_t stipple)
 {
     const fx_state *st = r->st;
@@ -227,10 +234,6 @@ uint32_t fx_raster_line(const fx_raster *r, const fx_vtx *a, const fx_vtx *b, ui
     uint32_t u;
     if (!fx_line_setup(l, a, b))
         return stipple;
-    if (r->rec) {
-        fx_record_prim(r, a, b, stipple, half);
-        return stipple + (uint32_t)l->count;
-    }
     for (u = 0; u < FX_TEXTURE_UNITS; u++)
         lod[u] = (r->tex_lod & (1u << u)) ? fx_line_lod(r, l, a, b, u) : 0;
     memset(l->box, 0, sizeof l->box);
@@ -275,10 +278,6 @@ void fx_raster_point(const fx_raster *r, const fx_vtx *v)
     int32_t y0 = fx_shr32(fx_vtx_snap(v->y) - (size - 1) * FX_SUB_HALF, FX_SUBPIXEL_BITS);
     int32_t x1 = x0 + size, y1 = y0 + size, box[4];
     uint32_t u;
-    if (r->rec) {
-        fx_record_prim(r, v, NULL, 0, size * FX_SUB_HALF);
-        return;
-    }
     if (x0 < r->clip_x0) x0 = r->clip_x0;
     if (y0 < r->clip_y0) y0 = r->clip_y0;
     if (x1 > r->clip_x1) x1 = r->clip_x1;

@@ -258,7 +258,7 @@ static uint32_t fx_draw_line(const fx_vertex_source *src, uint32_t i0, uint32_t 
         int textured = src->raster->texturing != 0;
         fx_window_to_vtx(&src->window[i0], textured, &v[0]);
         fx_window_to_vtx(&src->window[i1], textured, &v[1]);
-        return fx_raster_line(src->raster, &v[0], &v[1], stipple);
+        return fx_submit_line(src->raster, &v[0], &v[1], stipple);
     }
     fx_load_corner(src, i0, 0);
     fx_load_corner(src, i1, 1);
@@ -273,7 +273,7 @@ static void fx_draw_point(const fx_vertex_source *src, uint32_t i)
     if (src->window != NULL) {
         fx_vtx *v = w->clip_scratch.window;
         fx_window_to_vtx(&src->window[i], src->raster->texturing != 0, &v[0]);
-        fx_raster_point(src->raster, &v[0]);
+        fx_submit_point(src->raster, &v[0]);
         return;
     }
     fx_load_corner(src, i, 0);
