@@ -65,11 +65,14 @@ $(FUZZ_OUT)/fuzz_render: tests/fuzz/fuzz_passfile.cpp $(FUZZ_OUT)/tools/passfile
                          $(FUZZ_OUT)/tools/render_fixel.o $(FUZZ_OUT)/tools/pixels.o $(FUZZ_CORE_OBJ)
 	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) -DFUZZ_RENDER -fsanitize=fuzzer $^ -o $@
 
-$(FUZZ_OUT)/fuzz_api: tests/fuzz/fuzz_api.c $(FUZZ_CORE_OBJ)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ -o $@
+# fuzz_api.c includes its operation table and the pass-file command table.
+FUZZ_API_TABLES := tests/fuzz/fuzz_ops.def tools/harness/commands.def
 
-$(FUZZ_OUT)/fuzz_equiv: tests/fuzz/fuzz_api.c $(FUZZ_CORE_OBJ)
-	$(FUZZ_CC) $(FUZZ_CFLAGS) -DFUZZ_EQUIV -fsanitize=fuzzer $^ -o $@
+$(FUZZ_OUT)/fuzz_api: tests/fuzz/fuzz_api.c $(FUZZ_CORE_OBJ) $(FUZZ_API_TABLES)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $(filter-out %.def,$^) -o $@
+
+$(FUZZ_OUT)/fuzz_equiv: tests/fuzz/fuzz_api.c $(FUZZ_CORE_OBJ) $(FUZZ_API_TABLES)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -DFUZZ_EQUIV -fsanitize=fuzzer $(filter-out %.def,$^) -o $@
 
 .PHONY: fuzz-build fuzz fuzz-short fuzz-long fuzz-merge differential integer-audit
 

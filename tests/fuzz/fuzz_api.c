@@ -38,6 +38,9 @@
 
 #include "fixel.h"
 
+/* do_op's switch over the operation table must name every operation (fuzz_ops.def). */
+#pragma GCC diagnostic error "-Wswitch"
+
 #define N(a) (sizeof(a) / sizeof((a)[0]))
 
 /* Every UBSan report is a finding: stop at the first one (UBSAN_OPTIONS may add a
@@ -601,45 +604,57 @@ static int band_cb(void *user, const fx_context *ctx, uint16_t first_row, uint16
     return w->bands_seen++ == w->band_abort_at;
 }
 
-/* ---- ops ------------------------------------------------------------------------------- */
+/* ---- ops: the table tests/fuzz/fuzz_ops.def --------------------------------------------- */
+#define FZ_FRAME 1u   /* a band-mode frame may hold it (fuzz_equiv) */
+#define FZ_DRAWS 2u   /* it can write buffers (the error oracle compares them too) */
+
+enum fz_op {
+#define FZ_CMD(op, name, flags, command) OP_##op,
+#define FZ_API(op, name, flags) OP_##op,
+#include "fuzz_ops.def"
+};
+
+static const struct fz_op_info {
+    const char *name;
+    unsigned flags;
+} op_info[] = {
+#define FZ_CMD(op, name, flags, command) {name, flags},
+#define FZ_API(op, name, flags) {name, flags},
+#include "fuzz_ops.def"
+};
+
+#define OP_COUNT ((int)N(op_info))
+
+/* Every pass-file command is driven by one operation or listed as not driven: a PF_OP
+ * row of commands.def without its FZ_DRIVES_ constant, an FZ_CMD / FZ_ALSO /
+ * FZ_UNREACHED row naming no command (no PF_COMMAND_ constant) and a command named twice
+ * (a repeated enumerator) are compile errors.  The values are used nowhere else. */
 enum {
-    OP_INIT, OP_GET_ERROR, OP_MAKE_BUFFER, OP_ATTACH, OP_BUFFER_INIT, OP_DRAW_BUFFER, OP_SWAP,
-    OP_ENABLE, OP_DISABLE, OP_VIEWPORT, OP_DEPTH_RANGE, OP_SCISSOR, OP_CLEAR_COLOR,
-    OP_CLEAR_DEPTH, OP_CLEAR, OP_DEPTH_FUNC, OP_DEPTH_MASK, OP_COLOR_MASK, OP_SHADE_MODEL,
-    OP_CULL_FACE, OP_FRONT_FACE, OP_POLYGON_OFFSET, OP_DIRTY, OP_FORCE_GENERAL, OP_ALPHA_FUNC,
-    OP_STENCIL_FUNC, OP_STENCIL_OP, OP_STENCIL_MASK, OP_CLEAR_STENCIL, OP_BLEND_FUNC,
-    OP_BLEND_EQUATION, OP_BLEND_COLOR, OP_LOGIC_OP, OP_MAKE_TEXTURE, OP_TEX_LEVEL,
-    OP_TEX_CHAIN, OP_TEX_PALETTE, OP_TEX_FILTER, OP_TEX_WRAP, OP_BIND_TEXTURE,
-    OP_ACTIVE_TEXTURE, OP_TEX_ENV, OP_TEX_ENV_COLOR, OP_TEXCOORD_ARRAY, OP_TEXCOORD,
-    OP_TEXGEN_MODE, OP_TEXGEN_PLANE, OP_FOG_MODE, OP_FOG_PARAMS, OP_FOG_COLOR, OP_ACCUM,
-    OP_CLEAR_ACCUM, OP_ACCUM_SAT, OP_FRAME_BEGIN, OP_FRAME_END, OP_BAND_MEMORY,
-    OP_MATRIX_MODE, OP_LOAD_IDENTITY, OP_LOAD_MATRIX, OP_MULT_MATRIX, OP_PUSH, OP_POP,
-    OP_TRANSLATE, OP_SCALE, OP_ROTATE, OP_FRUSTUM, OP_ORTHO, OP_GET_MATRIX, OP_PIXEL_ORTHO,
-    OP_CLIP_PLANE, OP_VERTEX_ARRAY, OP_COLOR_ARRAY, OP_COLOR, OP_DRAW_ARRAYS,
-    OP_DRAW_ELEMENTS, OP_DRAW_WINDOW, OP_DRAW_WINDOW2, OP_NULL_CTX, OP_SIZE_HELPERS,
-    OP_DEPTH_SORT, OP_LIGHTING, OP_PRIM_STATE, OP_PEEL_FUNC, OP_COUNT
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) PF_COMMAND_##op,
+#include "../../tools/harness/commands.def"
+};
+enum {
+#define FZ_CMD(op, name, flags, command) FZ_DRIVES_##command = PF_COMMAND_##command,
+#define FZ_ALSO(command, op) FZ_DRIVES_##command = PF_COMMAND_##command + 0 * OP_##op,
+#define FZ_UNREACHED(command) FZ_DRIVES_##command = PF_COMMAND_##command,
+#include "fuzz_ops.def"
+};
+enum {
+#define PF_OP(op, word, kind, args, opts, usage, fixel, gl) FZ_CHECK_##op = FZ_DRIVES_##op,
+#include "../../tools/harness/commands.def"
 };
 
 /* Ops a band-mode frame may hold (fuzz_equiv): no attachments, buffer swaps, frames,
  * re-initialisation, draw buffer changes or span forcing. */
 static int frame_op(int op)
 {
-    switch (op) {
-    case OP_INIT: case OP_MAKE_BUFFER: case OP_ATTACH: case OP_BUFFER_INIT:
-    case OP_DRAW_BUFFER: case OP_SWAP: case OP_FORCE_GENERAL: case OP_FRAME_BEGIN:
-    case OP_FRAME_END: case OP_NULL_CTX:
-        return 0;
-    default:
-        return 1;
-    }
+    return (op_info[op].flags & FZ_FRAME) != 0;
 }
 
 /* Whether an op can write buffers (then the error oracle compares them too). */
 static int drawing_op(int op)
 {
-    return op == OP_CLEAR || op == OP_ACCUM || op == OP_DRAW_ARRAYS || op == OP_DRAW_ELEMENTS ||
-           op == OP_DRAW_WINDOW || op == OP_DRAW_WINDOW2 || op == OP_FRAME_END ||
-           op == OP_SWAP || op == OP_ATTACH;
+    return (op_info[op].flags & FZ_DRAWS) != 0;
 }
 
 static void expect(fx_error want, int was_clear, const char *what)
@@ -745,14 +760,15 @@ static void do_lighting(rd *r, int clear)
     }
 }
 
-/* Executes one op; returns its code (for the oracles). */
+/* Executes one op; returns its code (for the oracles).  The switch has a case for
+ * every row of fuzz_ops.def and no default: a row without one does not compile. */
 static int do_op(rd *r, int op)
 {
     fx_context *ctx = W.ctx;
     int clear = ctx->error == FX_NO_ERROR;
     fx_enum e, e2, e3, e4;
     int32_t a, b, c, d;
-    switch (op) {
+    switch ((enum fz_op)op) {
     case OP_INIT:
         fx_init(ctx);
         break;
@@ -1680,8 +1696,6 @@ static int do_op(rd *r, int op)
             finding("fx_texture_bytes %s%ld, expected %ld", "", (long)tb, (long)model_tex_bytes(f, w, h, l));
         break;
     }
-    default:
-        break;
     }
     return op;
 }
@@ -1711,91 +1725,9 @@ static void compare_buffers(const char *what)
     }
 }
 
-static const char *const op_names[] = {
-    "init",
-    "get_error",
-    "make_buffer",
-    "attach",
-    "buffer_init",
-    "draw_buffer",
-    "swap",
-    "enable",
-    "disable",
-    "viewport",
-    "depth_range",
-    "scissor",
-    "clear_color",
-    "clear_depth",
-    "clear",
-    "depth_func",
-    "depth_mask",
-    "color_mask",
-    "shade_model",
-    "cull_face",
-    "front_face",
-    "polygon_offset",
-    "dirty",
-    "force_general",
-    "alpha_func",
-    "stencil_func",
-    "stencil_op",
-    "stencil_mask",
-    "clear_stencil",
-    "blend_func",
-    "blend_equation",
-    "blend_color",
-    "logic_op",
-    "make_texture",
-    "tex_level",
-    "tex_chain",
-    "tex_palette",
-    "tex_filter",
-    "tex_wrap",
-    "bind_texture",
-    "active_texture",
-    "tex_env",
-    "tex_env_color",
-    "texcoord_array",
-    "texcoord",
-    "texgen_mode",
-    "texgen_plane",
-    "fog_mode",
-    "fog_params",
-    "fog_color",
-    "accum",
-    "clear_accum",
-    "accum_sat",
-    "frame_begin",
-    "frame_end",
-    "band_memory",
-    "matrix_mode",
-    "load_identity",
-    "load_matrix",
-    "mult_matrix",
-    "push",
-    "pop",
-    "translate",
-    "scale",
-    "rotate",
-    "frustum",
-    "ortho",
-    "get_matrix",
-    "pixel_ortho",
-    "clip_plane",
-    "vertex_array",
-    "color_array",
-    "color",
-    "draw_arrays",
-    "draw_elements",
-    "draw_window",
-    "draw_window2",
-    "null_ctx",
-    "size_helpers",
-};
-
 static const char *op_name(int op)
 {
-    return op >= 0 && op < (int)N(op_names) ? op_names[op] : "?";
+    return op >= 0 && op < OP_COUNT ? op_info[op].name : "?";
 }
 
 /* Runs the stream; returns the number of ops. */
