@@ -74,20 +74,20 @@ static uint32_t fx_factor(uint8_t f, uint32_t ch, const uint8_t s[4], const uint
                           const uint8_t k[4])
 {
     switch (f) {
-    case 0: return 0;
-    case 1: return 255;
-    case 2: return s[ch];
-    case 3: return 255u - s[ch];
-    case 4: return d[ch];
-    case 5: return 255u - d[ch];
-    case 6: return s[3];
-    case 7: return 255u - s[3];
-    case 8: return d[3];
-    case 9: return 255u - d[3];
-    case 10: return k[ch];
-    case 11: return 255u - k[ch];
-    case 12: return k[3];
-    case 13: return 255u - k[3];
+    case 0: return 0;   /* FX_ZERO */
+    case FX_BLEND_FACTOR(FX_FACTOR_ONE): return 255;
+    case FX_BLEND_FACTOR(FX_SRC_COLOR): return s[ch];
+    case FX_BLEND_FACTOR(FX_ONE_MINUS_SRC_COLOR): return 255u - s[ch];
+    case FX_BLEND_FACTOR(FX_DST_COLOR): return d[ch];
+    case FX_BLEND_FACTOR(FX_ONE_MINUS_DST_COLOR): return 255u - d[ch];
+    case FX_BLEND_FACTOR(FX_SRC_ALPHA): return s[3];
+    case FX_BLEND_FACTOR(FX_ONE_MINUS_SRC_ALPHA): return 255u - s[3];
+    case FX_BLEND_FACTOR(FX_DST_ALPHA): return d[3];
+    case FX_BLEND_FACTOR(FX_ONE_MINUS_DST_ALPHA): return 255u - d[3];
+    case FX_BLEND_FACTOR(FX_CONSTANT_COLOR): return k[ch];
+    case FX_BLEND_FACTOR(FX_ONE_MINUS_CONSTANT_COLOR): return 255u - k[ch];
+    case FX_BLEND_FACTOR(FX_CONSTANT_ALPHA): return k[3];
+    case FX_BLEND_FACTOR(FX_ONE_MINUS_CONSTANT_ALPHA): return 255u - k[3];
     default: /* SRC_ALPHA_SATURATE: (f, f, f, 1), f = min(As, 1 - Ad) */
         if (ch == 3) return 255;
         return s[3] < 255u - d[3] ? s[3] : 255u - d[3];

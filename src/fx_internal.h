@@ -146,20 +146,34 @@ int32_t fx_fog_factor(const fx_state *st, int32_t c);
 void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3]);
 void fx_logic(uint8_t op, const uint8_t s[4], const uint8_t d[4], uint8_t out[4]);
 
-/* Private encodings of enums in fx_state and fx_texture (the values the setters store):
- * blend factors as FX_ZERO 0, FX_FACTOR_ONE 1 .. FX_SRC_ALPHA_SATURATE 14 (blend.c);
- * blend equations from FX_FUNC_ADD; environment modes (texenv.c); wraps and filters
- * (texture.c). */
+/* Private encodings of enums in fx_state, fx_texture and fx_context (the values the
+ * setters store): blend factors as FX_ZERO 0, FX_FACTOR_ONE 1 .. FX_SRC_ALPHA_SATURATE
+ * 14 (blend.c); blend equations from FX_FUNC_ADD; environment modes and combine
+ * functions (texenv.c); wraps and filters (texture.c); stencil operations (stencil.c);
+ * matrix modes (matrix.c). */
 #define FX_BLEND_FACTOR(f) ((uint8_t)((f) - FX_FACTOR_ONE + 1))
 #define FX_BLEND_EQ_ADD 0
-#define FX_ENV_REPLACE 0
-#define FX_ENV_MODULATE 1
-#define FX_ENV_COMBINE 5
+enum { FX_ENV_REPLACE, FX_ENV_MODULATE, FX_ENV_DECAL, FX_ENV_BLEND, FX_ENV_ADD, FX_ENV_COMBINE };
 #define FX_WRAP_REPEAT 0
 #define FX_WRAP_CLAMP_TO_EDGE 1
 #define FX_WRAP_MIRRORED_REPEAT 2
-#define FX_FILTER_NEAREST 0
-#define FX_FILTER_LINEAR 1
+/* filters in FX_NEAREST .. FX_LINEAR_MIPMAP_LINEAR order */
+enum { FX_FILTER_NEAREST, FX_FILTER_LINEAR, FX_FILTER_NEAREST_MIPMAP_NEAREST,
+       FX_FILTER_LINEAR_MIPMAP_NEAREST, FX_FILTER_NEAREST_MIPMAP_LINEAR,
+       FX_FILTER_LINEAR_MIPMAP_LINEAR };
+enum {
+    FX_COMB_REPLACE, FX_COMB_MODULATE, FX_COMB_ADD, FX_COMB_ADD_SIGNED, FX_COMB_INTERPOLATE,
+    FX_COMB_SUBTRACT, FX_COMB_DOT3_RGB, FX_COMB_DOT3_RGBA
+};
+enum {
+    FX_SOP_KEEP, FX_SOP_ZERO, FX_SOP_REPLACE, FX_SOP_INCR, FX_SOP_DECR, FX_SOP_INVERT,
+    FX_SOP_INCR_WRAP, FX_SOP_DECR_WRAP
+};
+/* combiner sources: the unit's own texture, then TEXTURE0 .. PREVIOUS in GL's order */
+enum { FX_CSRC_TEXTURE, FX_CSRC_TEXTURE0, FX_CSRC_TEXTURE1, FX_CSRC_CONSTANT, FX_CSRC_PRIMARY,
+       FX_CSRC_PREVIOUS };
+enum { FX_COPND_COLOR, FX_COPND_ONE_MINUS_COLOR, FX_COPND_ALPHA, FX_COPND_ONE_MINUS_ALPHA };
+enum { FX_MMODE_MODELVIEW, FX_MMODE_PROJECTION, FX_MMODE_TEXTURE };
 /* Comparison functions (fx_func_index, fx_compare); FX_CMP_RUNTIME: not a constant. */
 #define FX_CMP_LESS 1u
 #define FX_CMP_LEQUAL 3u

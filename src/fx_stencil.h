@@ -9,12 +9,6 @@
 #include "fx_internal.h"
 
 #if FX_CFG_STENCIL
-/* The stencil operations as the state holds them (stencil.c's fx_stencil_op_index). */
-enum {
-    FX_SOP_KEEP, FX_SOP_ZERO, FX_SOP_REPLACE, FX_SOP_INCR, FX_SOP_DECR, FX_SOP_INVERT,
-    FX_SOP_INCR_WRAP, FX_SOP_DECR_WRAP
-};
-
 /* What a run's fragments need of the stencil, in locals: the stores to the buffers could
  * alias the raster as far as the compiler knows. */
 typedef struct fx_stencil_run {

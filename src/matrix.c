@@ -344,14 +344,14 @@ static fx_stack_view fx_stack_of_mode(fx_context *ctx, uint8_t mode)
 {
     fx_stack_view v;
     fx_matrix_stack_short *s;
-    if (mode == 0) {
+    if (mode == FX_MMODE_MODELVIEW) {
         v.m = ctx->modelview.m;
         v.sh = ctx->modelview.shift;
         v.top = &ctx->modelview.top;
         v.depth = FX_MATRIX_STACK_DEPTH;
         return v;
     }
-    s = mode == 1 ? &ctx->projection : &ctx->texture[ctx->active_texture];
+    s = mode == FX_MMODE_PROJECTION ? &ctx->projection : &ctx->texture[ctx->active_texture];
     v.m = s->m;
     v.sh = s->shift;
     v.top = &s->top;
@@ -390,9 +390,9 @@ static void fx_built_identity(int64_t m[16])
 static int8_t fx_mode_index(fx_enum mode)
 {
     switch (mode) {
-    case FX_MODELVIEW: return 0;
-    case FX_PROJECTION: return 1;
-    case FX_TEXTURE: return 2;
+    case FX_MODELVIEW: return FX_MMODE_MODELVIEW;
+    case FX_PROJECTION: return FX_MMODE_PROJECTION;
+    case FX_TEXTURE: return FX_MMODE_TEXTURE;
     default: return -1;
     }
 }

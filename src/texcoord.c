@@ -101,8 +101,9 @@ void fx_bind_texture(fx_context *ctx, const fx_texture *tex)
     }
     if (tex->levels == 0 || tex->levels > FX_MAX_LEVELS || tex->level[0] == NULL ||
         tex->width == 0 || tex->height == 0 || tex->width > FX_MAX_SIZE ||
-        tex->height > FX_MAX_SIZE || tex->wrap_s > 2 || tex->wrap_t > 2 ||
-        tex->min_filter > 5 || tex->mag_filter > 1 || !fx_texture_fields_ok(tex)) {
+        tex->height > FX_MAX_SIZE || tex->wrap_s > FX_WRAP_MIRRORED_REPEAT ||
+        tex->wrap_t > FX_WRAP_MIRRORED_REPEAT || tex->min_filter > FX_FILTER_LINEAR_MIPMAP_LINEAR ||
+        tex->mag_filter > FX_FILTER_LINEAR || !fx_texture_fields_ok(tex)) {
         fx_set_error(ctx, FX_INVALID_VALUE);
         return;
     }

@@ -25,12 +25,12 @@ static int32_t fx_enum_range(fx_enum v, fx_enum first, fx_enum last)
 static int32_t fx_env_mode_index(fx_enum v)
 {
     switch (v) {
-    case FX_REPLACE: return 0;
-    case FX_MODULATE: return 1;
-    case FX_DECAL: return 2;
-    case FX_BLEND: return 3;
-    case FX_ADD: return 4;
-    case FX_COMBINE: return 5;
+    case FX_REPLACE: return FX_ENV_REPLACE;
+    case FX_MODULATE: return FX_ENV_MODULATE;
+    case FX_DECAL: return FX_ENV_DECAL;
+    case FX_BLEND: return FX_ENV_BLEND;
+    case FX_ADD: return FX_ENV_ADD;
+    case FX_COMBINE: return FX_ENV_COMBINE;
     default: return -1;
     }
 }
@@ -38,36 +38,36 @@ static int32_t fx_env_mode_index(fx_enum v)
 static int32_t fx_combine_index(fx_enum v, int alpha)
 {
     switch (v) {
-    case FX_REPLACE: return 0;
-    case FX_MODULATE: return 1;
-    case FX_ADD: return 2;
-    case FX_ADD_SIGNED: return 3;
-    case FX_INTERPOLATE: return 4;
-    case FX_SUBTRACT: return 5;
-    case FX_DOT3_RGB: return alpha ? -1 : 6;
-    case FX_DOT3_RGBA: return alpha ? -1 : 7;
+    case FX_REPLACE: return FX_COMB_REPLACE;
+    case FX_MODULATE: return FX_COMB_MODULATE;
+    case FX_ADD: return FX_COMB_ADD;
+    case FX_ADD_SIGNED: return FX_COMB_ADD_SIGNED;
+    case FX_INTERPOLATE: return FX_COMB_INTERPOLATE;
+    case FX_SUBTRACT: return FX_COMB_SUBTRACT;
+    case FX_DOT3_RGB: return alpha ? -1 : FX_COMB_DOT3_RGB;
+    case FX_DOT3_RGBA: return alpha ? -1 : FX_COMB_DOT3_RGBA;
     default: return -1;
     }
 }
 
-/* TEXTURE, TEXTURE0, TEXTURE1, CONSTANT, PRIMARY_COLOR, PREVIOUS to 0..5 */
+/* TEXTURE, TEXTURE0, TEXTURE1, CONSTANT, PRIMARY_COLOR, PREVIOUS to FX_CSRC_* */
 static int32_t fx_source_index(fx_enum v)
 {
     int32_t i;
     if (v == FX_TEXTURE)
-        return 0;
+        return FX_CSRC_TEXTURE;
     i = fx_enum_range(v, FX_TEXTURE0, FX_PREVIOUS);
-    return i < 0 ? -1 : i + 1;
+    return i < 0 ? -1 : i + FX_CSRC_TEXTURE0;
 }
 
 /* Alpha operands are SRC_ALPHA or ONE_MINUS_SRC_ALPHA only. */
 static int32_t fx_operand_index(fx_enum v, int alpha)
 {
     switch (v) {
-    case FX_SRC_COLOR: return alpha ? -1 : 0;
-    case FX_ONE_MINUS_SRC_COLOR: return alpha ? -1 : 1;
-    case FX_SRC_ALPHA: return 2;
-    case FX_ONE_MINUS_SRC_ALPHA: return 3;
+    case FX_SRC_COLOR: return alpha ? -1 : FX_COPND_COLOR;
+    case FX_ONE_MINUS_SRC_COLOR: return alpha ? -1 : FX_COPND_ONE_MINUS_COLOR;
+    case FX_SRC_ALPHA: return FX_COPND_ALPHA;
+    case FX_ONE_MINUS_SRC_ALPHA: return FX_COPND_ONE_MINUS_ALPHA;
     default: return -1;
     }
 }
@@ -161,28 +161,28 @@ static void fx_env_fixed(const struct fx_texunit *u, uint8_t base, const uint32_
     for (k = 0; k < 4; k++)
         cc[k] = (uint32_t)u->env_color[k] << 8;
     switch (u->mode) {
-    case 0: /* REPLACE */
+    case FX_ENV_REPLACE:
         if (has_rgb) for (k = 0; k < 3; k++) cp[k] = cs[k];
         if (has_alpha) cp[3] = cs[3];
         break;
-    case 1: /* MODULATE */
+    case FX_ENV_MODULATE:
         if (has_rgb) for (k = 0; k < 3; k++) cp[k] = fx_mul88(cp[k], cs[k]);
         if (has_alpha) cp[3] = fx_mul88(cp[3], cs[3]);
         break;
-    case 2: /* DECAL: RGB and RGBA only */
+    case FX_ENV_DECAL:   /* RGB and RGBA only */
         if (base == FX_BASE_RGB)
             for (k = 0; k < 3; k++) cp[k] = cs[k];
         else if (base == FX_BASE_RGBA)
             for (k = 0; k < 3; k++)
                 cp[k] = fx_mul88(cp[k], ONE - cs[3]) + fx_mul88(cs[k], cs[3]);
         break;
-    case 3: /* BLEND */
+    case FX_ENV_BLEND:
         if (has_rgb)
             for (k = 0; k < channels; k++)
                 cp[k] = fx_mul88(cp[k], ONE - cs[k]) + fx_mul88(cc[k], cs[k]);
         if (has_alpha && channels == 3) cp[3] = fx_mul88(cp[3], cs[3]);
         break;
-    default: /* ADD */
+    default:   /* FX_ENV_ADD */
         if (has_rgb) for (k = 0; k < channels; k++) cp[k] = fx_min_one(cp[k] + cs[k]);
         if (has_alpha && channels == 3) cp[3] = fx_mul88(cp[3], cs[3]);
         break;
@@ -194,22 +194,22 @@ static const uint32_t *fx_source(uint8_t src, const fx_env_inputs *in, uint32_t 
                                  const uint32_t cc[4])
 {
     switch (src) {
-    case 0: return in->texel[unit];
-    case 1: return in->texel[0];
-    case 2: return in->texel[1];
-    case 3: return cc;
-    case 4: return in->primary;
-    default: return in->previous;
+    case FX_CSRC_TEXTURE: return in->texel[unit];
+    case FX_CSRC_TEXTURE0: return in->texel[0];
+    case FX_CSRC_TEXTURE1: return in->texel[1];
+    case FX_CSRC_CONSTANT: return cc;
+    case FX_CSRC_PRIMARY: return in->primary;
+    default: return in->previous;   /* FX_CSRC_PREVIOUS */
     }
 }
 
 static uint32_t fx_operand(uint8_t op, const uint32_t *v, uint32_t ch)
 {
     switch (op) {
-    case 0: return v[ch];
-    case 1: return ONE - v[ch];
-    case 2: return v[3];
-    default: return ONE - v[3];
+    case FX_COPND_COLOR: return v[ch];
+    case FX_COPND_ONE_MINUS_COLOR: return ONE - v[ch];
+    case FX_COPND_ALPHA: return v[3];
+    default: return ONE - v[3];   /* FX_COPND_ONE_MINUS_ALPHA */
     }
 }
 
@@ -218,12 +218,12 @@ static uint32_t fx_operand(uint8_t op, const uint32_t *v, uint32_t ch)
 static int32_t fx_combine(uint8_t fn, uint32_t a0, uint32_t a1, uint32_t a2)
 {
     switch (fn) {
-    case 0: return (int32_t)a0;
-    case 1: return (int32_t)fx_mul88(a0, a1);
-    case 2: return (int32_t)(a0 + a1);
-    case 3: return (int32_t)(a0 + a1) - HALF;
-    case 4: return (int32_t)(fx_mul88(a0, a2) + fx_mul88(a1, ONE - a2));
-    default: return (int32_t)a0 - (int32_t)a1;
+    case FX_COMB_REPLACE: return (int32_t)a0;
+    case FX_COMB_MODULATE: return (int32_t)fx_mul88(a0, a1);
+    case FX_COMB_ADD: return (int32_t)(a0 + a1);
+    case FX_COMB_ADD_SIGNED: return (int32_t)(a0 + a1) - HALF;
+    case FX_COMB_INTERPOLATE: return (int32_t)(fx_mul88(a0, a2) + fx_mul88(a1, ONE - a2));
+    default: return (int32_t)a0 - (int32_t)a1;   /* FX_COMB_SUBTRACT */
     }
 }
 
@@ -265,13 +265,13 @@ static void fx_env_combine(const struct fx_texunit *u, uint32_t unit, const fx_e
             arg[k][ch] = fx_operand(u->op_rgb[k], s_rgb, ch);
         arg[k][3] = fx_operand(u->op_a[k], s_a, 3);
     }
-    if (u->combine_rgb >= 6) {
+    if (u->combine_rgb >= FX_COMB_DOT3_RGB) {
         v = fx_dot3(arg[0], arg[1]);
         for (ch = 0; ch < 3; ch++)
             out[ch] = fx_scale_clamp(v, u->scale_rgb);
         /* DOT3_RGBA puts the dot product into alpha too, replacing COMBINE_ALPHA; alpha
          * keeps ALPHA_SCALE (GL 1.5 3.8.13) */
-        out[3] = u->combine_rgb == 7 ? fx_scale_clamp(v, u->scale_a)
+        out[3] = u->combine_rgb == FX_COMB_DOT3_RGBA ? fx_scale_clamp(v, u->scale_a)
                                      : fx_scale_clamp(fx_combine(u->combine_a, arg[0][3],
                                                                  arg[1][3], arg[2][3]),
                                                       u->scale_a);
@@ -288,7 +288,7 @@ void fx_texenv_apply(const struct fx_texunit *u, uint32_t unit, uint8_t base,
                      fx_env_inputs *in)
 {
     uint32_t out[4], k;
-    if (u->mode == 5) {
+    if (u->mode == FX_ENV_COMBINE) {
         fx_env_combine(u, unit, in, out);
         for (k = 0; k < 4; k++)
             in->previous[k] = out[k];

@@ -79,8 +79,8 @@ fx_error fx_texture_init(fx_texture *tex, fx_format format, uint16_t width, uint
     tex->height = height;
     tex->levels = 1;
     tex->format = (uint8_t)format;
-    tex->min_filter = 4; /* NEAREST_MIPMAP_LINEAR, GL's default */
-    tex->mag_filter = 1; /* LINEAR */
+    tex->min_filter = FX_FILTER_NEAREST_MIPMAP_LINEAR;   /* GL's default */
+    tex->mag_filter = FX_FILTER_LINEAR;
     return FX_NO_ERROR;
 }
 
@@ -203,7 +203,7 @@ int fx_texture_complete(const fx_texture *t)
         return 0;
     if ((t->format == FX_P4 || t->format == FX_P8) && t->palette == NULL)
         return 0;
-    if (t->min_filter >= 2) {
+    if (t->min_filter >= FX_FILTER_NEAREST_MIPMAP_NEAREST) {   /* a mipmap filter */
         /* mipmap filters need every level down to 1x1 */
         while (fx_level_size(t->width, (uint8_t)(needed - 1)) > 1 ||
                fx_level_size(t->height, (uint8_t)(needed - 1)) > 1)
@@ -454,20 +454,23 @@ void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod, u
     uint8_t f = t->min_filter, last = (uint8_t)(t->levels - 1u);
     /* GL 3.8.8: magnification when lod <= c; c = 0.5 for LINEAR magnification with a
      * NEAREST_MIPMAP_* minification, else 0 */
-    int32_t c = (t->mag_filter == 1 && (f == 2 || f == 4)) ? (1 << (FX_LOD_FRAC - 1)) : 0;
+    int32_t c = (t->mag_filter == FX_FILTER_LINEAR && (f == FX_FILTER_NEAREST_MIPMAP_NEAREST ||
+                                                     f == FX_FILTER_NEAREST_MIPMAP_LINEAR))
+                    ? (1 << (FX_LOD_FRAC - 1)) : 0;
     if (lod <= c) {
-        fx_sample_level(t, 0, t->mag_filter == 1, u, v, ref, out);
+        fx_sample_level(t, 0, t->mag_filter == FX_FILTER_LINEAR, u, v, ref, out);
         return;
     }
-    if (f < 2) {
-        fx_sample_level(t, 0, f == 1, u, v, ref, out);
+    if (f == FX_FILTER_NEAREST || f == FX_FILTER_LINEAR) {
+        fx_sample_level(t, 0, f == FX_FILTER_LINEAR, u, v, ref, out);
         return;
     }
-    if (f == 2 || f == 3) {
+    if (f == FX_FILTER_NEAREST_MIPMAP_NEAREST || f == FX_FILTER_LINEAR_MIPMAP_NEAREST) {
         /* MIPMAP_NEAREST: level ceil(lod + 1/2) - 1, i.e. lod rounded half down */
         int32_t d = (lod + (1 << (FX_LOD_FRAC - 1)) - 1) >> FX_LOD_FRAC;
         uint8_t l = (uint8_t)(d > last ? last : d);
-        fx_sample_level(t, l, f == 3, fx_at_level(u, l), fx_at_level(v, l), ref, out);
+        fx_sample_level(t, l, f == FX_FILTER_LINEAR_MIPMAP_NEAREST, fx_at_level(u, l),
+                        fx_at_level(v, l), ref, out);
         return;
     }
     {
@@ -475,7 +478,7 @@ void fx_texture_sample(const fx_texture *t, int32_t u, int32_t v, int32_t lod, u
         int32_t d = lod >> FX_LOD_FRAC;
         uint32_t frac = (uint32_t)lod & ((1u << FX_LOD_FRAC) - 1u), k;
         uint32_t lo[4], hi[4];
-        int linear = f == 5;
+        int linear = f == FX_FILTER_LINEAR_MIPMAP_LINEAR;
         uint8_t l0 = (uint8_t)(d > last ? last : d);
         uint8_t l1 = (uint8_t)(d + 1 > last ? last : d + 1);
         fx_sample_level(t, l0, linear, fx_at_level(u, l0), fx_at_level(v, l0), ref, lo);
