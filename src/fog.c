@@ -100,14 +100,12 @@ int32_t fx_fog_factor(const fx_state *st, int32_t coord)
     }
 }
 
-/* f comes from a run's linear steps, which may overshoot [0, 1] by a few 2^-16 at a
- * run's end: held to it, so 65536 - g never wraps. */
+#if !FX_HOST_SPEED
 void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3])
 {
-    uint32_t k, g = (uint32_t)fx_clamp32(f, 0, FX_F_ONE);
-    for (k = 0; k < 3; k++)
-        rgb[k] = (rgb[k] * g + ((uint32_t)st->fog_color[k] << 8) * (65536u - g) + 32768u) >> 16;
+    fx_fog_blend(st, f, rgb);
 }
+#endif
 
 #else /* FX_CFG_FOG == 0 */
 

@@ -141,9 +141,8 @@ typedef struct fx_env_inputs {
 } fx_env_inputs;
 
 void fx_texenv_apply(const struct fx_texunit *u, uint32_t unit, uint8_t base, fx_env_inputs *in);
-/* Fog factor f (0.16) for eye distance c (S15.16), and C = f C + (1 - f) Cfog on RGB 8.8. */
+/* Fog factor f (0.16) for eye distance c (S15.16); fx_fog_apply below. */
 int32_t fx_fog_factor(const fx_state *st, int32_t c);
-void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3]);
 void fx_logic(uint8_t op, const uint8_t s[4], const uint8_t d[4], uint8_t out[4]);
 
 /* Private encodings of enums in fx_state and fx_texture (the values the setters store):
@@ -265,6 +264,28 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 #define FX_SPEED_INLINE FX_ALWAYS_INLINE
 #endif
 
+/* The host's speed paths: in the builds with every fast span (FX_CFG_FAST_SPANS 2),
+ * except at -Os, so in neither Cortex-M4 profile.  There the fragment stages' helpers
+ * are forced inline and their loops instantiated per colour format; elsewhere they stay
+ * one out-of-line copy each (FX_HOST_INLINE) or are left to the compiler
+ * (FX_HOST_ALWAYS_INLINE), as the flash profiles had them. */
+#if FX_CFG_FAST_SPANS >= 2 && !defined(__OPTIMIZE_SIZE__)
+#define FX_HOST_SPEED 1
+#define FX_HOST_INLINE FX_ALWAYS_INLINE
+#define FX_HOST_ALWAYS_INLINE FX_ALWAYS_INLINE
+#else
+#define FX_HOST_SPEED 0
+#define FX_HOST_INLINE FX_NOINLINE
+#define FX_HOST_ALWAYS_INLINE   /* the compiler's choice, as without the macro */
+#endif
+/* Before a loop over the 4 channels: unrolled in the host's speed builds, where the
+ * channel arrays then live in registers (GCC keeps them on the stack otherwise). */
+#if FX_HOST_SPEED && defined(__GNUC__)
+#define FX_UNROLL4 _Pragma("GCC unroll 4")
+#else
+#define FX_UNROLL4
+#endif
+
 /* Floor shift of signed values (floor division by 2^n).  C99 leaves >> of a negative
  * value implementation-defined; GCC and Clang define it as the arithmetic shift, which
  * is the floor, so there it is one instruction; elsewhere the portable form. */
@@ -301,6 +322,23 @@ static inline fx_fixed fx_mul(fx_fixed a, fx_fixed b)
     if (p < INT32_MIN) return INT32_MIN;
     return (fx_fixed)p;
 }
+
+/* C = f C + (1 - f) Cfog on RGB 8.8 for the fog factor f (0.16).  f comes from a run's
+ * linear steps, which may overshoot [0, 1] by a few 2^-16 at a run's end: held to it, so
+ * 65536 - g never wraps.  fx_fog_apply is this, inline in the host's speed builds and
+ * one out-of-line copy (fog.c) in the others. */
+static FX_ALWAYS_INLINE void fx_fog_blend(const fx_state *st, int32_t f, uint32_t rgb[3])
+{
+    uint32_t k, g = (uint32_t)fx_clamp32(f, 0, (int32_t)1 << 16);
+    FX_UNROLL4
+    for (k = 0; k < 3; k++)
+        rgb[k] = (rgb[k] * g + ((uint32_t)st->fog_color[k] << 8) * (65536u - g) + 32768u) >> 16;
+}
+#if FX_HOST_SPEED
+#define fx_fog_apply fx_fog_blend
+#else
+void fx_fog_apply(const fx_state *st, int32_t f, uint32_t rgb[3]);
+#endif
 
 /* ---- lighting (light.c) ---------------------------------------------------------- */
 /* Vectors of the lighting stage (unit vectors, eye normals) carry FX_LV_FRAC fraction

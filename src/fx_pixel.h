@@ -45,6 +45,15 @@ static FX_ALWAYS_INLINE uint32_t fx_pack565(const uint8_t rgba[4])
            fx_to5_table[rgba[2]];
 }
 
+/* An 8.16 colour's channels rounded to 8 bits (span.c, span_stencil.c). */
+static FX_ALWAYS_INLINE void fx_rgba8_of(const int32_t c[4], uint8_t out[4])
+{
+    out[0] = (uint8_t)((uint32_t)(c[0] + 0x8000) >> 16);
+    out[1] = (uint8_t)((uint32_t)(c[1] + 0x8000) >> 16);
+    out[2] = (uint8_t)((uint32_t)(c[2] + 0x8000) >> 16);
+    out[3] = (uint8_t)((uint32_t)(c[3] + 0x8000) >> 16);
+}
+
 /* The 565 pixel of an 8.16 colour c in [0, FX_C_MAX]: fx_pack565 of its rounded bytes
  * (fx_rgba8_of), straight from the accumulators; the mask keeps any c in the tables. */
 static FX_ALWAYS_INLINE uint32_t fx_pack565_c(const int32_t c[3])

@@ -147,6 +147,14 @@ enum fx_textured_case { FX_TEXTURED_CASES(FX_TEX_CASE_NAME) FX_TEXTURED_CASE_COU
 #define FX_SPAN_INSTANCES \
     (FX_FAST_FORMATS * (FX_FAST_CASE_COUNT + (FX_FAST_TEXTURED ? FX_TEXTURED_CASE_COUNT : 0)))
 
+/* span_stencil.c, in the host's speed builds: the run of a fast stencil case without
+ * extras and not divided per pixel, its planes a byte at a time; 0 if the case is not
+ * one of them (the template draws it). */
+#define FX_HOST_STENCIL_SPANS (FX_HOST_SPEED && FX_CFG_STENCIL)
+#if FX_HOST_STENCIL_SPANS
+int fx_span_stencil(const fx_raster *r, const fx_frag_run *run);
+#endif
+
 #if FX_FAST_TEXTURED
 /* span_tex.c: the textured case for the draw's texturing, or -1 when none handles it
  * (the key's other conditions are checked by the caller). */

@@ -28,6 +28,7 @@ static inline void fx_bilinear_weights(uint32_t us, uint32_t vs, uint32_t w[4])
 static inline void fx_bilinear(uint8_t c[4][4], const uint32_t w[4], uint32_t out[4])
 {
     uint32_t k;
+    FX_UNROLL4
     for (k = 0; k < 4; k++)
         out[k] = (c[0][k] * w[0] + c[1][k] * w[1] + c[2][k] * w[2] + c[3][k] * w[3] +
                   (1u << 15)) >> 16;

@@ -13,14 +13,6 @@
 
 /* ---- spans ---------------------------------------------------------------------- */
 
-static FX_ALWAYS_INLINE void fx_rgba8_of(const int32_t c[4], uint8_t out[4])
-{
-    out[0] = (uint8_t)((uint32_t)(c[0] + 0x8000) >> 16);
-    out[1] = (uint8_t)((uint32_t)(c[1] + 0x8000) >> 16);
-    out[2] = (uint8_t)((uint32_t)(c[2] + 0x8000) >> 16);
-    out[3] = (uint8_t)((uint32_t)(c[3] + 0x8000) >> 16);
-}
-
 #if FX_CFG_STENCIL
 /* Stencil test, depth test (drow NULL and depth_bits 0 without one, else by depth_func
  * with depth_write) and the stencil operation their outcome selects, for the fragment
@@ -119,17 +111,20 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
 {
     fx_env_inputs in;
     uint32_t k, unit;
+    FX_UNROLL4
     for (k = 0; k < 4; k++)
         in.primary[k] = in.previous[k] = (uint32_t)(c[k] + 128) >> 8;
 #if FX_CFG_TEXTURE
     /* A COMBINE source naming a unit that does not sample reads (0, 0, 0, 0): GL leaves
      * it undefined, fixel defines it so every draw is deterministic (issue 17, C1). */
+    FX_UNROLL4
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texture_sample(&r->st->unit[unit].tex, (int32_t)u[unit], (int32_t)v[unit],
                               lod[unit], FX_REF_OF(ref, unit), in.texel[unit]);
         else
             in.texel[unit][0] = in.texel[unit][1] = in.texel[unit][2] = in.texel[unit][3] = 0;
+    FX_UNROLL4
     for (unit = 0; unit < FX_TEXTURE_UNITS; unit++)
         if (r->texturing & (1u << unit))
             fx_texenv_apply(&r->st->unit[unit], unit, r->tex_base[unit], &in);
@@ -142,6 +137,7 @@ static void fx_shade(const fx_raster *r, const int32_t c[4], const uint32_t *u,
 #else
     (void)fog;
 #endif
+    FX_UNROLL4
     for (k = 0; k < 4; k++)
         rgba[k] = (uint8_t)((in.previous[k] + 128u) >> 8);
 }
@@ -201,8 +197,10 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
 #endif
     int32_t c[4], lod[FX_TEXTURE_UNITS], fog = run->fog, i, k;
     uint8_t rgba[4];
+    FX_UNROLL4
     for (k = 0; k < 4; k++)
         c[k] = run->c[k];
+    FX_UNROLL4
     for (k = 0; k < FX_TEXTURE_UNITS; k++) {
         u[k] = (uint32_t)run->u[k];
         v[k] = (uint32_t)run->v[k];
@@ -219,6 +217,7 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
             int32_t pc[4];
             uint32_t pu[FX_TEXTURE_UNITS], pv[FX_TEXTURE_UNITS];
             uint32_t rq = fx_persp_colours(c, q, r->smooth, pc);
+            FX_UNROLL4
             for (k = 0; k < FX_TEXTURE_UNITS; k++) {
                 pu[k] = (uint32_t)fx_persp_value((int32_t)u[k], rq);
                 pv[k] = (uint32_t)fx_persp_value((int32_t)v[k], rq);
@@ -237,8 +236,10 @@ static FX_NOINLINE void fx_span_general(const fx_raster *r, const fx_frag_run *r
         z += (uint32_t)run->dz;
         /* modulo 2^32: the step after the last pixel may leave the range (colours times q
          * reach 2^30) */
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             c[k] = (int32_t)((uint32_t)c[k] + (uint32_t)run->dc[k]);
+        FX_UNROLL4
         for (k = 0; k < FX_TEXTURE_UNITS; k++) {
             u[k] += (uint32_t)run->du[k];
             v[k] += (uint32_t)run->dv[k];
@@ -620,6 +621,10 @@ void fx_span(const fx_raster *r, const fx_frag_run *run)
     switch (kind) {
 #if FX_CFG_FAST_SPANS >= 1
     case FX_SPAN_FAST: {
+#if FX_HOST_STENCIL_SPANS
+        if (r->stencil_test && !run->persp && fx_span_stencil(r, run))
+            break;
+#endif
         switch (r->color_format) {
 #if FX_FAST_FORMATS == 4
         case FX_RGB565: fx_span_fast_565(r, run); break;

@@ -56,6 +56,7 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u,
     if (!linear) {
         fx_fetch(lv->texels, lv->row_bytes, (u >> FX_UV_FRAC) & lv->wm, (v >> FX_UV_FRAC) & lv->hm,
                  tex_format, out);
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             out[k] <<= 8;
         return;
@@ -68,13 +69,17 @@ static FX_ALWAYS_INLINE void fx_sample_fast(const fx_fast_level *lv, uint32_t u,
         uint32_t w[4], i;
         fx_bilinear_weights(us, vs, w);
         /* fx_bilinear on 32-bit texels, one texel at a time (integer sums in any order) */
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             out[k] = 1u << 15;
+        FX_UNROLL4
         for (i = 0; i < 4; i++) {
             fx_fetch(lv->texels, lv->row_bytes, (i & 1u) ? x1 : x0, (i & 2u) ? y1 : y0, tex_format, c);
+            FX_UNROLL4
             for (k = 0; k < 4; k++)
                 out[k] += c[k] * w[i];
         }
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             out[k] >>= 16;
     }
@@ -138,8 +143,14 @@ static FX_ALWAYS_INLINE void fx_span_copy(const fx_raster *r, const fx_frag_run 
     }
 }
 
-static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *run, fx_format f,
-                                         uint32_t tex_format, uint32_t linear)
+/* The environment's mode as fx_tex_pixels takes it: REPLACE and MODULATE as constants
+ * (the host's instances, FX_HOST_SPEED), or read from the unit at run time. */
+#define FX_TEX_REPLACE 0u
+#define FX_TEX_MODULATE 1u
+#define FX_TEX_MODE_RUNTIME 2u
+
+static FX_ALWAYS_INLINE void fx_tex_pixels(const fx_raster *r, const fx_frag_run *run, fx_format f,
+                                           uint32_t tex_format, uint32_t linear, uint32_t mode)
 {
     uint32_t row = (uint32_t)(r->height - 1 - run->y);
     uint8_t *crow = r->color + row * r->color_stride;
@@ -148,7 +159,8 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     const fx_texture *t = &r->st->unit[0].tex;
     fx_fast_level lv;
     /* the state the loop tests, in locals (see fx_fast_level) */
-    int modulate = r->st->unit[0].mode == FX_ENV_MODULATE;
+    int modulate = mode == FX_TEX_MODE_RUNTIME ? r->st->unit[0].mode == FX_ENV_MODULATE
+                                               : mode == FX_TEX_MODULATE;
     uint8_t depth_func = r->depth_func, depth_write = r->depth_write;
     uint8_t alpha_test = r->alpha_test, alpha_func = r->st->alpha_func;
     uint8_t alpha_ref = r->st->alpha_ref, fogged = r->fog;
@@ -166,6 +178,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
     lv.wm = (uint32_t)t->width - 1u;
     lv.hm = (uint32_t)t->height - 1u;
     lv.row_bytes = (uint32_t)t->width * (tex_format == FX_TEX_RGBA8888 ? 4u : 2u);
+    FX_UNROLL4
     for (k = 0; k < 4; k++) {
         c[k] = run->c[k];
         dc[k] = run->dc[k];
@@ -180,6 +193,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         } else {
             fx_sample_fast(&lv, u, v, tex_format, linear, texel);
         }
+        FX_UNROLL4
         for (k = 0; k < 3; k++) {
             uint32_t primary = (uint32_t)(c[k] + 128) >> 8;
             out[k] = modulate ? fx_mul88(primary, texel[k]) : texel[k];
@@ -192,6 +206,7 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         if (fogged)
             fx_fog_apply(r->st, fog, out);
 #endif
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             rgba[k] = (uint8_t)((out[k] + 128u) >> 8);
         /* the alpha test first: a fragment it rejects leaves the depth buffer alone */
@@ -203,10 +218,27 @@ static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *
         u += du;
         v += dv;
         fog += dfog;
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             c[k] += dc[k];
     }
     (void)fogged;
+}
+
+/* The template's instances: in the host's speed builds REPLACE and MODULATE as
+ * constants, so the environment leaves the pixel loop; one instance reading the mode
+ * otherwise. */
+static FX_ALWAYS_INLINE void fx_span_tex(const fx_raster *r, const fx_frag_run *run, fx_format f,
+                                         uint32_t tex_format, uint32_t linear)
+{
+#if FX_HOST_SPEED
+    if (r->st->unit[0].mode == FX_ENV_MODULATE)
+        fx_tex_pixels(r, run, f, tex_format, linear, FX_TEX_MODULATE);
+    else
+        fx_tex_pixels(r, run, f, tex_format, linear, FX_TEX_REPLACE);
+#else
+    fx_tex_pixels(r, run, f, tex_format, linear, FX_TEX_MODE_RUNTIME);
+#endif
 }
 
 /* One function per colour format whose switch is the textured case list

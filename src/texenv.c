@@ -158,6 +158,7 @@ static void fx_env_fixed(const struct fx_texunit *u, uint8_t base, const uint32_
     int has_alpha = base == FX_BASE_ALPHA || base == FX_BASE_LUMINANCE_ALPHA ||
                     base == FX_BASE_RGBA || base == FX_BASE_INTENSITY;
     uint32_t channels = base == FX_BASE_INTENSITY ? 4u : 3u;
+    FX_UNROLL4
     for (k = 0; k < 4; k++)
         cc[k] = (uint32_t)u->env_color[k] << 8;
     switch (u->mode) {
@@ -190,8 +191,8 @@ static void fx_env_fixed(const struct fx_texunit *u, uint8_t base, const uint32_
 }
 
 /* Source `src` of a combiner argument, all four channels. */
-static const uint32_t *fx_source(uint8_t src, const fx_env_inputs *in, uint32_t unit,
-                                 const uint32_t cc[4])
+static FX_HOST_ALWAYS_INLINE const uint32_t *fx_source(uint8_t src, const fx_env_inputs *in,
+                                                       uint32_t unit, const uint32_t cc[4])
 {
     switch (src) {
     case 0: return in->texel[unit];
@@ -203,7 +204,7 @@ static const uint32_t *fx_source(uint8_t src, const fx_env_inputs *in, uint32_t 
     }
 }
 
-static uint32_t fx_operand(uint8_t op, const uint32_t *v, uint32_t ch)
+static FX_HOST_ALWAYS_INLINE uint32_t fx_operand(uint8_t op, const uint32_t *v, uint32_t ch)
 {
     switch (op) {
     case 0: return v[ch];
@@ -215,7 +216,8 @@ static uint32_t fx_operand(uint8_t op, const uint32_t *v, uint32_t ch)
 
 /* One combiner function on arguments a0..a2 (8.8); the result before scaling, as a
  * signed value (SUBTRACT and ADD_SIGNED may go below 0 until clamped). */
-static int32_t fx_combine(uint8_t fn, uint32_t a0, uint32_t a1, uint32_t a2)
+static FX_HOST_ALWAYS_INLINE int32_t fx_combine(uint8_t fn, uint32_t a0, uint32_t a1,
+                                                uint32_t a2)
 {
     switch (fn) {
     case 0: return (int32_t)a0;
@@ -229,7 +231,7 @@ static int32_t fx_combine(uint8_t fn, uint32_t a0, uint32_t a1, uint32_t a2)
 
 /* v (8.8, signed) times 2^shift, clamped to [0, 1].  Negative values clamp to 0 before
  * the shift: a left shift of a negative value is undefined (issue 17, C2). */
-static uint32_t fx_scale_clamp(int32_t v, uint8_t shift)
+static FX_HOST_ALWAYS_INLINE uint32_t fx_scale_clamp(int32_t v, uint8_t shift)
 {
     uint32_t s;
     if (v <= 0)
@@ -245,6 +247,7 @@ static int32_t fx_dot3(const uint32_t a[3], const uint32_t b[3])
 {
     int64_t sum = 0;
     uint32_t k;
+    FX_UNROLL4
     for (k = 0; k < 3; k++)
         sum += ((int64_t)a[k] - HALF) * ((int64_t)b[k] - HALF);
     sum *= 4;
@@ -256,17 +259,21 @@ static void fx_env_combine(const struct fx_texunit *u, uint32_t unit, const fx_e
 {
     uint32_t cc[4], arg[3][4], k, ch;
     int32_t v;
+    FX_UNROLL4
     for (k = 0; k < 4; k++)
         cc[k] = (uint32_t)u->env_color[k] << 8;
+    FX_UNROLL4
     for (k = 0; k < 3; k++) {
         const uint32_t *s_rgb = fx_source(u->src_rgb[k], in, unit, cc);
         const uint32_t *s_a = fx_source(u->src_a[k], in, unit, cc);
+        FX_UNROLL4
         for (ch = 0; ch < 3; ch++)
             arg[k][ch] = fx_operand(u->op_rgb[k], s_rgb, ch);
         arg[k][3] = fx_operand(u->op_a[k], s_a, 3);
     }
     if (u->combine_rgb >= 6) {
         v = fx_dot3(arg[0], arg[1]);
+        FX_UNROLL4
         for (ch = 0; ch < 3; ch++)
             out[ch] = fx_scale_clamp(v, u->scale_rgb);
         /* DOT3_RGBA puts the dot product into alpha too, replacing COMBINE_ALPHA; alpha
@@ -277,6 +284,7 @@ static void fx_env_combine(const struct fx_texunit *u, uint32_t unit, const fx_e
                                                       u->scale_a);
         return;
     }
+    FX_UNROLL4
     for (ch = 0; ch < 3; ch++)
         out[ch] = fx_scale_clamp(fx_combine(u->combine_rgb, arg[0][ch], arg[1][ch], arg[2][ch]),
                                  u->scale_rgb);
@@ -290,6 +298,7 @@ void fx_texenv_apply(const struct fx_texunit *u, uint32_t unit, uint8_t base,
     uint32_t out[4], k;
     if (u->mode == 5) {
         fx_env_combine(u, unit, in, out);
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             in->previous[k] = out[k];
         return;

@@ -261,8 +261,9 @@ static void fx_depth_texel(const fx_texture *t, uint32_t d, uint32_t max, uint32
 /* Texel (i, j) of a level as 8-bit RGBA, with GL's expansion of each base format
  * (table 3.20: L -> (L, L, L, 1), A -> (0, 0, 0, A), I -> (I, I, I, I), RGB -> (R, G,
  * B, 1)); ref is a depth texture's comparison value (fx_texture_sample). */
-static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_bytes, uint32_t i,
-                     uint32_t j, uint32_t ref, uint8_t out[4])
+static FX_HOST_ALWAYS_INLINE void fx_texel(const fx_texture *t, const uint8_t *base,
+                                           uint32_t row_bytes, uint32_t i, uint32_t j,
+                                           uint32_t ref, uint8_t out[4])
 {
     const uint8_t *row = base + j * row_bytes;
     uint32_t v;
@@ -282,7 +283,11 @@ static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_byte
         break;
 #endif
     case FX_RGBA8888:
-        memcpy(out, row + 4 * i, 4);
+        /* byte by byte: -fno-builtin makes memcpy a call */
+        out[0] = row[4 * i];
+        out[1] = row[4 * i + 1];
+        out[2] = row[4 * i + 2];
+        out[3] = row[4 * i + 3];
         break;
     case FX_RGB565:
         fx_unpack565((uint32_t)row[2 * i] | (uint32_t)row[2 * i + 1] << 8, out);
@@ -327,7 +332,7 @@ static void fx_texel(const fx_texture *t, const uint8_t *base, uint32_t row_byte
 }
 
 /* Index i (any integer) into [0, size) by the wrap mode. */
-static uint32_t fx_wrap(uint8_t mode, int32_t i, uint32_t size)
+static FX_HOST_ALWAYS_INLINE uint32_t fx_wrap(uint8_t mode, int32_t i, uint32_t size)
 {
     int32_t n = (int32_t)size, m;
     switch (mode) {
@@ -346,8 +351,9 @@ static uint32_t fx_wrap(uint8_t mode, int32_t i, uint32_t size)
 }
 
 /* One level, NEAREST or LINEAR, at u, v in texels of that level (FX_UV_FRAC bits). */
-static void fx_sample_level(const fx_texture *t, uint8_t level, int linear, int32_t u,
-                            int32_t v, uint32_t ref, uint32_t out[4])
+static FX_HOST_ALWAYS_INLINE void fx_sample_level(const fx_texture *t, uint8_t level,
+                                                  int linear, int32_t u, int32_t v,
+                                                  uint32_t ref, uint32_t out[4])
 {
     uint32_t w = fx_level_size(t->width, level), h = fx_level_size(t->height, level);
     uint32_t row_bytes = fx_texel_row_bytes((fx_format)t->format, (uint16_t)w);
@@ -357,6 +363,7 @@ static void fx_sample_level(const fx_texture *t, uint8_t level, int linear, int3
     if (!linear) {
         fx_texel(t, base, row_bytes, fx_wrap(t->wrap_s, fx_shr32(u, FX_UV_FRAC), w),
                  fx_wrap(t->wrap_t, fx_shr32(v, FX_UV_FRAC), h), ref, c[0]);
+        FX_UNROLL4
         for (k = 0; k < 4; k++)
             out[k] = (uint32_t)c[0][k] << 8;
         return;
