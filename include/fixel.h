@@ -102,9 +102,10 @@
  *     2  every colour format, every case (default, except with -Os): 46 KB at -Os,
  *        77 KB at -O2 (with the row spans, src/fx_span.h FX_ROW_SPANS): for hosts and
  *        large flash.  Not at -Os, 2 also builds the host's speed paths (src/fx_internal.h
- *        FX_HOST_SPEED): the stencil, fog, texel and combiner steps forced inline, the
- *        accumulation loops per colour format, the textured spans per environment mode;
- *        on x86-64 -O2 the core grows from 216 to 272 KB, the two M4 profiles not at all
+ *        FX_HOST_SPEED): the fog, texel and combiner steps forced inline, the
+ *        accumulation loops per colour format, the textured spans per environment mode,
+ *        the stencil cases' runs a byte of the planes at a time (src/span_stencil.c); on
+ *        x86-64 -O2 the core grows from 235 to 329 KB; neither M4 profile has them
  *     1  the RGB565_BE panel set: opaque and SRC_ALPHA blend with and without D16, D16
  *        with stencil, stencil-only with D16, SRC_ALPHA blend through the stencil,
  *        RGB565 textures (default with -Os):

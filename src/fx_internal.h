@@ -266,16 +266,13 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 
 /* The host's speed paths: in the builds with every fast span (FX_CFG_FAST_SPANS 2),
  * except at -Os, so in neither Cortex-M4 profile.  There the fragment stages' helpers
- * are forced inline and their loops instantiated per colour format; elsewhere they stay
- * one out-of-line copy each (FX_HOST_INLINE) or are left to the compiler
- * (FX_HOST_ALWAYS_INLINE), as the flash profiles had them. */
+ * are forced inline (FX_HOST_ALWAYS_INLINE) and their loops instantiated per colour
+ * format; elsewhere they are left to the compiler, as the flash profiles had them. */
 #if FX_CFG_FAST_SPANS >= 2 && !defined(__OPTIMIZE_SIZE__)
 #define FX_HOST_SPEED 1
-#define FX_HOST_INLINE FX_ALWAYS_INLINE
 #define FX_HOST_ALWAYS_INLINE FX_ALWAYS_INLINE
 #else
 #define FX_HOST_SPEED 0
-#define FX_HOST_INLINE FX_NOINLINE
 #define FX_HOST_ALWAYS_INLINE   /* the compiler's choice, as without the macro */
 #endif
 /* Before a loop over the 4 channels: unrolled in the host's speed builds, where the
