@@ -2,11 +2,12 @@
  * a byte at a time, 8 pixels at once, instead of a bit of every plane per pixel.
  *
  * For the opaque and no-colour cases of FX_FAST_STENCIL_CASES (fx_span.h), on runs not
- * divided per pixel, fx_span hands the run here before the fast template (span.c).  Each group
- * of 8 pixels sharing a byte of the planes loads that byte of every plane once; a
- * pixel's value is gathered from the loaded words (fx_stencil_gather4), the stencil and
- * depth tests and the operation run per pixel as the template's stencil fragment does,
- * and the changed bits are collected and flipped in each plane once per group.  The
+ * divided per pixel, fx_span hands the run here before the fast template (span.c).
+ * Each group of 8 pixels sharing a byte of the planes loads that byte of every plane
+ * once; a pixel's value is gathered from the loaded words (fx_stencil_gather4), the
+ * stencil and depth tests and the operation run per pixel as the template's stencil
+ * fragment does, and the changed bits are collected and flipped in each plane once per
+ * group.  The
  * colour is the template's, so the bytes are the same: `make span-check` compares these
  * cases with the general span (tests/passes/spans_*.pass, tests/bench/depth_stencil.pass
  * select them). */
