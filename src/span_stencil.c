@@ -7,10 +7,9 @@
  * once; a pixel's value is gathered from the loaded words (fx_stencil_gather4), the
  * stencil and depth tests and the operation run per pixel as the template's stencil
  * fragment does, and the changed bits are collected and flipped in each plane once per
- * group.  The
- * colour is the template's, so the bytes are the same: `make span-check` compares these
- * cases with the general span (tests/passes/spans_*.pass, tests/bench/depth_stencil.pass
- * select them). */
+ * group.  The colour is the template's, so the bytes are the same: `make span-check`
+ * compares these cases with the general span (tests/passes/spans_*.pass,
+ * tests/bench/depth_stencil.pass select them). */
 #include "fx_span.h"
 
 #if FX_HOST_STENCIL_SPANS
