@@ -270,6 +270,14 @@ static inline int fx_compare(uint8_t func, uint32_t a, uint32_t b)
 #define FX_ALWAYS_INLINE inline
 #define FX_NOINLINE
 #endif
+/* A call made per state change, not per vertex or pixel (the matrix set-ups): GCC
+ * optimises it for size whatever the build, which keeps the speed profile's flash for
+ * the spans (docs/embedded.md). */
+#if defined(__GNUC__)
+#define FX_COLD __attribute__((cold))
+#else
+#define FX_COLD
+#endif
 /* Forced inline where the build optimises for speed, the compiler's choice at -Os (one
  * copy: the size profile's flash). */
 #if defined(__OPTIMIZE_SIZE__)

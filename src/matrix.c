@@ -245,7 +245,7 @@ uint32_t fx_isqrt64(uint64_t n)
  * rest d (below 0.099 rad): sin d = d - d^3 / 6 + d^5 / 120, cos d = 1 - d^2 / 2 +
  * d^4 / 24 - d^6 / 720 (the next terms below 2e-11), each product rounded to 2^-30.
  * Multiples of 90 degrees are exact. */
-void fx_sin_cos(fx_fixed degrees, int32_t *s, int32_t *c)
+FX_COLD void fx_sin_cos(fx_fixed degrees, int32_t *s, int32_t *c)
 {
     int32_t deg = degrees % DEG_FULL;
     int32_t r, quadrant;
@@ -507,7 +507,7 @@ void fx_scale(fx_context *ctx, fx_fixed x, fx_fixed y, fx_fixed z)
 }
 
 /* A zero axis is undefined in GL; it leaves the matrix unchanged, without an error. */
-void fx_rotate(fx_context *ctx, fx_fixed degrees, fx_fixed x, fx_fixed y, fx_fixed z)
+FX_COLD void fx_rotate(fx_context *ctx, fx_fixed degrees, fx_fixed x, fx_fixed y, fx_fixed z)
 {
     int32_t n[3];
     int32_t s, c;
@@ -521,7 +521,7 @@ void fx_rotate(fx_context *ctx, fx_fixed degrees, fx_fixed x, fx_fixed y, fx_fix
 
 /* GL's glFrustum and glOrtho, each entry a quotient of the raw S15.16 values (divisors
  * below 2^33; 2 f n is below 2^63 as both factors are positive int32). */
-void fx_frustum(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom, fx_fixed top,
+FX_COLD void fx_frustum(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom, fx_fixed top,
                 fx_fixed near_val, fx_fixed far_val)
 {
     int64_t rl = (int64_t)right - left, tb = (int64_t)top - bottom;
@@ -543,7 +543,7 @@ void fx_frustum(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom,
     fx_mult_built(ctx, m);
 }
 
-void fx_ortho(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom, fx_fixed top,
+FX_COLD void fx_ortho(fx_context *ctx, fx_fixed left, fx_fixed right, fx_fixed bottom, fx_fixed top,
               fx_fixed near_val, fx_fixed far_val)
 {
     const int64_t d[3] = { (int64_t)right - left, (int64_t)top - bottom,
@@ -594,7 +594,7 @@ void fx_modelview_fixed(const fx_context *ctx, fx_fixed out[16])
 /* The inverse of an affine modelview [A t; 0 1] is [A^-1, -A^-1 t; 0 1], A^-1 from
  * cofactors.  Entries of A up to 64 in magnitude keep every product in 64 bits:
  * cofactors < 2^45 (32 fraction bits), the determinant < 2^53. */
-int fx_mat_affine_inverse(const fx_fixed m[16], fx_fixed inv[16])
+FX_COLD int fx_mat_affine_inverse(const fx_fixed m[16], fx_fixed inv[16])
 {
     const int32_t lim = 64 * FX_ONE;
     int64_t cof[9], det = 0;

@@ -417,10 +417,16 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
                                           uint32_t extras)
 {
 #if FX_ROW_SPANS
-    if (FX_FAST_PERSP(depth_bits, blend, extras) && !stencil && run->persp && r->depth_write &&
-        r->depth_func == FX_CMP_LESS) {
-        fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1, FX_PERSP_ALWAYS);
-        return;
+    if (FX_FAST_PERSP(depth_bits, blend, extras) && run->persp) {
+        if (!stencil && r->depth_write && r->depth_func == FX_CMP_LESS) {
+            fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1, FX_PERSP_ALWAYS);
+            return;
+        }
+        if (stencil) {   /* a lit pass through a shadow or mirror mask */
+            fx_span_fast_loop(r, run, f, depth_bits, blend, 1, 0, FX_CMP_RUNTIME, 0,
+                              FX_PERSP_ALWAYS);
+            return;
+        }
     }
 #endif
     if (depth_bits != 0 && !stencil && !extras && r->depth_write && !run->persp) {
@@ -433,8 +439,9 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
             return;
         }
     }
+    /* where the stencil's divided runs have their own instance (above), this one has none */
     fx_span_fast_loop(r, run, f, depth_bits, blend, stencil, extras, FX_CMP_RUNTIME, 0,
-                      FX_FAST_PERSP(depth_bits, blend, extras));
+                      FX_FAST_PERSP(depth_bits, blend, extras) && !(FX_ROW_SPANS && stencil));
 }
 
 #if FX_FAST_EXTRAS
