@@ -573,6 +573,13 @@ static FX_ALWAYS_INLINE uint32_t fx_persp_recip(uint32_t q)
     return sh <= 7u ? y1 >> (7u - sh) : 0xFFFFFFFFu;   /* q >= 2^24: sh <= 7 */
 }
 
+/* fx_persp_recip of a pixel's q held to FX_PERSP_Q_MIN (only centres off the triangle
+ * go below it): every span that divides per pixel takes it so. */
+static FX_ALWAYS_INLINE uint32_t fx_persp_recip_held(uint32_t q)
+{
+    return fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+}
+
 /* r from fx_persp_recip of a q >= FX_PERSP_Q_MIN: below 2^31 (the shift of at least one
  * bit back from y1 < 2^32). */
 static FX_ALWAYS_INLINE int32_t fx_persp_value(int32_t aq, uint32_t r)

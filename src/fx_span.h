@@ -51,12 +51,15 @@
  * test and fog case, and the textured spans. */
 #define FX_FAST_EXTRAS (FX_CFG_FAST_SPANS >= 2)
 #define FX_FAST_TEXTURED (FX_CFG_FAST_SPANS >= 1 && FX_CFG_TEXTURE)
-/* The row spans (span.c, fx_span_rows): with the fast spans, except at -Os. */
+/* Fast spans built for speed (not -Os): they also get the row spans (span.c,
+ * fx_span_rows) and the instances for runs divided per pixel, which at -Os cost the
+ * other loops their registers. */
 #if FX_CFG_FAST_SPANS >= 1 && !defined(__OPTIMIZE_SIZE__)
-#define FX_ROW_SPANS 1
+#define FX_FAST_SPEED 1
 #else
-#define FX_ROW_SPANS 0
+#define FX_FAST_SPEED 0
 #endif
+#define FX_ROW_SPANS FX_FAST_SPEED
 
 /* The fast spans (span.c's fx_span_fast), per colour format:
  * X(case name, depth bits, blend class, stencil test, extras).  depth bits 0: no depth

@@ -206,7 +206,7 @@ static int fx_geom_init(fx_plane_geom *g, const int32_t px[3], const int32_t py[
 /* Plane k through a0 and the numerators nx, ny of its gradients (times the area):
  * |n| < 2^62, |a0| < 2^46. */
 static FX_NOINLINE void fx_plane_set(fx_tri *t, const fx_plane_geom *g, uint32_t k, int64_t a0,
-                                         int64_t nx, int64_t ny)
+                                     int64_t nx, int64_t ny)
 {
     fx_plane *p = &t->plane[k];
     int64_t at_ref;

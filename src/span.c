@@ -154,15 +154,15 @@ static FX_ALWAYS_INLINE uint8_t fx_byte_of(int32_t v)
  * saturation instead of a clamp and a rounding, the same bytes.  Out of line at -Os,
  * where inlined it costs the other loops of its span function their registers (M4 b
  * 35.2 -> 38.5). */
-#if FX_ROW_SPANS
+#if FX_FAST_SPEED
 #define FX_PERSP_BYTES_INLINE FX_ALWAYS_INLINE
 #else
 #define FX_PERSP_BYTES_INLINE FX_NOINLINE
 #endif
 static FX_PERSP_BYTES_INLINE void fx_persp_bytes(const int32_t c[4], uint32_t q, uint32_t channels,
-                                            uint8_t rgba[4])
+                                                  uint8_t rgba[4])
 {
-    uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+    uint32_t rq = fx_persp_recip_held(q);
     /* written out: as a loop GCC keeps it rolled */
     rgba[0] = fx_byte_of(fx_persp_value(c[0], rq));
     rgba[1] = fx_byte_of(fx_persp_value(c[1], rq));
@@ -176,7 +176,7 @@ static FX_PERSP_BYTES_INLINE void fx_persp_bytes(const int32_t c[4], uint32_t q,
  * general span's (the fast spans take bytes straight away: fx_persp_bytes). */
 static uint32_t fx_persp_colours(const int32_t c[4], uint32_t q, int smooth, int32_t pc[4])
 {
-    uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q), k;
+    uint32_t rq = fx_persp_recip_held(q), k;
     for (k = 0; k < 4; k++)
         pc[k] = smooth ? fx_clamp32(fx_persp_value(c[k], rq), 0, FX_C_MAX) : c[k];
     return rq;
@@ -313,11 +313,8 @@ static FX_ALWAYS_INLINE void fx_fast_pixels(const fx_raster *r, const fx_frag_ru
     (void)row;
     (void)stencil;
 #else
-    fx_stencil_run srun;
-    if (stencil)
-        fx_stencil_run_init(&srun, r, row, run->back);
-    else   /* never read: set, so no compiler thinks it might be (dead stores, dropped) */
-        fx_stencil_run_init(&srun, r, 0, 0);
+    fx_stencil_run srun;   /* set in every instance: dead stores where stencil is 0 */
+    fx_stencil_run_init(&srun, r, row, run->back);
 #endif
     /* written out: as a loop GCC copies them through the stack */
     c[0] = cin[0];
@@ -416,7 +413,7 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
                                           uint32_t depth_bits, uint32_t blend, uint32_t stencil,
                                           uint32_t extras)
 {
-#if FX_ROW_SPANS
+#if FX_FAST_SPEED
     if (FX_FAST_PERSP(depth_bits, blend, extras) && run->persp) {
         if (!stencil && r->depth_write && r->depth_func == FX_CMP_LESS) {
             fx_span_fast_loop(r, run, f, depth_bits, blend, 0, 0, FX_CMP_LESS, 1, FX_PERSP_ALWAYS);
@@ -441,7 +438,7 @@ static FX_ALWAYS_INLINE void fx_span_fast(const fx_raster *r, const fx_frag_run 
     }
     /* where the stencil's divided runs have their own instance (above), this one has none */
     fx_span_fast_loop(r, run, f, depth_bits, blend, stencil, extras, FX_CMP_RUNTIME, 0,
-                      FX_FAST_PERSP(depth_bits, blend, extras) && !(FX_ROW_SPANS && stencil));
+                      FX_FAST_PERSP(depth_bits, blend, extras) && !(FX_FAST_SPEED && stencil));
 }
 
 #if FX_FAST_EXTRAS

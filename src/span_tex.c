@@ -110,7 +110,7 @@ static FX_ALWAYS_INLINE void fx_span_copy565(const fx_raster *r, const fx_frag_r
     for (; x < end; x++) {
         uint32_t tu = u, tv = v;
         if (persp) {
-            uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+            uint32_t rq = fx_persp_recip_held(q);
             tu = (uint32_t)fx_persp_value((int32_t)u, rq);
             tv = (uint32_t)fx_persp_value((int32_t)v, rq);
         }
@@ -187,7 +187,7 @@ static FX_ALWAYS_INLINE void fx_tex_pixels(const fx_raster *r, const fx_frag_run
         uint32_t texel[4], out[4];
         uint8_t rgba[4];
         if (persp) {
-            uint32_t rq = fx_persp_recip(q < FX_PERSP_Q_MIN ? FX_PERSP_Q_MIN : q);
+            uint32_t rq = fx_persp_recip_held(q);
             fx_sample_fast(&lv, (uint32_t)fx_persp_value((int32_t)u, rq),
                            (uint32_t)fx_persp_value((int32_t)v, rq), tex_format, linear, texel);
         } else {
